@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.16)
+project(bvhsim VERSION 0.1 LANGUAGES CXX)
+
+# Debian's libsystemc 2.3.4 exports sc_api_version_2_3_4_cxx201703L only: every
+# translation unit that includes systemc must be compiled as C++17.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SystemC REQUIRED IMPORTED_TARGET systemc>=2.3.4)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for the project's own targets only.
+add_library(bvhsim_warnings INTERFACE)
+target_compile_options(bvhsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(models)
+add_subdirectory(scenes)
+add_subdirectory(platform)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,81 @@
+// Bin accumulation and split selection: what the SAH calculator does (paper
+// §3.2.5, Fig. 2): buffer/accumulators collect a box and a count per bin per
+// axis, partial bin sets are merged, three evaluators sweep the B-1 boundaries of
+// their axis, and the global minimum wins.
+#pragma once
+
+#include "core/aabb.h"
+#include "core/bin_mapping.h"
+#include "core/build_params.h"
+#include "core/prim_ref.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace bvh::core {
+
+struct Bin {
+    Aabb box;
+    uint32_t count = 0;
+};
+
+struct BinSet {
+    std::array<std::array<Bin, BuildParams::kMaxBins>, 3> bin{};
+    // Bounds of the centres (half coordinates) of everything added. Assumption:
+    // the accumulators also keep this min/max (6 comparators); it is what the
+    // fallback split needs (see find_split) and is otherwise unused.
+    Aabb centre_bounds;
+    Aabb box;  // union of everything added: the node's AABB
+    uint32_t count = 0;
+
+    // Adds one primitive whose bins on x, y and z are bx, by, bz.
+    void add(const PrimRef& p, unsigned bx, unsigned by, unsigned bz) {
+        bin[0][bx].box.extend(p.box);
+        ++bin[0][bx].count;
+        bin[1][by].box.extend(p.box);
+        ++bin[1][by].count;
+        bin[2][bz].box.extend(p.box);
+        ++bin[2][bz].count;
+        const glm::vec3 c = p.centre_half();
+        centre_bounds.extend(Aabb{c, c});
+        box.extend(p.box);
+        ++count;
+    }
+    void add(const PrimRef& p, const BinMapping& m) { add(p, m.bin(p, 0), m.bin(p, 1), m.bin(p, 2)); }
+    void merge(const BinSet& o, unsigned bins);
+};
+
+// Bins refs[0, n) with mapping m into a fresh set.
+BinSet bin_prims(const PrimRef* refs, std::size_t n, const BinMapping& m);
+
+struct SplitResult {
+    bool valid = false;
+    int axis = -1;
+    unsigned bin = 0;  // boundary: a primitive goes left iff its bin on `axis` is < bin
+    float cost = 0.0f;
+    Aabb left_box, right_box;
+    uint32_t left_count = 0, right_count = 0;
+    AxisMapping mapping;  // the chosen axis' mapping; the partition re-bins with it
+    bool centre_fallback = false;
+
+    bool goes_left(const PrimRef& p, unsigned bins) const {
+        return mapping.bin(p.centre_half()[axis], bins) < bin;
+    }
+};
+
+// The lowest-cost split over the B-1 boundaries of all three axes whose sides are
+// both non-empty. Tie rule (the paper states none): the first minimum in the
+// order x, y, z and, within an axis, lowest boundary first, i.e. a later
+// candidate wins only with a strictly lower cost. Invalid if no boundary has
+// primitives on both sides.
+SplitResult best_split(const BinSet& bins, const BinMapping& m, const BuildParams& p);
+
+// Assumption for the case the paper does not cover: when no boundary of the
+// node's mapping separates the centres (they share one bin on every axis), the
+// node is binned again into the bounds of its centres, which always separates
+// distinct centres. Invalid only if all centres are identical: such a node
+// becomes a leaf whatever its size (counted as an oversize leaf).
+bool needs_centre_fallback(const SplitResult& s, const BinSet& bins);
+
+}  // namespace bvh::core

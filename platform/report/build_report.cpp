@@ -1,0 +1,68 @@
+#include "report/build_report.h"
+
+#include <iomanip>
+#include <ostream>
+
+namespace bvh::report {
+
+std::optional<double> BuildReport::sah_percent_of_sweep() const {
+    if (!sweep_tree || !(sweep_tree->sah_cost > 0.0)) return std::nullopt;
+    return 100.0 * tree.sah_cost / sweep_tree->sah_cost;
+}
+
+void BuildReport::print(std::ostream& out) const {
+    auto row = [&out](const char* label) -> std::ostream& {
+        return out << "  " << std::left << std::setw(20) << label << std::right;
+    };
+    out << "bvhsim: " << scene << '\n';
+    row("triangles") << triangles << '\n';
+    row("builder") << builder << " (bins " << params.bins << ", max leaf " << params.max_leaf
+                   << ", K_T " << params.k_t << ", K_I " << params.k_i << ")\n";
+    row("nodes") << tree.nodes << " (" << tree.inner_nodes << " inner, " << tree.leaves
+                 << " leaves, mean leaf " << std::fixed << std::setprecision(2)
+                 << tree.mean_leaf_size << std::defaultfloat << ")\n";
+    row("depth") << tree.depth << '\n';
+    if (stats.oversize_leaves || stats.centre_fallbacks)
+        row("degenerate") << stats.oversize_leaves << " oversize leaves (identical centres), "
+                          << stats.centre_fallbacks << " centre-bounds re-binnings\n";
+    row("SAH cost") << std::fixed << std::setprecision(3) << tree.sah_cost << std::defaultfloat
+                    << '\n';
+    if (auto pct = sah_percent_of_sweep())
+        row("SAH vs sweep") << std::fixed << std::setprecision(1) << *pct << " % (sweep "
+                            << std::setprecision(3) << sweep_tree->sah_cost << ")"
+                            << std::defaultfloat << '\n';
+    row("host build time") << std::fixed << std::setprecision(1) << host_build_seconds * 1e3
+                           << " ms";
+    if (sweep_tree) out << " (sweep " << sweep_host_seconds * 1e3 << " ms)";
+    out << std::defaultfloat << '\n';
+}
+
+nlohmann::json BuildReport::to_json() const {
+    nlohmann::json j;
+    j["scene"] = scene;
+    j["triangles"] = triangles;
+    j["builder"] = builder;
+    j["params"] = {{"bins", params.bins}, {"max_leaf", params.max_leaf}, {"k_t", params.k_t},
+                   {"k_i", params.k_i}};
+    j["tree"] = {{"nodes", tree.nodes},
+                 {"inner_nodes", tree.inner_nodes},
+                 {"leaves", tree.leaves},
+                 {"depth", tree.depth},
+                 {"max_leaf_size", tree.max_leaf_size},
+                 {"mean_leaf_size", tree.mean_leaf_size},
+                 {"sah_cost", tree.sah_cost},
+                 {"oversize_leaves", stats.oversize_leaves},
+                 {"centre_fallbacks", stats.centre_fallbacks},
+                 {"prim_visits", stats.prim_visits}};
+    j["host_build_seconds"] = host_build_seconds;
+    if (sweep_tree) {
+        j["sweep"] = {{"sah_cost", sweep_tree->sah_cost},
+                      {"nodes", sweep_tree->nodes},
+                      {"depth", sweep_tree->depth},
+                      {"host_build_seconds", sweep_host_seconds}};
+        if (auto pct = sah_percent_of_sweep()) j["sah_percent_of_sweep"] = *pct;
+    }
+    return j;
+}
+
+}  // namespace bvh::report

@@ -1,0 +1,63 @@
+// glTF 2.0 (.gltf / .glb) loading: positions and triangle indices only.
+//
+// Triangle numbering (DESIGN.md "Outputs"): the default scene's (else the
+// first scene's) root nodes in array order, each node depth-first (node, then
+// its children in array order), each node's mesh primitives in order, each
+// primitive's triangles in index order. Degenerate triangles are kept.
+// A file without any scene uses as roots every node that is nobody's child,
+// in node array order.
+//
+// What is read: POSITION and indices; node transforms (matrix or TRS, composed
+// down the hierarchy, in double precision, rounded to float at the end).
+// Never read: normals, UVs, materials, textures, images (a no-op image loader
+// is installed, and image files are never opened), skins and morph targets
+// (bind-pose/base positions are used, with a warning).
+//
+// Primitive modes: TRIANGLES as is; TRIANGLE_STRIP and TRIANGLE_FAN are
+// converted to triangles with the glTF 2.0 spec's vertex order
+// (strip: {v[i], v[i+1+i%2], v[i+2-i%2]}; fan: {v[i+1], v[i+2], v[0]});
+// POINTS, LINES, LINE_LOOP, LINE_STRIP are skipped with a warning.
+//
+// Accepted data: index component types u8/u16/u32; non-indexed primitives;
+// POSITION as float32 VEC3, or, as KHR_mesh_quantization allows, (normalized
+// or not) i8/u8/i16/u16 VEC3 converted to float; sparse accessors (POSITION
+// and indices) are supported; an accessor without a bufferView reads as zeros.
+//
+// Vertices: for each primitive instance, only the vertices its triangles use
+// are emitted, transformed to world space, in order of first use; indices are
+// offset accordingly. Vertices shared between primitives are not merged.
+//
+// Rejected with SceneError("<file>: <problem>"): missing/unreadable file, not
+// glTF (not JSON / no GLB magic / no asset.version 2.x), truncated file or
+// buffer, accessor outside its bufferView, bufferView outside its buffer,
+// dangling references (accessor, bufferView, buffer, mesh, node, scene),
+// index out of range, NaN/infinite position (also after the node transform),
+// non-affine or non-finite node matrix, a node that is its own ancestor or is
+// reached twice, no triangles at all, a buffer URI outside the scene's folder
+// (absolute paths, "..", URI schemes other than data:), required extensions
+// that change geometry (Draco, meshopt, GPU instancing), i32/u32/double
+// POSITION components, TRIANGLES whose index count is not a multiple of 3.
+// Only accessors that are used are checked.
+#pragma once
+
+#include "scenes/scene.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace bvh::scenes {
+
+// Loads a .gltf or .glb file (the format is detected from the content, not
+// from the extension). External buffers must lie inside the file's folder.
+// Non-fatal issues (skipped primitives, ignored skins, ...) are appended to
+// *warnings when given; the library never prints.
+Scene load_gltf(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+// Same, from memory (GLB or JSON). Only data: URIs and the GLB BIN chunk can
+// hold buffers: any external URI is refused. `name` becomes Scene::name and
+// prefixes error messages.
+Scene load_gltf_from_memory(const void* data, std::size_t size, const std::string& name,
+                            std::vector<std::string>* warnings = nullptr);
+
+}  // namespace bvh::scenes

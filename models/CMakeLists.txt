@@ -14,3 +14,18 @@ add_library(bvh_core STATIC
 )
 target_include_directories(bvh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvh_core PUBLIC glm::glm PRIVATE bvhsim_warnings)
+
+# bvh_models: the SystemC modules of the hardware, held to bvh_core.
+add_library(bvh_models STATIC
+  subtree/subtree_config.cpp
+  subtree/buffer_pair.cpp
+  subtree/partitioning_unit.cpp
+  subtree/binning_unit.cpp
+  subtree/sah_calculator.cpp
+  subtree/main_control.cpp
+  subtree/tree_writer.cpp
+  subtree/subtree_builder.cpp
+  subtree/subtree_run.cpp
+)
+target_include_directories(bvh_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bvh_models PUBLIC bvh_core PkgConfig::SystemC PRIVATE bvhsim_warnings)

@@ -29,18 +29,24 @@ struct BinSet {
     Aabb box;  // union of everything added: the node's AABB
     uint32_t count = 0;
 
-    // Adds one primitive whose bins on x, y and z are bx, by, bz.
-    void add(const PrimRef& p, unsigned bx, unsigned by, unsigned bz) {
-        bin[0][bx].box.extend(p.box);
-        ++bin[0][bx].count;
-        bin[1][by].box.extend(p.box);
-        ++bin[1][by].count;
-        bin[2][bz].box.extend(p.box);
-        ++bin[2][bz].count;
+    // One axis' buffer/accumulator (Fig. 2 (1)): primitive p falls in bin b of axis a.
+    void add_axis(int a, const PrimRef& p, unsigned b) {
+        bin[a][b].box.extend(p.box);
+        ++bin[a][b].count;
+    }
+    // The per-node registers beside the bins: count, node box, centre bounds.
+    void add_summary(const PrimRef& p) {
         const glm::vec3 c = p.centre_half();
         centre_bounds.extend(Aabb{c, c});
         box.extend(p.box);
         ++count;
+    }
+    // Adds one primitive whose bins on x, y and z are bx, by, bz.
+    void add(const PrimRef& p, unsigned bx, unsigned by, unsigned bz) {
+        add_axis(0, p, bx);
+        add_axis(1, p, by);
+        add_axis(2, p, bz);
+        add_summary(p);
     }
     void add(const PrimRef& p, const BinMapping& m) { add(p, m.bin(p, 0), m.bin(p, 1), m.bin(p, 2)); }
     void merge(const BinSet& o, unsigned bins);

@@ -1,0 +1,235 @@
+#include "subtree/main_control.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace bvh::hw {
+
+namespace {
+constexpr const char* kMsg = "bvh/main_control";
+}
+
+MainControl::MainControl(const sc_core::sc_module_name& name, const SubtreeConfig& cfg,
+                         const sim::ClockDomain& clk, std::vector<std::unique_ptr<BufferPair>>& buffers)
+    : sc_core::sc_module(name),
+      out_job("out_job", cfg.partitioning_units),
+      in_done("in_done", cfg.partitioning_units),
+      in_split("in_split", 2 * cfg.threads),
+      m_cfg(cfg),
+      m_clk(clk),
+      m_buffers(buffers),
+      m_threads(cfg.threads) {
+    SC_HAS_PROCESS(MainControl);
+    SC_THREAD(run);
+}
+
+void MainControl::load() {
+    const unsigned P = m_cfg.partitioning_units;
+    Node root;
+    root.id = m_next_id++;
+    for (;;) {
+        const LoadRun r = in_load.read();
+        const uint64_t n = r.end - r.begin;
+        if (m_prims + n > m_cfg.capacity()) {
+            SC_REPORT_ERROR(kMsg, (std::string(name()) + ": " + std::to_string(m_prims + n) +
+                                   " primitives exceed the capacity of " + std::to_string(m_cfg.capacity()) +
+                                   " (partitioning_units x buffer_capacity)")
+                                      .c_str());
+            return;
+        }
+        // Round-robin over the pairs, into buffer 0 of each (§3.2).
+        for (std::size_t i = r.begin; i < r.end; ++i, ++m_prims) {
+            const core::PrimRef& p = (*r.prims)[i];
+            m_buffers[m_prims % P]->write(0, root.hi[m_prims % P]++, p);
+            root.box.extend(p.box);  // the root AABB register
+        }
+        const uint64_t cycles = (n + m_cfg.load_prims_per_cycle - 1) / m_cfg.load_prims_per_cycle;
+        m_stats.load_cycles += cycles;
+        m_clk.wait_cycles(cycles);
+        if (r.last) break;
+    }
+    root.count = m_prims;
+    root.state = root.count > m_cfg.build.max_leaf ? NodeState::setup : NodeState::leaf;
+    m_threads[0].cur = root;
+    set_active(0, true);
+}
+
+void MainControl::set_active(unsigned t, bool on) {
+    m_threads[t].active = on;
+    m_active += on ? 1 : -1;
+    m_stats.occupancy.emplace_back(m_clk.now(), m_active);
+}
+
+void MainControl::run() {
+    load();
+    if (m_prims == 0) {
+        SC_REPORT_ERROR(kMsg, (std::string(name()) + ": no primitives loaded").c_str());
+        return;
+    }
+    sc_core::sc_event_or_list any;
+    for (auto& d : in_done) any |= d->data_written_event();
+    for (auto& s : in_split) any |= s->data_written_event();
+    unsigned rr = 0;  // the thread the partitioning units turn to next
+    while (m_active) {
+        // Issue in strict round-robin order: a thread whose previous job is still
+        // in flight holds the units up (they would stall for its split).
+        for (unsigned k = 0; k < m_cfg.threads && m_active; ++k) {
+            while (!m_threads[rr].active) rr = (rr + 1) % m_cfg.threads;
+            if (m_threads[rr].issued) break;
+            issue(rr);
+            rr = (rr + 1) % m_cfg.threads;
+        }
+        bool got = false;
+        for (auto& d : in_done) {
+            PuDone x;
+            while (d->nb_read(x)) {
+                got = true;
+                Thread& th = m_threads[x.thread];
+                th.left_count[x.pu] = x.left_count;
+                --th.dones;
+                if (!th.dones && !th.splits) complete(x.thread);
+            }
+        }
+        for (auto& s : in_split) {
+            SplitTok x;
+            while (s->nb_read(x)) {
+                got = true;
+                Thread& th = m_threads[x.thread];
+                th.result[x.right] = x;
+                --th.splits;
+                if (!th.dones && !th.splits) complete(x.thread);
+            }
+        }
+        if (!got && m_active) sc_core::wait(any);
+    }
+    m_stats.finish_cycle = m_clk.now();
+    m_finished = true;
+    out_node->write(NodeRec{~0u, {}, 0, 0, m_prims});  // end of the subtree
+}
+
+void MainControl::issue(unsigned t) {
+    Thread& th = m_threads[t];
+    const Node& n = th.cur;
+    ThreadJob& job = th.job;
+    job.node = n.id;
+    job.side = n.side;
+    std::copy(std::begin(n.lo), std::end(n.lo), job.lo);
+    std::copy(std::begin(n.hi), std::end(n.hi), job.hi);
+    const unsigned bins = m_cfg.build.bins;
+    switch (n.state) {
+        case NodeState::setup:
+            job.kind = JobKind::setup;
+            job.map[0] = core::BinMapping::of_node(n.box, bins);
+            break;
+        case NodeState::rebin:
+            job.kind = JobKind::rebin;
+            job.map[0] = core::BinMapping::of_centres(n.centre_bounds, bins);
+            break;
+        case NodeState::split:
+            job.kind = JobKind::partition;
+            job.split = n.split;
+            job.map[0] = core::BinMapping::of_node(n.split.left_box, bins);
+            job.map[1] = core::BinMapping::of_node(n.split.right_box, bins);
+            break;
+        case NodeState::leaf:
+            job.kind = JobKind::leaf;
+            out_node->write(NodeRec{n.id, n.box, 0, 0, n.count});
+            ++m_stats.leaves;
+            if (n.count > m_cfg.build.max_leaf) ++m_stats.oversize_leaves;
+            break;
+    }
+    ++m_stats.jobs[static_cast<int>(job.kind)];
+    th.issued = true;
+    th.dones = m_cfg.partitioning_units;
+    th.splits = job.kind == JobKind::leaf ? 0 : 2;
+    for (auto& out : out_job) out->write(PuJob{static_cast<uint16_t>(t), &job});
+}
+
+// The state of a node from its SAH result: a leaf by size, a split, the centre
+// fallback, or (all centres identical) an oversize leaf.
+void MainControl::decide(Node& n, const SplitTok& r) {
+    if (n.count <= m_cfg.build.max_leaf) n.state = NodeState::leaf;
+    else if (r.split.valid) {
+        n.state = NodeState::split;
+        n.split = r.split;
+    } else if (r.needs_fallback) {
+        n.state = NodeState::rebin;
+        n.centre_bounds = r.centre_bounds;
+    } else {
+        n.state = NodeState::leaf;
+    }
+}
+
+void MainControl::complete(unsigned t) {
+    Thread& th = m_threads[t];
+    th.issued = false;
+    Node& n = th.cur;
+    switch (th.job.kind) {
+        case JobKind::setup:
+            m_stats.setup_done_cycle = m_clk.now();
+            decide(n, th.result[0]);
+            return;
+        case JobKind::rebin:
+            ++m_stats.centre_fallbacks;
+            decide(n, th.result[0]);
+            if (n.state == NodeState::split) n.split.centre_fallback = true;
+            return;
+        case JobKind::leaf:
+            if (!next_node(th)) set_active(t, false);
+            return;
+        case JobKind::partition:
+            break;
+    }
+    Node child[2];
+    for (int c = 0; c < 2; ++c) {
+        child[c].id = m_next_id++;
+        child[c].side = 1 - n.side;
+        child[c].box = c ? n.split.right_box : n.split.left_box;
+        child[c].count = c ? n.split.right_count : n.split.left_count;
+        if (th.result[c].count != child[c].count || th.result[c].box != child[c].box)
+            SC_REPORT_ERROR(kMsg, (std::string(name()) + ": SAH calculator result disagrees with the split").c_str());
+    }
+    for (unsigned p = 0; p < m_cfg.partitioning_units; ++p) {
+        child[0].lo[p] = n.lo[p];
+        child[0].hi[p] = child[1].lo[p] = n.lo[p] + th.left_count[p];
+        child[1].hi[p] = n.hi[p];
+    }
+    decide(child[0], th.result[0]);
+    decide(child[1], th.result[1]);
+    out_node->write(NodeRec{n.id, n.box, child[0].id, child[1].id, 0});
+    ++m_stats.inner_nodes;
+    // Continue with the left child; the right one becomes a new thread while
+    // fewer than T exist, else it goes on this thread's stack.
+    n = child[0];
+    auto free_slot = std::find_if(m_threads.begin(), m_threads.end(), [](const Thread& x) { return !x.active; });
+    if (free_slot != m_threads.end()) {
+        free_slot->cur = child[1];
+        free_slot->stack.clear();
+        set_active(static_cast<unsigned>(free_slot - m_threads.begin()), true);
+        ++m_stats.threads_spawned;
+    } else {
+        th.stack.push_back(child[1]);
+        ++m_stats.stack_pushes;
+        m_stats.max_stack_depth = std::max<unsigned>(m_stats.max_stack_depth, th.stack.size());
+    }
+}
+
+bool MainControl::next_node(Thread& th) {
+    if (th.stack.empty()) return false;
+    th.cur = th.stack.back();
+    th.stack.pop_back();
+    return true;
+}
+
+std::string MainControl::state() const {
+    std::ostringstream s;
+    for (std::size_t t = 0; t < m_threads.size(); ++t) {
+        const Thread& th = m_threads[t];
+        if (!th.active) continue;
+        s << " thread " << t << ": node " << th.cur.id << (th.issued ? " issued" : " ready") << ", waiting for "
+          << th.dones << " partitioning units and " << th.splits << " SAH results;";
+    }
+    return s.str();
+}
+
+}  // namespace bvh::hw

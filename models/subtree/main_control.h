@@ -1,0 +1,97 @@
+// Main control logic (paper §3.2, §3.2.1, §3.2.3): loads the primitives round-robin
+// into one buffer of each pair, runs the initial setup phase, then keeps the
+// thread contexts and their wide stacks: one thread at first, a new thread for
+// each split's right child until T exist, the partitioning units switched to the
+// next thread round-robin instead of stalling for a split.
+#pragma once
+
+#include "sim/clock_domain.h"
+#include "subtree/buffer_pair.h"
+#include "subtree/subtree_config.h"
+#include "subtree/tokens.h"
+
+#include <systemc>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bvh::hw {
+
+// A run of primitives arriving at the loading port; `last` ends the load.
+struct LoadRun {
+    std::shared_ptr<const std::vector<core::PrimRef>> prims;
+    std::size_t begin = 0, end = 0;
+    bool last = false;
+};
+inline std::ostream& operator<<(std::ostream& o, const LoadRun& r) { return o << "LoadRun{" << r.end - r.begin << "}"; }
+
+class MainControl : public sc_core::sc_module {
+public:
+    sc_core::sc_fifo_in<LoadRun> in_load{"in_load"};
+    sc_core::sc_vector<sc_core::sc_fifo_out<PuJob>> out_job;     // one per partitioning unit
+    sc_core::sc_vector<sc_core::sc_fifo_in<PuDone>> in_done;     // one per partitioning unit
+    sc_core::sc_vector<sc_core::sc_fifo_in<SplitTok>> in_split;  // 2 * thread + side
+    sc_core::sc_fifo_out<NodeRec> out_node{"out_node"};
+
+    struct Stats {
+        uint64_t load_cycles = 0;
+        uint64_t setup_done_cycle = 0;
+        uint64_t finish_cycle = 0;
+        uint64_t jobs[4] = {0, 0, 0, 0};  // by JobKind
+        uint64_t inner_nodes = 0, leaves = 0, oversize_leaves = 0, centre_fallbacks = 0;
+        uint64_t threads_spawned = 0, stack_pushes = 0;
+        unsigned max_stack_depth = 0;
+        // (cycle, active threads) at every change: the thread occupancy over time.
+        std::vector<std::pair<uint64_t, unsigned>> occupancy;
+    };
+
+    MainControl(const sc_core::sc_module_name& name, const SubtreeConfig& cfg,
+                const sim::ClockDomain& clk, std::vector<std::unique_ptr<BufferPair>>& buffers);
+
+    const Stats& stats() const { return m_stats; }
+    bool finished() const { return m_finished; }
+    uint32_t primitives() const { return m_prims; }
+    std::string state() const;  // for a stuck simulation: what each thread waits for
+
+private:
+    enum class NodeState : uint8_t { setup, split, rebin, leaf };
+    struct Node {
+        uint32_t id = 0;
+        core::Aabb box;
+        uint32_t count = 0;
+        uint8_t side = 0;
+        uint32_t lo[SubtreeConfig::kMaxUnits] = {}, hi[SubtreeConfig::kMaxUnits] = {};
+        NodeState state = NodeState::leaf;
+        core::SplitResult split;
+        core::Aabb centre_bounds;
+    };
+    struct Thread {  // a thread context (§3.2.3)
+        bool active = false, issued = false;
+        Node cur;
+        std::vector<Node> stack;  // the wide stack (§3.2.1)
+        ThreadJob job;
+        unsigned dones = 0, splits = 0;
+        uint32_t left_count[SubtreeConfig::kMaxUnits] = {};
+        SplitTok result[2];
+    };
+
+    void run();
+    void load();
+    void issue(unsigned t);
+    void complete(unsigned t);
+    void decide(Node& n, const SplitTok& r);
+    bool next_node(Thread& th);  // pops the stack; false when it is empty
+    void set_active(unsigned t, bool on);
+
+    const SubtreeConfig& m_cfg;
+    const sim::ClockDomain& m_clk;
+    std::vector<std::unique_ptr<BufferPair>>& m_buffers;
+    std::vector<Thread> m_threads;
+    unsigned m_active = 0;
+    uint32_t m_next_id = 0, m_prims = 0;
+    bool m_finished = false;
+    Stats m_stats;
+};
+
+}  // namespace bvh::hw

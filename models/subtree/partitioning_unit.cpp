@@ -1,0 +1,116 @@
+#include "subtree/partitioning_unit.h"
+
+namespace bvh::hw {
+
+PartitioningUnit::PartitioningUnit(const sc_core::sc_module_name& name, unsigned index,
+                                   const SubtreeConfig& cfg, const sim::ClockDomain& clk,
+                                   BufferPair& buffers)
+    : sc_core::sc_module(name), m_index(index), m_cfg(cfg), m_clk(clk), m_buf(buffers) {
+    SC_HAS_PROCESS(PartitioningUnit);
+    SC_THREAD(run);
+}
+
+void PartitioningUnit::work(uint64_t cycles) {
+    m_stats.busy_cycles += cycles;
+    m_clk.wait_cycles(cycles);
+}
+
+void PartitioningUnit::send(const PrimTok& t) {
+    for (auto& out : out_prims) out->write(t);
+}
+
+void PartitioningUnit::run() {
+    for (;;) {
+        const uint64_t idle_from = m_clk.now();
+        const PuJob j = in_job.read();
+        if (m_stats.jobs) m_stats.wait_cycles += m_clk.now() - idle_from;
+        ++m_stats.jobs;
+        // Switch to the thread's context (its address registers). The buffer's
+        // read latency is pipelined away: it delays the data (binning_unit.cpp
+        // adds it), not the one-word-per-cycle stream.
+        m_stats.switch_cycles += m_cfg.thread_switch_cycles;
+        m_clk.wait_cycles(m_cfg.thread_switch_cycles);
+        const ThreadJob& job = *j.job;
+        const uint32_t lo = job.lo[m_index], n = job.hi[m_index] - lo;
+        PuDone done{j.thread, static_cast<uint8_t>(m_index), 0};
+        switch (job.kind) {
+            case JobKind::setup:
+            case JobKind::rebin:
+                stream(j, job.side, lo, n);
+                done.left_count = n;
+                break;
+            case JobKind::partition:
+                done.left_count = partition(j);
+                break;
+            case JobKind::leaf:
+                write_ids(j);
+                break;
+        }
+        out_done->write(done);
+    }
+}
+
+void PartitioningUnit::stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n) {
+    const uint32_t cap = m_buf.capacity();
+    m_stats.prims_binned_only += n;
+    if (m_cfg.fidelity == Fidelity::detailed) {
+        for (uint32_t i = 0; i < n; ++i) {
+            const core::PrimRef* p = &m_buf.read(side, lo + i);
+            send(PrimTok{j.thread, 0, false, 1, side * cap + lo + i, p, j.job});
+            work(1);
+        }
+    } else if (n) {
+        const core::PrimRef* p = m_buf.read_run(side, lo, n);
+        send(PrimTok{j.thread, 0, false, n, side * cap + lo, p, j.job});
+        work(n);
+    }
+    send(PrimTok{j.thread, 0, true, 0, 0, nullptr, j.job});
+}
+
+uint32_t PartitioningUnit::partition(const PuJob& j) {
+    const ThreadJob& job = *j.job;
+    const unsigned src = job.side, dst = 1 - job.side, bins = m_cfg.build.bins;
+    const uint32_t cap = m_buf.capacity();
+    const uint32_t lo = job.lo[m_index], hi = job.hi[m_index];
+    uint32_t lower = lo, upper = hi;  // the two address registers
+    m_stats.prims_partitioned += hi - lo;
+    if (m_cfg.fidelity == Fidelity::detailed) {
+        for (uint32_t i = lo; i < hi; ++i) {
+            const core::PrimRef p = m_buf.read(src, i);
+            const bool left = job.split.goes_left(p, bins);
+            const uint32_t addr = left ? lower++ : --upper;
+            m_buf.write(dst, addr, p);
+            send(PrimTok{j.thread, uint8_t(!left), false, 1, dst * cap + addr, m_buf.at(dst, addr), j.job});
+            work(1);
+        }
+    } else if (hi > lo) {
+        const core::PrimRef* in = m_buf.read_run(src, lo, hi - lo);
+        core::PrimRef* out = m_buf.write_run(dst, lo, hi - lo);
+        for (uint32_t i = 0; i < hi - lo; ++i) {
+            const bool left = job.split.goes_left(in[i], bins);
+            out[(left ? lower++ : --upper) - lo] = in[i];
+        }
+        if (lower > lo) send(PrimTok{j.thread, 0, false, lower - lo, dst * cap + lo, m_buf.at(dst, lo), j.job});
+        if (hi > upper) send(PrimTok{j.thread, 1, false, hi - upper, dst * cap + upper, m_buf.at(dst, upper), j.job});
+        work(hi - lo);
+    }
+    send(PrimTok{j.thread, 0, true, 0, 0, nullptr, j.job});
+    return lower - lo;
+}
+
+void PartitioningUnit::write_ids(const PuJob& j) {
+    const ThreadJob& job = *j.job;
+    const uint32_t lo = job.lo[m_index], n = job.hi[m_index] - lo;
+    m_stats.ids_written += n;
+    if (m_cfg.fidelity == Fidelity::detailed) {
+        for (uint32_t i = 0; i < n; ++i) {
+            out_ids->write(IdTok{job.node, 1, &m_buf.read(job.side, lo + i)});
+            work(1);
+        }
+    } else if (n) {
+        out_ids->write(IdTok{job.node, n, m_buf.read_run(job.side, lo, n)});
+        work(n);
+    }
+}
+
+}  // namespace bvh::hw

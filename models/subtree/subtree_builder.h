@@ -1,0 +1,67 @@
+// The subtree builder (paper §3.1-3.2, Fig. 1b): P primitive-buffer pairs, each
+// hard-wired to a partitioning unit with three binning units (x, y, z); 2T SAH
+// calculators in left/right pairs; the main control with T thread contexts and
+// their wide stacks; the tree writer draining the node and primitive-ID FIFOs.
+// Primitives arrive through `in_load`; `done_event()` fires when the whole
+// subtree has been written.
+#pragma once
+
+#include "sim/clock_domain.h"
+#include "subtree/binning_unit.h"
+#include "subtree/buffer_pair.h"
+#include "subtree/main_control.h"
+#include "subtree/partitioning_unit.h"
+#include "subtree/sah_calculator.h"
+#include "subtree/subtree_config.h"
+#include "subtree/tree_writer.h"
+
+#include <systemc>
+
+#include <memory>
+#include <vector>
+
+namespace bvh::hw {
+
+class SubtreeBuilder : public sc_core::sc_module {
+public:
+    sc_core::sc_export<sc_core::sc_fifo_out_if<LoadRun>> in_load{"in_load"};  // the loading port
+
+    // Throws std::invalid_argument naming the parameter for an unusable config.
+    SubtreeBuilder(const sc_core::sc_module_name& name, const SubtreeConfig& cfg);
+
+    const sc_core::sc_event& done_event() const { return m_writer->done_event(); }
+    bool done() const { return m_writer->done(); }
+    core::Bvh take_tree() { return m_writer->take_tree(); }
+
+    const SubtreeConfig& config() const { return m_cfg; }
+    const sim::ClockDomain& clock() const { return m_clk; }
+    const MainControl& control() const { return *m_control; }
+    const TreeWriter& writer() const { return *m_writer; }
+    const std::vector<std::unique_ptr<BufferPair>>& buffers() const { return m_buffers; }
+    const std::vector<std::unique_ptr<PartitioningUnit>>& partitioning_units() const { return m_pus; }
+    const std::vector<std::unique_ptr<BinningUnit>>& binning_units() const { return m_binning; }
+    const std::vector<std::unique_ptr<SahCalculator>>& sah_calculators() const { return m_sah; }
+
+private:
+    template <class T>
+    using Fifos = std::vector<std::unique_ptr<sc_core::sc_fifo<T>>>;
+
+    const SubtreeConfig m_cfg;
+    const sim::ClockDomain m_clk;
+    sc_core::sc_fifo<LoadRun> m_load;
+    std::vector<std::unique_ptr<BufferPair>> m_buffers;
+    std::vector<std::unique_ptr<PartitioningUnit>> m_pus;
+    std::vector<std::unique_ptr<BinningUnit>> m_binning;  // 3 * pu + axis
+    std::vector<std::unique_ptr<SahCalculator>> m_sah;    // 2 * thread + side
+    std::unique_ptr<MainControl> m_control;
+    std::unique_ptr<TreeWriter> m_writer;
+    Fifos<PuJob> m_jobs;
+    Fifos<PuDone> m_dones;
+    Fifos<PrimTok> m_prims;      // 3 * pu + axis
+    Fifos<BinnedTok> m_binned;   // (3 * pu + axis) * 2T + calculator
+    Fifos<SplitTok> m_splits;
+    Fifos<IdTok> m_ids;
+    sc_core::sc_fifo<NodeRec> m_nodes;
+};
+
+}  // namespace bvh::hw

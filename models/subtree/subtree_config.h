@@ -1,0 +1,58 @@
+// Parameters of one subtree builder (paper §3.1-3.2, Fig. 1b). Defaults are the
+// standard instantiation of §4; every number the paper does not give is an
+// assumption, stated next to its default.
+#pragma once
+
+#include "core/build_params.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bvh::hw {
+
+enum class Fidelity {
+    detailed,     // a token is one primitive; units wait once per cycle of work
+    transaction,  // a token is a run of primitives; units wait once per run
+};
+
+const char* to_string(Fidelity f);
+
+struct SubtreeConfig {
+    core::BuildParams build;          // bins, leaf size, K_T, K_I (shared with the reference)
+    unsigned partitioning_units = 4;  // P (paper §4: 4); 1..16
+    unsigned threads = 8;             // T (paper §4: 8 threads, 16 SAH calculators); 1..16
+    unsigned buffer_capacity = 2048;  // primitives per buffer (paper §4: 2048; 8192 per builder)
+    double clock_period_ns = 2.0;     // 500 MHz (paper §4)
+    Fidelity fidelity = Fidelity::transaction;
+
+    // Primitive-buffer ports: one word per cycle, one cycle latency (paper §4:
+    // Xilinx Block RAM, single ported, 216-bit words). The latency delays the
+    // data on its way to the binning units; it does not cut the throughput.
+    unsigned buffer_latency_cycles = 1;
+    // Binning pipeline depth. Assumption: the paper gives only the total binning +
+    // SAH latency (~40 cycles, §3.2.3); 8 cycles covers the centre add, subtract and
+    // multiply of a pipelined FP datapath (Xilinx FP cores, a few cycles each).
+    unsigned binning_latency_cycles = 8;
+    // SAH calculator after the last primitive: the accumulators dump their bins in
+    // order, one per cycle (Fig. 2 (1)->(2)), so B cycles, then the evaluators'
+    // pipeline (area products, weighted sum, compare; Fig. 2 (3)) and the global
+    // minimum. Assumption: 16 cycles, so that with the buffer latency
+    // 1 + 8 + 16 + 16 = 41, about the paper's 40 for B = 16 (§3.2.3).
+    unsigned sah_eval_latency_cycles = 16;
+    // Cycles a partitioning unit spends switching to the next thread context and
+    // loading its address registers. Assumption: 1 (a register-file read).
+    unsigned thread_switch_cycles = 1;
+    // Primitives the loading port accepts per cycle. Assumption: 1 (one wide word).
+    unsigned load_prims_per_cycle = 1;
+    // FIFO depths in tokens (not visible in timing at the transaction level).
+    unsigned fifo_depth = 64;
+
+    static constexpr unsigned kMaxUnits = 16;
+
+    unsigned capacity() const { return partitioning_units * buffer_capacity; }
+    // Every problem, each naming the parameter; empty when usable.
+    std::vector<std::string> problems() const;
+};
+
+}  // namespace bvh::hw

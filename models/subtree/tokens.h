@@ -1,0 +1,109 @@
+// What the subtree builder's units pass each other through sc_fifo channels.
+// Tokens carry pointers into the primitive buffers instead of copies: a range a
+// partitioning unit has just written is not overwritten before the SAH results
+// of that node are back (its children are not processed before), so the
+// pointers stay valid as long as any token refers to them.
+#pragma once
+
+#include "core/bin_mapping.h"
+#include "core/bins.h"
+#include "core/prim_ref.h"
+#include "subtree/subtree_config.h"
+
+#include <cstdint>
+#include <ostream>
+
+namespace bvh::hw {
+
+enum class JobKind : uint8_t {
+    setup,      // initial setup phase (§3.2): dump every primitive into the binning units
+    partition,  // partition a node by its split, binning the children (§3.2.1-3.2.2)
+    rebin,      // bin a node again into its centre bounds (the fallback, core/bins.h)
+    leaf,       // write the node's primitive IDs to the output FIFOs (§3.2.1)
+};
+
+// One thread's current job, held in its thread context by the main control and
+// read by the partitioning and binning units. Stable until the job's SAH results
+// are back.
+struct ThreadJob {
+    JobKind kind = JobKind::leaf;
+    uint32_t node = 0;             // node id in the subtree
+    uint8_t side = 0;              // buffer of each pair the node's primitives are in
+    core::SplitResult split;       // partition: the node's split
+    core::BinMapping map[2];       // children's mappings (left, right); setup/rebin use map[0]
+    uint32_t lo[SubtreeConfig::kMaxUnits] = {}, hi[SubtreeConfig::kMaxUnits] = {};  // per pair
+};
+
+// Control -> partitioning unit.
+struct PuJob {
+    uint16_t thread = 0;
+    const ThreadJob* job = nullptr;
+};
+
+// Partitioning unit -> control, when it has finished its share of a job.
+struct PuDone {
+    uint16_t thread = 0;
+    uint8_t pu = 0;
+    uint32_t left_count = 0;  // primitives it wrote at its lower register
+};
+
+// Partitioning unit -> binning unit: primitives [prims, prims + count), all on
+// one side (left or right child). `last` closes the job (count may be 0).
+struct PrimTok {
+    uint16_t thread = 0;
+    uint8_t right = 0;
+    bool last = false;
+    uint32_t count = 0;
+    uint32_t slot = 0;  // buffer slot of prims[0]: side * capacity + address
+    const core::PrimRef* prims = nullptr;
+    const ThreadJob* job = nullptr;
+};
+
+// Binning unit -> SAH calculator: the same run with its bins on one axis.
+struct BinnedTok {
+    uint8_t axis = 0;
+    uint8_t source = 0;  // partitioning unit (= accumulator block) it came from
+    bool last = false;
+    uint32_t count = 0;
+    const core::PrimRef* prims = nullptr;
+    const uint8_t* bins = nullptr;
+    const ThreadJob* job = nullptr;
+    uint64_t ready = 0;  // cycle at which the run's last bin leaves the binning pipeline
+};
+
+// SAH calculator -> control.
+struct SplitTok {
+    uint16_t thread = 0;
+    uint8_t right = 0;
+    uint32_t count = 0;
+    core::Aabb box;            // union of the primitives accumulated (the child's AABB)
+    core::SplitResult split;   // invalid when count <= max_leaf (not evaluated) or no boundary separates
+    bool needs_fallback = false;
+    core::Aabb centre_bounds;  // for the fallback mapping
+};
+
+// Control -> tree writer.
+struct NodeRec {
+    uint32_t id = 0;
+    core::Aabb box;
+    uint32_t left = 0, right = 0;  // inner
+    uint32_t count = 0;            // leaf: > 0
+};
+
+// Partitioning unit -> tree writer: primitive IDs of one leaf.
+struct IdTok {
+    uint32_t node = 0;
+    uint32_t count = 0;
+    const core::PrimRef* prims = nullptr;
+};
+
+// sc_fifo needs operator<< for its print(); these are never printed in practice.
+inline std::ostream& operator<<(std::ostream& o, const PuJob& t) { return o << "PuJob{" << t.thread << "}"; }
+inline std::ostream& operator<<(std::ostream& o, const PuDone& t) { return o << "PuDone{" << t.thread << "}"; }
+inline std::ostream& operator<<(std::ostream& o, const PrimTok& t) { return o << "PrimTok{" << t.count << "}"; }
+inline std::ostream& operator<<(std::ostream& o, const BinnedTok& t) { return o << "BinnedTok{" << t.count << "}"; }
+inline std::ostream& operator<<(std::ostream& o, const SplitTok& t) { return o << "SplitTok{" << t.count << "}"; }
+inline std::ostream& operator<<(std::ostream& o, const NodeRec& t) { return o << "NodeRec{" << t.id << "}"; }
+inline std::ostream& operator<<(std::ostream& o, const IdTok& t) { return o << "IdTok{" << t.node << "}"; }
+
+}  // namespace bvh::hw

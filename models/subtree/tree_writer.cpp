@@ -1,0 +1,92 @@
+#include "subtree/tree_writer.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace bvh::hw {
+
+TreeWriter::TreeWriter(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk)
+    : sc_core::sc_module(name), in_ids("in_ids", cfg.partitioning_units), m_clk(clk) {
+    SC_HAS_PROCESS(TreeWriter);
+    SC_THREAD(run);
+}
+
+void TreeWriter::run() {
+    sc_core::sc_event_or_list any;
+    any |= in_node->data_written_event();
+    for (auto& in : in_ids) any |= in->data_written_event();
+    bool ended = false;
+    uint64_t expected_ids = 0, free_at = 0;
+    auto account = [&](uint64_t bytes) {
+        m_stats.bytes += bytes;
+        const uint64_t cycles = (bytes + kBytesPerCycle - 1) / kBytesPerCycle;
+        m_stats.busy_cycles += cycles;
+        free_at = std::max(free_at, m_clk.now()) + cycles;
+    };
+    while (!ended || m_stats.ids < expected_ids) {
+        bool got = false;
+        NodeRec r;
+        while (in_node->nb_read(r)) {
+            got = true;
+            if (r.id == ~0u) {
+                ended = true;
+                expected_ids = r.count;
+                continue;
+            }
+            if (r.id >= m_nodes.size()) {
+                m_nodes.resize(r.id + 1);
+                m_leaf_ids.resize(r.id + 1);
+            }
+            core::BvhNode& n = m_nodes[r.id];
+            n.box = r.box;
+            if (r.count == 0) {
+                n.left = r.left;
+                n.right = r.right;
+            } else {
+                n.count = r.count;
+            }
+            ++m_stats.nodes;
+            account(kNodeBytes);
+        }
+        for (auto& in : in_ids) {
+            IdTok t;
+            while (in->nb_read(t)) {
+                got = true;
+                if (t.node >= m_leaf_ids.size()) {
+                    m_nodes.resize(t.node + 1);
+                    m_leaf_ids.resize(t.node + 1);
+                }
+                for (uint32_t k = 0; k < t.count; ++k) m_leaf_ids[t.node].push_back(t.prims[k].id);
+                m_stats.ids += t.count;
+                account(uint64_t(t.count) * kIdBytes);
+            }
+        }
+        if (!got && (!ended || m_stats.ids < expected_ids)) sc_core::wait(any);
+    }
+    m_clk.wait_until(free_at);
+    m_stats.done_cycle = m_clk.now();
+    m_finished = true;
+    m_done.notify(sc_core::SC_ZERO_TIME);
+}
+
+core::Bvh TreeWriter::take_tree() {
+    core::Bvh bvh;
+    bvh.root = 0;
+    bvh.nodes = std::move(m_nodes);
+    for (std::size_t i = 0; i < bvh.nodes.size(); ++i) {
+        core::BvhNode& n = bvh.nodes[i];
+        if (!n.is_leaf()) continue;
+        std::vector<uint32_t>& ids = m_leaf_ids[i];
+        std::sort(ids.begin(), ids.end());
+        if (ids.size() != n.count)
+            throw std::runtime_error(std::string(name()) + ": leaf " + std::to_string(i) + " announced " +
+                                     std::to_string(n.count) + " primitives, " + std::to_string(ids.size()) +
+                                     " IDs arrived");
+        n.first = static_cast<uint32_t>(bvh.prim_ids.size());
+        bvh.prim_ids.insert(bvh.prim_ids.end(), ids.begin(), ids.end());
+    }
+    return bvh;
+}
+
+}  // namespace bvh::hw

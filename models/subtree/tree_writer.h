@@ -1,0 +1,53 @@
+// Tree writer (paper §3.2.1: "Nodes and primitive IDs are then collected from
+// these FIFOs and written out to RAM"): drains the node FIFO of the main control
+// and the primitive-ID FIFOs of the partitioning units and assembles the subtree.
+// Bytes are counted in the layout of the DRAM tree (node record kNodeBytes, ID
+// kIdBytes); writing them into DRAM is the upper builder's issue.
+#pragma once
+
+#include "core/bvh.h"
+#include "sim/clock_domain.h"
+#include "subtree/subtree_config.h"
+#include "subtree/tokens.h"
+
+#include <systemc>
+
+#include <vector>
+
+namespace bvh::hw {
+
+class TreeWriter : public sc_core::sc_module {
+public:
+    sc_core::sc_fifo_in<NodeRec> in_node{"in_node"};
+    sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_ids;  // one per partitioning unit
+
+    // Assumptions: a node record is 32 bytes (six float32 bounds, two 32-bit
+    // words: children or first/count); an ID is 4 bytes; the writer moves one
+    // 192-bit word (24 bytes) per cycle, a DRAM channel's width (§4).
+    static constexpr unsigned kNodeBytes = 32, kIdBytes = 4, kBytesPerCycle = 24;
+
+    struct Stats {
+        uint64_t nodes = 0, ids = 0, bytes = 0, busy_cycles = 0;
+        uint64_t done_cycle = 0;
+    };
+
+    TreeWriter(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk);
+
+    const sc_core::sc_event& done_event() const { return m_done; }
+    bool done() const { return m_finished; }
+    // The subtree, nodes indexed by id, root 0. Valid once done().
+    core::Bvh take_tree();
+    const Stats& stats() const { return m_stats; }
+
+private:
+    void run();
+
+    const sim::ClockDomain& m_clk;
+    std::vector<core::BvhNode> m_nodes;
+    std::vector<std::vector<uint32_t>> m_leaf_ids;  // by node id
+    sc_core::sc_event m_done;
+    bool m_finished = false;
+    Stats m_stats;
+};
+
+}  // namespace bvh::hw

@@ -1,0 +1,92 @@
+#include "scenes/builtin_scenes.h"
+
+#include "scenes/generators.h"
+#include "scenes/gltf_loader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstddef>
+
+namespace bvh::scenes {
+
+namespace detail {
+// Generated at build time from scenes/data/default.glb (scenes/CMakeLists.txt).
+extern const unsigned char default_scene_glb[];
+extern const std::size_t default_scene_glb_size;
+}  // namespace detail
+
+Scene default_scene() {
+    Scene s = load_gltf_from_memory(detail::default_scene_glb, detail::default_scene_glb_size, "default");
+    return s;
+}
+
+namespace {
+
+constexpr uint64_t kSeed = 1;  // seed of every generated built-in scene
+
+Scene named(Scene s, const char* name) {
+    s.name = name;
+    return s;
+}
+
+std::vector<BuiltinScene> make_registry() {
+    using K = DegenerateKind;
+    auto degenerate = [](K kind, std::size_t count, const char* name) {
+        return [=] { return named(make_degenerate(kind, kSeed, count), name); };
+    };
+    return {
+        {"default", "compiled-in small scene (5,020 triangles, node hierarchy with transforms)", [] { return default_scene(); }},
+        {"cloth", "procedural cloth draped over a sphere (~92k triangles, like the paper's Cloth)",
+         [] { return named(make_cloth(kSeed, 92000), "cloth"); }},
+        {"room", "procedural room interior with furniture and many small objects (280k triangles, Conference-like)",
+         [] { return named(make_room(kSeed, 280000), "room"); }},
+        {"scan-100k", "procedural closed scan-like surface (~100k triangles)",
+         [] { return named(make_scan(kSeed, 100000), "scan-100k"); }},
+        {"scan-1m", "procedural closed scan-like surface (~1M triangles)",
+         [] { return named(make_scan(kSeed, 1000000), "scan-1m"); }},
+        {"teapot-stadium", "dense object of radius 1 inside a stadium of radius 1e5 made of 80 large triangles",
+         [] { return named(make_teapot_in_stadium(kSeed, 20000, 1e5), "teapot-stadium"); }},
+        {"single", "exactly one triangle", degenerate(K::Single, 1, "single")},
+        {"degenerate-identical", "4096 identical triangles (all centroids identical)",
+         degenerate(K::Identical, 4096, "degenerate-identical")},
+        {"degenerate-plane", "10k triangles in the plane z = 1.5 (zero extent on z)",
+         degenerate(K::Plane, 10000, "degenerate-plane")},
+        {"degenerate-line", "10k triangles on the line y = -2, z = 3 (zero extent on y and z)",
+         degenerate(K::Line, 10000, "degenerate-line")},
+        {"huge-coords", "10k triangles with coordinates up to +-1e30", degenerate(K::HugeCoords, 10000, "huge-coords")},
+        {"tiny-coords", "10k triangles with coordinates up to +-1e-30", degenerate(K::TinyCoords, 10000, "tiny-coords")},
+        {"area-overflow", "10k triangles of sizes 1e20..1e37: box surface areas overflow float",
+         degenerate(K::AreaOverflow, 10000, "area-overflow")},
+        {"few-prims", "5 triangles (fewer primitives than bins)", degenerate(K::FewPrims, 5, "few-prims")},
+        {"random-soup", "10k random triangles in [-1, 1]^3", degenerate(K::RandomSoup, 10000, "random-soup")},
+    };
+}
+
+bool ends_with_ci(const std::string& s, const std::string& suffix) {
+    if (s.size() < suffix.size()) return false;
+    return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                      [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+}
+
+}  // namespace
+
+const std::vector<BuiltinScene>& builtin_scenes() {
+    static const std::vector<BuiltinScene> registry = make_registry();
+    return registry;
+}
+
+Scene load_scene(const std::string& name_or_path, std::vector<std::string>* warnings) {
+    if (ends_with_ci(name_or_path, ".gltf") || ends_with_ci(name_or_path, ".glb")) {
+        return load_gltf(name_or_path, warnings);
+    }
+    for (const auto& b : builtin_scenes()) {
+        if (b.name == name_or_path) return b.make();
+    }
+    std::string names;
+    for (const auto& b : builtin_scenes()) names += (names.empty() ? "" : ", ") + b.name;
+    throw SceneError("unknown scene '" + name_or_path +
+                     "': give a .gltf/.glb file or one of the built-in scenes (bvh::scenes::builtin_scenes()): " +
+                     names);
+}
+
+}  // namespace bvh::scenes

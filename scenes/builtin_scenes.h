@@ -1,0 +1,33 @@
+// Built-in scenes by name, and the one entry point that takes either a name
+// or a .gltf/.glb path.
+#pragma once
+
+#include "scenes/scene.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bvh::scenes {
+
+struct BuiltinScene {
+    std::string name;
+    std::string description;
+    std::function<Scene()> make;  // deterministic: same Scene on every call
+};
+
+// Every built-in scene, in a fixed order (the order of `--list`-style output).
+// Generated scenes use seed 1.
+const std::vector<BuiltinScene>& builtin_scenes();
+
+// The small scene compiled into the library (scenes/data/default.glb, written
+// by scripts/make_default_scene.py): 5020 triangles over 8 nodes, 4 meshes,
+// 5 primitives, with TRS and matrix transforms.
+Scene default_scene();
+
+// A path whose name ends in .gltf or .glb (any letter case) is loaded from the
+// file; anything else must be a built-in name. Unknown name -> SceneError that
+// lists the built-in names. Warnings as for load_gltf().
+Scene load_scene(const std::string& name_or_path, std::vector<std::string>* warnings = nullptr);
+
+}  // namespace bvh::scenes

@@ -3,9 +3,10 @@ add_library(bvh_report STATIC
   report/atomic_file.cpp
   report/tree_json.cpp
   report/build_report.cpp
+  report/hw_summary.cpp
 )
 target_include_directories(bvh_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bvh_report PUBLIC bvh_core nlohmann_json::nlohmann_json PRIVATE bvhsim_warnings)
+target_link_libraries(bvh_report PUBLIC bvh_core bvh_models nlohmann_json::nlohmann_json PRIVATE bvhsim_warnings)
 
 add_executable(bvhsim cli/bvhsim_main.cpp)
-target_link_libraries(bvhsim PRIVATE bvh_report bvh_scenes CLI11::CLI11 bvhsim_warnings)
+target_link_libraries(bvhsim PRIVATE bvh_report bvh_models bvh_scenes CLI11::CLI11 bvhsim_warnings)

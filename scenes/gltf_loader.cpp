@@ -15,6 +15,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -135,6 +136,15 @@ RawInput split_input(const unsigned char* data, std::size_t size) {
     }
     if (in.json_size > std::numeric_limits<unsigned int>::max()) fail("JSON larger than 4 GiB");
     return in;
+}
+
+// Decoded size of base64 text (4 characters -> 3 bytes; '=' padding).
+std::size_t base64_size(const std::string& text) {
+    std::size_t chars = 0;
+    for (char c : text) {
+        if (std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/') ++chars;
+    }
+    return chars * 6 / 8;
 }
 
 // ---------------------------------------------------------------------------
@@ -290,7 +300,15 @@ PreScan prescan(const RawInput& in, const std::optional<fs::path>& base_dir) {
             }
             if (!uri_it->is_string()) fail(where + ": uri is not a string");
             const std::string uri = uri_it->get<std::string>();
-            if (tinygltf::IsDataURI(uri)) continue;  // decoded and size-checked by tinygltf
+            if (tinygltf::IsDataURI(uri)) {
+                // tinygltf needs the decoded size to equal byteLength: say which way it is off.
+                const std::size_t n = base64_size(uri.substr(uri.find(',') + 1));
+                if (n != byte_length) {
+                    fail(where + ": data URI holds " + std::to_string(n) + " bytes, byteLength says " +
+                         std::to_string(byte_length) + (n < byte_length ? " (truncated)" : ""));
+                }
+                continue;
+            }
             if (uri.rfind("data:", 0) == 0) fail(where + ": unsupported data URI (only base64 buffer types)");
             if (!base_dir) fail(where + " refers to the external file " + quote(uri) + ": not allowed here");
             const std::string decoded = urldecode(uri);
@@ -883,6 +901,23 @@ void walk(const tinygltf::Model& m, Scene& out, std::vector<std::string>* warnin
         }
     }
 
+    if (m.scenes.empty()) {
+        // Without a scene, a node unreachable from the parentless nodes has an
+        // ancestor chain that never ends: a cycle. Find it for the message.
+        std::vector<int> parent(nn, -1);
+        for (std::size_t i = 0; i < nn; ++i)
+            for (int c : m.nodes[i].children) parent[std::size_t(c)] = int(i);
+        for (std::size_t i = 0; i < nn; ++i) {
+            if (state[i] != kUnseen) continue;
+            std::vector<bool> seen(nn, false);
+            int n = int(i);
+            while (!seen[std::size_t(n)]) {
+                seen[std::size_t(n)] = true;
+                n = parent[std::size_t(n)];
+            }
+            fail(node_label(m, n) + " is its own ancestor (recursive node hierarchy with no root)");
+        }
+    }
     assemble.summarise();
     if (out.indices.empty()) {
         fail("no triangles" + (assemble.skipped() ? " (" + std::to_string(assemble.skipped()) +

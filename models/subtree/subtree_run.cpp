@@ -1,5 +1,6 @@
 #include "subtree/subtree_run.h"
 
+#include "sim/simcontext.h"
 #include "subtree/subtree_builder.h"
 
 #include <systemc>
@@ -35,11 +36,6 @@ private:
     std::shared_ptr<const std::vector<core::PrimRef>> m_prims;
     std::size_t m_run;
 };
-
-void fresh_simcontext() {
-    sc_core::sc_curr_simcontext = new sc_core::sc_simcontext();
-    sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
-}
 
 template <class U, class F>
 UnitActivity activity(const char* unit, const std::vector<std::unique_ptr<U>>& units, uint64_t cycles, F busy) {
@@ -113,8 +109,7 @@ SubtreeResult run_subtree(const std::vector<core::PrimRef>& prims, const Subtree
                                     " primitives exceed the capacity of " + std::to_string(cfg.capacity()) +
                                     " (partitioning_units x buffer_capacity)");
     const auto t0 = std::chrono::steady_clock::now();
-    fresh_simcontext();
-    sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
+    sim::fresh_simcontext();
     auto shared = std::make_shared<const std::vector<core::PrimRef>>(prims);
     SubtreeResult out;
     {

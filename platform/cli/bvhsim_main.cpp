@@ -2,20 +2,30 @@
 // Exit codes: 0 success, 1 bad command line, 2 bad input (scene, parameters),
 // 3 a build that failed its own checks, 4 an output file that could not be written.
 #include "core/build_params.h"
+#include "core/canonical_tree.h"
 #include "core/bvh_validate.h"
 #include "core/reference_builder.h"
 #include "core/sweep_builder.h"
 #include "core/tree_metrics.h"
 #include "report/atomic_file.h"
 #include "report/build_report.h"
+#include "report/hw_summary.h"
 #include "report/tree_json.h"
 #include "scenes/builtin_scenes.h"
+#include "subtree/subtree_run.h"
 
 #include <CLI/CLI.hpp>
 
+#include <systemc>  // declares sc_main with C linkage
+
 #include <chrono>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
+
+// libsystemc.so brings a main() that calls sc_main(); bvhsim has its own main()
+// (each simulation elaborates a fresh context), so sc_main only satisfies the link.
+int sc_main(int, char**) { return 0; }
 
 namespace {
 
@@ -24,7 +34,8 @@ using namespace bvh;
 struct Options {
     std::string scene = "default";
     std::string builder = "reference";
-    core::BuildParams params;
+    hw::SubtreeConfig hw;  // hw.build holds the shared build parameters
+    std::string fidelity = "both";
     bool no_sweep = false;
     bool list_scenes = false;
     std::string json_path, tree_path;
@@ -48,37 +59,73 @@ int run(const Options& o) {
             std::cout << std::left << std::setw(24) << s.name << s.description << '\n';
         return 0;
     }
-    const auto problems = o.params.problems();
-    if (!problems.empty()) return fail(2, "bad build parameter: " + problems.front());
+    const auto problems = o.builder == "subtree" ? o.hw.problems() : o.hw.build.problems();
+    if (!problems.empty()) return fail(2, "bad parameter: " + problems.front());
 
     scenes::Scene scene;
+    std::vector<std::string> warnings;
     try {
-        scene = scenes::load_scene(o.scene);
+        scene = scenes::load_scene(o.scene, &warnings);
     } catch (const scenes::SceneError& e) {
         return fail(2, e.what());
     }
+    for (const auto& w : warnings) std::cerr << "bvhsim: warning: " << w << '\n';
     const std::vector<core::PrimRef> prims = core::make_prim_refs(scene.vertices, scene.indices);
 
     report::BuildReport rep;
     rep.scene = scene.name;
     rep.triangles = prims.size();
     rep.builder = o.builder;
-    rep.params = o.params;
+    rep.params = o.hw.build;
     core::Bvh bvh;
-    rep.host_build_seconds = timed([&] {
-        bvh = o.builder == "sweep" ? core::build_sweep(prims, o.params, &rep.stats)
-                                   : core::build_reference(prims, o.params, &rep.stats);
-    });
-    const core::ValidationReport check = core::validate(bvh, prims, o.params);
+    std::vector<hw::SubtreeReport> levels;
+    if (o.builder == "subtree") {
+        if (prims.size() > o.hw.capacity())
+            return fail(2, scene.name + " has " + std::to_string(prims.size()) +
+                               " triangles, more than the subtree builder's capacity of " +
+                               std::to_string(o.hw.capacity()) + " (--pu " +
+                               std::to_string(o.hw.partitioning_units) + " x --buffer-capacity " +
+                               std::to_string(o.hw.buffer_capacity) + ")");
+        // The requested level first; with "both", detailed (the accuracy reference) after.
+        std::vector<hw::Fidelity> runs;
+        if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
+        if (o.fidelity != "transaction") runs.push_back(hw::Fidelity::detailed);
+        for (hw::Fidelity f : runs) {
+            hw::SubtreeConfig cfg = o.hw;
+            cfg.fidelity = f;
+            hw::SubtreeResult r = hw::run_subtree(prims, cfg);
+            if (levels.empty()) {
+                bvh = std::move(r.bvh);
+                rep.host_build_seconds = r.report.host_seconds;
+                rep.stats.inner_nodes = r.report.inner_nodes;
+                rep.stats.leaves = r.report.leaves;
+                rep.stats.oversize_leaves = r.report.oversize_leaves;
+                rep.stats.centre_fallbacks = r.report.centre_fallbacks;
+                rep.stats.prim_visits = r.report.prim_visits;
+            } else {
+                const core::CanonicalTree a = core::canonical_form(bvh), b = core::canonical_form(r.bvh);
+                if (!(a == b))
+                    return fail(3, std::string("the ") + to_string(f) + " level built another tree: " +
+                                       core::first_difference(a, b));
+            }
+            levels.push_back(r.report);
+        }
+    } else {
+        rep.host_build_seconds = timed([&] {
+            bvh = o.builder == "sweep" ? core::build_sweep(prims, o.hw.build, &rep.stats)
+                                       : core::build_reference(prims, o.hw.build, &rep.stats);
+        });
+    }
+    const core::ValidationReport check = core::validate(bvh, prims, o.hw.build);
     if (!check.ok()) return fail(3, "the " + o.builder + " tree is invalid: " + check.errors.front());
-    rep.tree = core::measure_tree(bvh, o.params);
+    rep.tree = core::measure_tree(bvh, o.hw.build);
     if (o.builder == "sweep") {
         rep.sweep_tree = rep.tree;
         rep.sweep_host_seconds = rep.host_build_seconds;
     } else if (!o.no_sweep) {
         core::Bvh sweep;
-        rep.sweep_host_seconds = timed([&] { sweep = core::build_sweep(prims, o.params); });
-        rep.sweep_tree = core::measure_tree(sweep, o.params);
+        rep.sweep_host_seconds = timed([&] { sweep = core::build_sweep(prims, o.hw.build); });
+        rep.sweep_tree = core::measure_tree(sweep, o.hw.build);
     }
 
     try {
@@ -89,19 +136,23 @@ int run(const Options& o) {
         }
         if (!o.json_path.empty()) {
             report::AtomicFile f(o.json_path);
-            f.stream() << rep.to_json().dump(2) << '\n';
+            nlohmann::json j = rep.to_json();
+            if (!levels.empty()) j["hardware"] = report::subtree_json(levels);
+            f.stream() << j.dump(2) << '\n';
             f.commit();
         }
     } catch (const std::exception& e) {
         return fail(4, e.what());
     }
     rep.print(std::cout);
+    report::print_subtree(std::cout, levels);
     return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+    setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);  // no SystemC banner on stderr
     Options o;
     CLI::App app{"bvhsim: binned-SAH BVH builder model (Doyle, Fowler, Manzke 2013)"};
     app.add_option("scene", o.scene,
@@ -109,12 +160,20 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_flag("--list-scenes", o.list_scenes, "list the built-in scenes and exit");
     app.add_option("--builder", o.builder, "which builder builds the tree")
-        ->check(CLI::IsMember({"reference", "sweep"}))
+        ->check(CLI::IsMember({"reference", "sweep", "subtree"}))
         ->capture_default_str();
-    app.add_option("--bins", o.params.bins, "bins per axis (2-64)")->capture_default_str();
-    app.add_option("--max-leaf", o.params.max_leaf, "most primitives in a leaf")->capture_default_str();
-    app.add_option("--kt", o.params.k_t, "SAH traversal cost K_T")->capture_default_str();
-    app.add_option("--ki", o.params.k_i, "SAH intersection cost K_I")->capture_default_str();
+    auto* hwopt = app.add_option_group("hardware model", "with --builder subtree");
+    hwopt->add_option("--pu", o.hw.partitioning_units, "partitioning units P (1-16)")->capture_default_str();
+    hwopt->add_option("--threads", o.hw.threads, "threads T (1-16)")->capture_default_str();
+    hwopt->add_option("--buffer-capacity", o.hw.buffer_capacity, "primitives per buffer")->capture_default_str();
+    hwopt->add_option("--clock-ns", o.hw.clock_period_ns, "clock period in ns")->capture_default_str();
+    hwopt->add_option("--fidelity", o.fidelity, "simulation level; both = transaction, then detailed as the reference")
+        ->check(CLI::IsMember({"detailed", "transaction", "both"}))
+        ->capture_default_str();
+    app.add_option("--bins", o.hw.build.bins, "bins per axis (2-64)")->capture_default_str();
+    app.add_option("--max-leaf", o.hw.build.max_leaf, "most primitives in a leaf")->capture_default_str();
+    app.add_option("--kt", o.hw.build.k_t, "SAH traversal cost K_T")->capture_default_str();
+    app.add_option("--ki", o.hw.build.k_i, "SAH intersection cost K_I")->capture_default_str();
     app.add_flag("--no-sweep", o.no_sweep, "do not build the sweep tree for the SAH comparison");
     app.add_option("--json", o.json_path, "write every figure as JSON to this file");
     app.add_option("--tree-out", o.tree_path, "write the tree as bvhsim-tree-1 JSON to this file");

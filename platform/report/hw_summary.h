@@ -1,0 +1,22 @@
+// The hardware model's figures, for people and as JSON: one SubtreeReport per
+// fidelity level, and the error of each level against the detailed one.
+#pragma once
+
+#include "subtree/subtree_run.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iosfwd>
+#include <vector>
+
+namespace bvh::report {
+
+// Cycle error of `level` against `detailed`, in percent (signed).
+double fidelity_error_percent(const hw::SubtreeReport& level, const hw::SubtreeReport& detailed);
+
+// `levels` holds the runs in the order they were made; the first one is the
+// one whose figures are shown in full.
+void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& levels);
+nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels);
+
+}  // namespace bvh::report

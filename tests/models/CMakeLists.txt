@@ -1,3 +1,7 @@
-bvhsim_add_test(test_models SYSTEMC
-  SOURCES test_subtree_builder.cpp
+bvhsim_add_test(test_units SYSTEMC
+  SOURCES test_buffer_pair.cpp test_partitioning_unit.cpp test_binning_unit.cpp test_sah_calculator.cpp
+          test_tree_writer.cpp
   LIBS bvh_models)
+bvhsim_add_test(test_subtree_builder SYSTEMC
+  SOURCES test_subtree_builder.cpp
+  LIBS bvh_models bvh_scenes)

@@ -1,40 +1,214 @@
 // The whole subtree builder against the reference builder (DESIGN.md
-// invariant 1), and its timing held to inequalities.
+// invariant 1) on real and extreme geometry, and its timing held to
+// inequalities.
 #include "core/bvh_validate.h"
 #include "core/canonical_tree.h"
 #include "core/reference_builder.h"
 #include "core/tree_metrics.h"
+#include "scenes/builtin_scenes.h"
+#include "scenes/gltf_loader.h"
 #include "subtree/subtree_run.h"
-#include "../core/test_util.h"
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 using namespace bvh;
 
 namespace {
 
-hw::SubtreeConfig config(unsigned P, unsigned T, unsigned B, hw::Fidelity f) {
+constexpr std::size_t kCapacity = 8192;  // the standard instantiation's 4 x 2048
+
+// The first kCapacity triangles of a scene, as primitive references.
+std::vector<core::PrimRef> first_prims(const scenes::Scene& s) {
+    std::vector<core::PrimRef> p = core::make_prim_refs(s.vertices, s.indices);
+    if (p.size() > kCapacity) p.resize(kCapacity);
+    return p;
+}
+
+hw::SubtreeConfig config(unsigned P, unsigned T, unsigned B, hw::Fidelity f, std::size_t n) {
     hw::SubtreeConfig c;
     c.partitioning_units = P;
     c.threads = T;
     c.build.bins = B;
     c.fidelity = f;
+    c.buffer_capacity = static_cast<unsigned>(std::max<std::size_t>((n + P - 1) / P, c.build.max_leaf));
     return c;
 }
 
-void expect_same_tree(const std::vector<core::PrimRef>& prims, const hw::SubtreeConfig& cfg) {
-    const core::CanonicalTree ref = core::canonical_form(core::build_reference(prims, cfg.build));
-    const hw::SubtreeResult r = hw::run_subtree(prims, cfg);
-    const core::ValidationReport v = core::validate(r.bvh, prims, cfg.build);
-    EXPECT_TRUE(v.ok()) << (v.ok() ? "" : v.errors.front());
-    EXPECT_EQ(core::first_difference(ref, core::canonical_form(r.bvh)), "")
-        << "P=" << cfg.partitioning_units << " T=" << cfg.threads << " B=" << cfg.build.bins << " "
-        << hw::to_string(cfg.fidelity);
+// Every (P, T, B) of the matrix at one fidelity level.
+void expect_reference_tree_everywhere(const std::vector<core::PrimRef>& prims, hw::Fidelity f) {
+    for (unsigned B : {4u, 16u, 32u}) {
+        core::BuildParams bp;
+        bp.bins = B;
+        const core::CanonicalTree ref = core::canonical_form(core::build_reference(prims, bp));
+        for (unsigned P : {1u, 2u, 4u, 8u})
+            for (unsigned T : {1u, 2u, 8u}) {
+                const hw::SubtreeResult r = hw::run_subtree(prims, config(P, T, B, f, prims.size()));
+                const core::ValidationReport v = core::validate(r.bvh, prims, bp);
+                ASSERT_TRUE(v.ok()) << v.errors.front();
+                ASSERT_EQ(core::first_difference(ref, core::canonical_form(r.bvh)), "")
+                    << "P=" << P << " T=" << T << " B=" << B << " " << hw::to_string(f);
+            }
+    }
 }
+
+struct Case {
+    std::string scene;  // a shared .glb file name or a built-in scene name
+    hw::Fidelity fidelity;
+};
+
+std::string shared(const std::string& file) { return std::string(BVHSIM_SHARED_SCENES) + "/" + file; }
+
+class SameTreeAsReference : public ::testing::TestWithParam<Case> {};
 
 }  // namespace
 
-TEST(SubtreeBuilder, SmokeRandomSoup) {
-    const auto prims = test::random_soup(3000, 1);
-    for (auto f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) expect_same_tree(prims, config(4, 8, 16, f));
+TEST_P(SameTreeAsReference, ForEveryInstantiation) {
+    const Case& c = GetParam();
+    const bool file = c.scene.size() > 4 && c.scene.substr(c.scene.size() - 4) == ".glb";
+    if (file && !std::filesystem::exists(shared(c.scene))) GTEST_SKIP() << shared(c.scene) << " not found";
+    const scenes::Scene s = file ? scenes::load_gltf(shared(c.scene)) : scenes::load_scene(c.scene);
+    expect_reference_tree_everywhere(first_prims(s), c.fidelity);
+}
+
+std::vector<Case> cases() {
+    std::vector<Case> out;
+    for (const char* s : {"legocar_tinybvh.glb", "bigben_bvharticle.glb", "armadillo_bvharticle_30k.glb",
+                          "oa_minia_q3map.glb", "single", "few-prims", "degenerate-identical", "degenerate-plane",
+                          "degenerate-line", "huge-coords", "tiny-coords", "area-overflow", "teapot-stadium",
+                          "random-soup"})
+        for (hw::Fidelity f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) out.push_back({s, f});
+    return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SameTreeAsReference, ::testing::ValuesIn(cases()), [](const auto& i) {
+    std::string n = i.param.scene.substr(0, i.param.scene.find('.')) + "_" + hw::to_string(i.param.fidelity);
+    for (char& ch : n)
+        if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return n;
+});
+
+// --- timing, as inequalities -------------------------------------------------
+
+namespace {
+const std::vector<core::PrimRef>& timing_scene() {
+    static const std::vector<core::PrimRef> prims = first_prims(scenes::load_scene("cloth"));
+    return prims;
+}
+hw::SubtreeReport timed(unsigned P, unsigned T) {
+    return hw::run_subtree(timing_scene(), config(P, T, 16, hw::Fidelity::transaction, kCapacity)).report;
+}
+uint64_t build_cycles(const hw::SubtreeReport& r) { return r.cycles - r.load_cycles; }
+}  // namespace
+
+TEST(SubtreeTiming, TimingSceneFillsTheBuilder) { ASSERT_EQ(timing_scene().size(), kCapacity); }
+
+TEST(SubtreeTiming, DoublingPartitioningUnitsSpeedsUpTheBuild) {
+    const uint64_t p1 = build_cycles(timed(1, 8)), p2 = build_cycles(timed(2, 8)), p4 = build_cycles(timed(4, 8));
+    EXPECT_GE(double(p1) / double(p2), 1.6) << p1 << " vs " << p2;
+    // Past two units the small nodes at the bottom, bound by the SAH latency
+    // that 8 threads only partly hide, keep the gain below 2x.
+    EXPECT_GE(double(p2) / double(p4), 1.3) << p2 << " vs " << p4;
+}
+
+TEST(SubtreeTiming, EightThreadsBeatOne) {
+    for (unsigned P : {1u, 4u}) EXPECT_LT(timed(P, 8).cycles, timed(P, 1).cycles) << "P=" << P;
+}
+
+TEST(SubtreeTiming, NeverBelowTheWorkOrLatencyBound) {
+    for (unsigned P : {1u, 2u, 4u, 8u})
+        for (unsigned T : {1u, 2u, 8u}) {
+            const hw::SubtreeConfig cfg = config(P, T, 16, hw::Fidelity::transaction, kCapacity);
+            const hw::SubtreeResult r = hw::run_subtree(timing_scene(), cfg);
+            const core::TreeMetrics m = core::measure_tree(r.bvh, cfg.build);
+            const uint64_t work = r.report.prim_visits / P;
+            const uint64_t latency = uint64_t(m.depth) * (cfg.binning_latency_cycles + cfg.build.bins + cfg.sah_eval_latency_cycles);
+            EXPECT_GE(build_cycles(r.report), work) << "P=" << P << " T=" << T;
+            EXPECT_GE(build_cycles(r.report), latency) << "P=" << P << " T=" << T;
+            EXPECT_LE(r.report.max_active_threads, T);
+        }
+}
+
+TEST(SubtreeTiming, LevelsAgreeClosely) {
+    const auto& prims = timing_scene();
+    const auto t = hw::run_subtree(prims, config(4, 8, 16, hw::Fidelity::transaction, kCapacity)).report;
+    const auto d = hw::run_subtree(prims, config(4, 8, 16, hw::Fidelity::detailed, kCapacity)).report;
+    EXPECT_NE(t.cycles, 0u);
+    EXPECT_NEAR(double(t.cycles) / double(d.cycles), 1.0, 0.05);
+    EXPECT_EQ(t.buffer_reads, d.buffer_reads);
+    EXPECT_EQ(t.buffer_writes, d.buffer_writes);
+    EXPECT_EQ(t.tree_bytes, d.tree_bytes);
+}
+
+// --- the main control's threads and stack ------------------------------------
+
+TEST(SubtreeControl, OneThreadUsesOnlyTheStack) {
+    const auto r = hw::run_subtree(timing_scene(), config(4, 1, 16, hw::Fidelity::transaction, kCapacity)).report;
+    EXPECT_EQ(r.threads_spawned, 0u);
+    EXPECT_EQ(r.max_active_threads, 1u);
+    EXPECT_EQ(r.stack_pushes, r.inner_nodes);  // every right child waits on the stack
+    EXPECT_GE(r.max_stack_depth, 11u);          // at least log2(8192 / 4)
+}
+
+TEST(SubtreeControl, ThreadsSpawnUpToT) {
+    const auto r = hw::run_subtree(timing_scene(), config(4, 8, 16, hw::Fidelity::transaction, kCapacity)).report;
+    EXPECT_EQ(r.max_active_threads, 8u);
+    EXPECT_GE(r.threads_spawned, 7u);
+    EXPECT_EQ(r.threads_spawned + r.stack_pushes, r.inner_nodes);
+    EXPECT_EQ(r.jobs_partition, r.inner_nodes);
+    EXPECT_EQ(r.jobs_leaf, r.leaves);
+    EXPECT_EQ(r.jobs_setup, 1u);
+}
+
+TEST(SubtreeControl, CentreFallbackRunsARebinJob) {
+    // One big box stretches the node; the others' centres share one bin.
+    std::vector<core::PrimRef> prims{{core::Aabb{glm::vec3(0), glm::vec3(16)}, 0}};
+    for (uint32_t i = 1; i <= 20; ++i) {
+        const float c = 8.0f + 0.01f * i;
+        prims.push_back({core::Aabb{glm::vec3(c), glm::vec3(c)}, i});
+    }
+    core::BuildParams bp;
+    core::BuildStats st;
+    const core::CanonicalTree ref = core::canonical_form(core::build_reference(prims, bp, &st));
+    for (hw::Fidelity f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) {
+        const hw::SubtreeResult r = hw::run_subtree(prims, config(4, 8, 16, f, prims.size()));
+        EXPECT_EQ(core::first_difference(ref, core::canonical_form(r.bvh)), "");
+        EXPECT_EQ(r.report.jobs_rebin, st.centre_fallbacks);
+        EXPECT_GE(r.report.jobs_rebin, 1u);
+    }
+}
+
+TEST(SubtreeConfig, BadValuesNameTheParameter) {
+    const auto has = [](const hw::SubtreeConfig& c, const std::string& what) {
+        for (const auto& p : c.problems())
+            if (p.find(what) != std::string::npos) return true;
+        return false;
+    };
+    hw::SubtreeConfig c;
+    EXPECT_TRUE(c.problems().empty());
+    c.partitioning_units = 0;
+    EXPECT_TRUE(has(c, "partitioning_units = 0"));
+    c = {};
+    c.threads = 17;
+    EXPECT_TRUE(has(c, "threads = 17"));
+    c = {};
+    c.build.bins = 1;
+    EXPECT_TRUE(has(c, "bins = 1"));
+    c = {};
+    c.buffer_capacity = 3;
+    EXPECT_TRUE(has(c, "buffer_capacity = 3"));
+}
+
+TEST(SubtreeConfig, SceneAboveCapacityIsRefused) {
+    std::vector<core::PrimRef> prims(9, core::PrimRef{core::Aabb{glm::vec3(0), glm::vec3(1)}, 0});
+    hw::SubtreeConfig c;
+    c.partitioning_units = 2;
+    c.buffer_capacity = 4;
+    try {
+        hw::run_subtree(prims, c);
+        FAIL() << "expected an error";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("capacity of 8"), std::string::npos) << e.what();
+    }
 }

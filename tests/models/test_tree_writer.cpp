@@ -1,0 +1,75 @@
+#include "harness.h"
+#include "subtree/tree_writer.h"
+
+using namespace bvh;
+
+namespace {
+
+struct Bench : sc_core::sc_module {
+    hw::SubtreeConfig cfg;
+    sim::ClockDomain clk{2.0};
+    std::unique_ptr<hw::TreeWriter> writer;
+    sc_core::sc_fifo<hw::NodeRec> nodes{"nodes", 16};
+    std::vector<std::unique_ptr<sc_core::sc_fifo<hw::IdTok>>> ids;
+    std::vector<hw::NodeRec> node_todo;
+    std::vector<std::pair<unsigned, hw::IdTok>> id_todo;
+
+    explicit Bench(const sc_core::sc_module_name& n) : sc_core::sc_module(n) {
+        cfg.partitioning_units = 2;
+        writer = std::make_unique<hw::TreeWriter>("writer", cfg, clk);
+        writer->in_node.bind(nodes);
+        for (int p = 0; p < 2; ++p) {
+            ids.push_back(std::make_unique<sc_core::sc_fifo<hw::IdTok>>(16));
+            writer->in_ids[p].bind(*ids.back());
+        }
+        SC_HAS_PROCESS(Bench);
+        SC_THREAD(drive);
+    }
+    void drive() {
+        for (const auto& [p, t] : id_todo) ids[p]->write(t);
+        for (const auto& r : node_todo) nodes.write(r);
+    }
+};
+
+using TreeWriterTest = test::ScTest;
+
+const core::PrimRef kPrims[4] = {{{}, 3}, {{}, 0}, {{}, 2}, {{}, 1}};
+
+}  // namespace
+
+TEST_F(TreeWriterTest, AssemblesNodesAndIdsFromEveryUnit) {
+    Bench b("bench");
+    const core::Aabb box{glm::vec3(0), glm::vec3(1)};
+    b.node_todo = {{0, box, 1, 2, 0}, {1, box, 0, 0, 3}, {2, box, 0, 0, 1}, {~0u, {}, 0, 0, 4}};
+    // Leaf 1 gets IDs from both units, leaf 2 from one.
+    b.id_todo = {{0, {1, 2, kPrims}}, {1, {1, 1, kPrims + 2}}, {1, {2, 1, kPrims + 3}}};
+    sc_core::sc_start();
+    ASSERT_TRUE(b.writer->done());
+    const core::Bvh bvh = b.writer->take_tree();
+    ASSERT_EQ(bvh.nodes.size(), 3u);
+    EXPECT_EQ(bvh.nodes[0].left, 1u);
+    EXPECT_EQ(bvh.nodes[0].right, 2u);
+    ASSERT_EQ(bvh.nodes[1].count, 3u);
+    EXPECT_EQ(std::vector<uint32_t>(bvh.prim_ids.begin() + bvh.nodes[1].first, bvh.prim_ids.begin() + bvh.nodes[1].first + 3),
+              (std::vector<uint32_t>{0, 2, 3}));
+    EXPECT_EQ(b.writer->stats().bytes, 3u * hw::TreeWriter::kNodeBytes + 4u * hw::TreeWriter::kIdBytes);
+    // 3 x 32 + 4 x 4 = 112 bytes at 24 bytes per cycle: each record rounds up to whole words.
+    EXPECT_EQ(b.writer->stats().busy_cycles, 3u * 2u + 3u * 1u);
+}
+
+TEST_F(TreeWriterTest, WaitsForMissingIds) {
+    Bench b("bench");
+    b.node_todo = {{0, core::Aabb{}, 0, 0, 2}, {~0u, {}, 0, 0, 2}};
+    b.id_todo = {{0, {0, 1, kPrims}}};
+    sc_core::sc_start();
+    EXPECT_FALSE(b.writer->done());
+}
+
+TEST_F(TreeWriterTest, LeafWithTheWrongNumberOfIdsIsAnError) {
+    Bench b("bench");
+    b.node_todo = {{0, core::Aabb{}, 0, 0, 2}, {~0u, {}, 0, 0, 3}};
+    b.id_todo = {{0, {0, 3, kPrims}}};
+    sc_core::sc_start();
+    ASSERT_TRUE(b.writer->done());
+    EXPECT_THROW(b.writer->take_tree(), std::runtime_error);
+}

@@ -55,7 +55,7 @@ std::vector<BuiltinScene> make_registry() {
          degenerate(K::Line, 10000, "degenerate-line")},
         {"huge-coords", "10k triangles with coordinates up to +-1e30", degenerate(K::HugeCoords, 10000, "huge-coords")},
         {"tiny-coords", "10k triangles with coordinates up to +-1e-30", degenerate(K::TinyCoords, 10000, "tiny-coords")},
-        {"area-overflow", "10k triangles of sizes 1e20..1e37: box surface areas overflow float",
+        {"area-overflow", "10k triangles spread over +-1e20..1e37: most box surface areas overflow float",
          degenerate(K::AreaOverflow, 10000, "area-overflow")},
         {"few-prims", "5 triangles (fewer primitives than bins)", degenerate(K::FewPrims, 5, "few-prims")},
         {"random-soup", "10k random triangles in [-1, 1]^3", degenerate(K::RandomSoup, 10000, "random-soup")},
@@ -65,7 +65,9 @@ std::vector<BuiltinScene> make_registry() {
 bool ends_with_ci(const std::string& s, const std::string& suffix) {
     if (s.size() < suffix.size()) return false;
     return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
-                      [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+                      [](char a, char b) {
+                          return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+                      });
 }
 
 }  // namespace
@@ -85,7 +87,8 @@ Scene load_scene(const std::string& name_or_path, std::vector<std::string>* warn
     std::string names;
     for (const auto& b : builtin_scenes()) names += (names.empty() ? "" : ", ") + b.name;
     throw SceneError("unknown scene '" + name_or_path +
-                     "': give a .gltf/.glb file or one of the built-in scenes (bvh::scenes::builtin_scenes()): " +
+                     "': give a .gltf/.glb file or a built-in scene (listed by `bvhsim --list-scenes`, "
+                     "bvh::scenes::builtin_scenes()): " +
                      names);
 }
 

@@ -577,12 +577,17 @@ Scene make_degenerate(DegenerateKind kind, uint64_t seed, std::size_t count) {
             break;
         }
         case DegenerateKind::AreaOverflow: {
+            // mantissa * 10^e by repeated multiplication (no std::pow).
+            auto power = [&](int lo, int hi) {
+                double v = rng.uniform(1.0, 10.0);
+                const int e = lo + int(rng.below(uint32_t(hi - lo + 1)));
+                for (int i = 0; i < e; ++i) v *= 10.0;
+                return std::min(v, 1e37);
+            };
             for (std::size_t t = 0; t < count; ++t) {
-                double size = rng.uniform(1.0, 10.0);  // log-uniform-ish: mantissa * 10^e
-                const int e = 20 + int(rng.below(17));  // 1e20 .. 1e37
-                for (int i = 0; i < e; ++i) size *= 10.0;
-                size = std::min(size, 1e37);
-                soup(1, size, size * 0.5);
+                const double spread = power(20, 36);  // centres within +-1e20 .. +-1e37
+                const double size = std::min(power(14, 36), spread);
+                soup(1, spread, size * 0.5);
             }
             break;
         }

@@ -50,7 +50,8 @@ Scene make_cloth(uint64_t seed, std::size_t target_triangles = 92000);
 // triangles), tables with cylinder legs, chairs, wall shelves full of books,
 // and many small objects (cups, boxes, balls, plates) on tables, shelves and
 // the floor until the target is met; the exact count is target_triangles
-// (minus one if the remainder is odd) for targets above ~20000.
+// (minus one if the remainder is odd) for targets above ~25000 (furniture
+// alone is ~18600 triangles).
 Scene make_room(uint64_t seed, std::size_t target_triangles = 280000);
 
 // A closed, watertight, scan-like surface: a cube-sphere (12*n^2 triangles,
@@ -73,7 +74,8 @@ enum class DegenerateKind {
     Line,          // all vertices on the line y == -2, z == 3: triangles are segments
     HugeCoords,    // soup spread over [-1e30, 1e30]^3, triangles ~1e28..1e29 wide
     TinyCoords,    // soup spread over [-1e-30, 1e-30]^3 (normal floats)
-    AreaOverflow,  // triangle sizes 1e20..1e37 (log-uniform): box areas overflow float
+    AreaOverflow,  // centres spread over +-1e20..1e37, sizes 1e14 up to the spread (log-uniform):
+                   // most triangle boxes' and the scene box's surface areas overflow float
     FewPrims,      // a handful (count, e.g. 5) of triangles: fewer than the 16 bins
     RandomSoup,    // count random triangles in [-1, 1]^3, sizes up to 0.1
 };

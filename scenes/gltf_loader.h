@@ -34,10 +34,18 @@
 // index out of range, NaN/infinite position (also after the node transform),
 // non-affine or non-finite node matrix, a node that is its own ancestor or is
 // reached twice, no triangles at all, a buffer URI outside the scene's folder
-// (absolute paths, "..", URI schemes other than data:), required extensions
-// that change geometry (Draco, meshopt, GPU instancing), i32/u32/double
-// POSITION components, TRIANGLES whose index count is not a multiple of 3.
-// Only accessors that are used are checked.
+// (absolute paths, "..", backslashes, URI schemes other than data:; the check
+// is on the URI text, so a symlink inside the folder is followed), required
+// extensions that change geometry (Draco, meshopt, GPU instancing),
+// i32/u32/double POSITION components, TRIANGLES whose index count is not a
+// multiple of 3, wrong JSON types in the fields that define geometry (which
+// tinygltf 2.7 would silently turn into defaults). Only accessors, buffer
+// views and buffers that are used are bounds-checked. Sparse indices need
+// not be increasing (later entries win).
+//
+// Images: a no-op image loader is installed and the filesystem callbacks only
+// let tinygltf open the external buffer files named in the JSON (checked
+// first), so image files are never opened, let alone decoded.
 #pragma once
 
 #include "scenes/scene.h"

@@ -3,14 +3,14 @@
 namespace bvh::hw {
 
 BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsigned axis,
-                         const SubtreeConfig& cfg, const sim::ClockDomain& clk)
+                         const SubtreeConfig& cfg, const sim::ClockDomain& clk, std::size_t slots)
     : sc_core::sc_module(name),
       out_binned("out_binned", 2 * cfg.threads),
       m_pu(pu),
       m_axis(axis),
       m_cfg(cfg),
       m_clk(clk),
-      m_bins(2 * cfg.buffer_capacity) {
+      m_bins(slots) {
     SC_HAS_PROCESS(BinningUnit);
     SC_THREAD(run);
 }
@@ -30,6 +30,7 @@ void BinningUnit::run() {
             m_stats.busy_cycles += t.count;
             m_clk.wait_cycles(t.count);  // one primitive per cycle
         }
+        m_clk.wait_until(t.produced);  // a feeding unit slower than one per cycle
         out.ready = m_clk.now() + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
         if (t.last) {
             // The end of a job closes both calculators of the thread's pair.

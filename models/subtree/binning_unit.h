@@ -26,8 +26,9 @@ public:
         uint64_t busy_cycles = 0;
     };
 
-    BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsigned axis,
-                const SubtreeConfig& cfg, const sim::ClockDomain& clk);
+    // `slots`: primitive slots the feeding unit addresses (PrimTok::slot).
+    BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsigned axis, const SubtreeConfig& cfg,
+                const sim::ClockDomain& clk, std::size_t slots);
     const Stats& stats() const { return m_stats; }
 
 private:
@@ -36,7 +37,7 @@ private:
     const unsigned m_pu, m_axis;
     const SubtreeConfig& m_cfg;
     const sim::ClockDomain& m_clk;
-    // Bin of the primitive in each buffer slot (side * capacity + address): the
+    // Bin of the primitive in each slot (for a subtree builder side * capacity + address): the
     // SAH calculator reads the run it was handed from here.
     std::vector<uint8_t> m_bins;
     Stats m_stats;

@@ -29,6 +29,8 @@ void MainControl::load() {
     root.id = m_next_id++;
     for (;;) {
         const LoadRun r = in_load.read();
+        m_finished = false;
+        m_tag = r.subtree;
         const uint64_t n = r.end - r.begin;
         if (m_prims + n > m_cfg.capacity()) {
             SC_REPORT_ERROR(kMsg, (std::string(name()) + ": " + std::to_string(m_prims + n) +
@@ -61,6 +63,23 @@ void MainControl::set_active(unsigned t, bool on) {
 }
 
 void MainControl::run() {
+    // A subtree builder asks for work when idle (§4.3): it builds whatever
+    // arrives at its loading port, one subtree after the other.
+    for (;;) {
+        for (Thread& th : m_threads) th = Thread{};
+        m_active = 0;
+        m_next_id = 0;
+        m_prims = 0;
+        const uint64_t start = m_clk.now();
+        build_one();
+        m_stats.busy_cycles += m_clk.now() - start;
+        ++m_stats.subtrees;
+        m_finished = true;
+        out_idle->write(m_tag);
+    }
+}
+
+void MainControl::build_one() {
     load();
     if (m_prims == 0) {
         SC_REPORT_ERROR(kMsg, (std::string(name()) + ": no primitives loaded").c_str());
@@ -103,8 +122,7 @@ void MainControl::run() {
         if (!got && m_active) sc_core::wait(any);
     }
     m_stats.finish_cycle = m_clk.now();
-    m_finished = true;
-    out_node->write(NodeRec{~0u, {}, 0, 0, m_prims});  // end of the subtree
+    out_node->write(NodeRec{NodeRec::kEnd, {}, 0, 0, m_prims, m_tag});  // end of the subtree
 }
 
 void MainControl::issue(unsigned t) {
@@ -133,7 +151,7 @@ void MainControl::issue(unsigned t) {
             break;
         case NodeState::leaf:
             job.kind = JobKind::leaf;
-            out_node->write(NodeRec{n.id, n.box, 0, 0, n.count});
+            out_node->write(NodeRec{n.id, n.box, 0, 0, n.count, m_tag});
             ++m_stats.leaves;
             if (n.count > m_cfg.build.max_leaf) ++m_stats.oversize_leaves;
             break;
@@ -196,7 +214,7 @@ void MainControl::complete(unsigned t) {
     }
     decide(child[0], th.result[0]);
     decide(child[1], th.result[1]);
-    out_node->write(NodeRec{n.id, n.box, child[0].id, child[1].id, 0});
+    out_node->write(NodeRec{n.id, n.box, child[0].id, child[1].id, 0, m_tag});
     ++m_stats.inner_nodes;
     // Continue with the left child; the right one becomes a new thread while
     // fewer than T exist, else it goes on this thread's stack.

@@ -18,11 +18,13 @@
 
 namespace bvh::hw {
 
-// A run of primitives arriving at the loading port; `last` ends the load.
+// A run of primitives arriving at the loading port; `last` ends the load of one
+// subtree, whose tag (NodeRec::subtree) is `subtree`.
 struct LoadRun {
     std::shared_ptr<const std::vector<core::PrimRef>> prims;
     std::size_t begin = 0, end = 0;
     bool last = false;
+    uint32_t subtree = 0;
 };
 inline std::ostream& operator<<(std::ostream& o, const LoadRun& r) { return o << "LoadRun{" << r.end - r.begin << "}"; }
 
@@ -33,11 +35,14 @@ public:
     sc_core::sc_vector<sc_core::sc_fifo_in<PuDone>> in_done;     // one per partitioning unit
     sc_core::sc_vector<sc_core::sc_fifo_in<SplitTok>> in_split;  // 2 * thread + side
     sc_core::sc_fifo_out<NodeRec> out_node{"out_node"};
+    sc_core::sc_fifo_out<uint32_t> out_idle{"out_idle"};  // the tag of each finished subtree
 
     struct Stats {
+        uint64_t subtrees = 0;
         uint64_t load_cycles = 0;
-        uint64_t setup_done_cycle = 0;
-        uint64_t finish_cycle = 0;
+        uint64_t setup_done_cycle = 0;  // of the last subtree
+        uint64_t finish_cycle = 0;      // of the last subtree
+        uint64_t busy_cycles = 0;       // from the start of each load to the end of its build
         uint64_t jobs[4] = {0, 0, 0, 0};  // by JobKind
         uint64_t inner_nodes = 0, leaves = 0, oversize_leaves = 0, centre_fallbacks = 0;
         uint64_t threads_spawned = 0, stack_pushes = 0;
@@ -50,7 +55,7 @@ public:
                 const sim::ClockDomain& clk, std::vector<std::unique_ptr<BufferPair>>& buffers);
 
     const Stats& stats() const { return m_stats; }
-    bool finished() const { return m_finished; }
+    bool finished() const { return m_finished; }  // idle: no subtree in progress
     uint32_t primitives() const { return m_prims; }
     std::string state() const;  // for a stuck simulation: what each thread waits for
 
@@ -77,6 +82,7 @@ private:
     };
 
     void run();
+    void build_one();  // one subtree: load, setup, main loop
     void load();
     void issue(unsigned t);
     void complete(unsigned t);
@@ -90,7 +96,8 @@ private:
     std::vector<Thread> m_threads;
     unsigned m_active = 0;
     uint32_t m_next_id = 0, m_prims = 0;
-    bool m_finished = false;
+    bool m_finished = true;
+    uint32_t m_tag = 0;
     Stats m_stats;
 };
 

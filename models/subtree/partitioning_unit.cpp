@@ -1,5 +1,7 @@
 #include "subtree/partitioning_unit.h"
 
+#include <algorithm>
+
 namespace bvh::hw {
 
 PartitioningUnit::PartitioningUnit(const sc_core::sc_module_name& name, unsigned index,
@@ -102,15 +104,14 @@ void PartitioningUnit::write_ids(const PuJob& j) {
     const ThreadJob& job = *j.job;
     const uint32_t lo = job.lo[m_index], n = job.hi[m_index] - lo;
     m_stats.ids_written += n;
-    if (m_cfg.fidelity == Fidelity::detailed) {
-        for (uint32_t i = 0; i < n; ++i) {
-            out_ids->write(IdTok{job.node, 1, &m_buf.read(job.side, lo + i)});
-            work(1);
-        }
-    } else if (n) {
-        out_ids->write(IdTok{job.node, n, m_buf.read_run(job.side, lo, n)});
-        work(n);
+    const uint32_t per_token = m_cfg.fidelity == Fidelity::detailed ? 1 : IdTok::kIds;
+    for (uint32_t i = 0; i < n; i += per_token) {
+        IdTok t{job.node, std::min(per_token, n - i), {}};
+        for (uint32_t k = 0; k < t.count; ++k) t.ids[k] = m_buf.read(job.side, lo + i + k).id;
+        out_ids->write(t);
+        if (m_cfg.fidelity == Fidelity::detailed) work(1);
     }
+    if (m_cfg.fidelity == Fidelity::transaction) work(n);
 }
 
 }  // namespace bvh::hw

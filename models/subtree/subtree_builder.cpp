@@ -19,10 +19,10 @@ std::unique_ptr<sc_core::sc_fifo<T>> fifo(const std::string& name, unsigned dept
 
 SubtreeBuilder::SubtreeBuilder(const sc_core::sc_module_name& name, const SubtreeConfig& cfg)
     : sc_core::sc_module(name),
+      out_ids("out_ids", cfg.partitioning_units),
       m_cfg(checked(cfg)),
       m_clk(cfg.clock_period_ns),
-      m_load("load", static_cast<int>(cfg.fifo_depth)),
-      m_nodes("nodes", static_cast<int>(cfg.fifo_depth)) {
+      m_load("load", static_cast<int>(cfg.fifo_depth)) {
     const unsigned P = m_cfg.partitioning_units, T = m_cfg.threads, D = m_cfg.fifo_depth;
     in_load.bind(m_load);
     for (unsigned p = 0; p < P; ++p) {
@@ -30,18 +30,18 @@ SubtreeBuilder::SubtreeBuilder(const sc_core::sc_module_name& name, const Subtre
         m_buffers.push_back(std::make_unique<BufferPair>(("buffers_" + s).c_str(), m_cfg.buffer_capacity));
         m_pus.push_back(std::make_unique<PartitioningUnit>(("pu_" + s).c_str(), p, m_cfg, m_clk, *m_buffers[p]));
         for (unsigned a = 0; a < 3; ++a)
-            m_binning.push_back(std::make_unique<BinningUnit>(("bin_" + s + "_" + "xyz"[a]).c_str(), p, a, m_cfg, m_clk));
+            m_binning.push_back(std::make_unique<BinningUnit>(("bin_" + s + "_" + "xyz"[a]).c_str(), p, a, m_cfg,
+                                                              m_clk, 2 * std::size_t(m_cfg.buffer_capacity)));
     }
     for (unsigned t = 0; t < T; ++t)
         for (unsigned side = 0; side < 2; ++side)
             m_sah.push_back(std::make_unique<SahCalculator>(
                 ("sah_" + std::to_string(t) + (side ? "_right" : "_left")).c_str(), t, side == 1, m_cfg, m_clk));
     m_control = std::make_unique<MainControl>("control", m_cfg, m_clk, m_buffers);
-    m_writer = std::make_unique<TreeWriter>("writer", m_cfg, m_clk);
 
     m_control->in_load.bind(m_load);
-    m_control->out_node.bind(m_nodes);
-    m_writer->in_node.bind(m_nodes);
+    m_control->out_node.bind(out_node);
+    m_control->out_idle.bind(out_idle);
     for (unsigned p = 0; p < P; ++p) {
         const std::string s = std::to_string(p);
         // Every thread has at most one job in flight, so T slots never block control.
@@ -51,9 +51,7 @@ SubtreeBuilder::SubtreeBuilder(const sc_core::sc_module_name& name, const Subtre
         m_dones.push_back(fifo<PuDone>("done_" + s, T));
         m_pus[p]->out_done.bind(*m_dones.back());
         m_control->in_done[p].bind(*m_dones.back());
-        m_ids.push_back(fifo<IdTok>("ids_" + s, D));
-        m_pus[p]->out_ids.bind(*m_ids.back());
-        m_writer->in_ids[p].bind(*m_ids.back());
+        m_pus[p]->out_ids.bind(out_ids[p]);
         for (unsigned a = 0; a < 3; ++a) {
             BinningUnit& b = *m_binning[3 * p + a];
             m_prims.push_back(fifo<PrimTok>("prims_" + s + "_" + "xyz"[a], D));

@@ -1,9 +1,10 @@
 // The subtree builder (paper §3.1-3.2, Fig. 1b): P primitive-buffer pairs, each
 // hard-wired to a partitioning unit with three binning units (x, y, z); 2T SAH
 // calculators in left/right pairs; the main control with T thread contexts and
-// their wide stacks; the tree writer draining the node and primitive-ID FIFOs.
-// Primitives arrive through `in_load`; `done_event()` fires when the whole
-// subtree has been written.
+// their wide stacks. Primitives arrive through `in_load`; nodes and primitive
+// IDs leave through the output FIFOs `out_node` and `out_ids` (one per
+// partitioning unit) towards a tree writer; `out_idle` gets the tag of every
+// subtree finished, when the builder is ready for the next one.
 #pragma once
 
 #include "sim/clock_domain.h"
@@ -13,7 +14,6 @@
 #include "subtree/partitioning_unit.h"
 #include "subtree/sah_calculator.h"
 #include "subtree/subtree_config.h"
-#include "subtree/tree_writer.h"
 
 #include <systemc>
 
@@ -25,18 +25,16 @@ namespace bvh::hw {
 class SubtreeBuilder : public sc_core::sc_module {
 public:
     sc_core::sc_export<sc_core::sc_fifo_out_if<LoadRun>> in_load{"in_load"};  // the loading port
+    sc_core::sc_fifo_out<NodeRec> out_node{"out_node"};
+    sc_core::sc_vector<sc_core::sc_fifo_out<IdTok>> out_ids;
+    sc_core::sc_fifo_out<uint32_t> out_idle{"out_idle"};
 
     // Throws std::invalid_argument naming the parameter for an unusable config.
     SubtreeBuilder(const sc_core::sc_module_name& name, const SubtreeConfig& cfg);
 
-    const sc_core::sc_event& done_event() const { return m_writer->done_event(); }
-    bool done() const { return m_writer->done(); }
-    core::Bvh take_tree() { return m_writer->take_tree(); }
-
     const SubtreeConfig& config() const { return m_cfg; }
     const sim::ClockDomain& clock() const { return m_clk; }
     const MainControl& control() const { return *m_control; }
-    const TreeWriter& writer() const { return *m_writer; }
     const std::vector<std::unique_ptr<BufferPair>>& buffers() const { return m_buffers; }
     const std::vector<std::unique_ptr<PartitioningUnit>>& partitioning_units() const { return m_pus; }
     const std::vector<std::unique_ptr<BinningUnit>>& binning_units() const { return m_binning; }
@@ -54,14 +52,11 @@ private:
     std::vector<std::unique_ptr<BinningUnit>> m_binning;  // 3 * pu + axis
     std::vector<std::unique_ptr<SahCalculator>> m_sah;    // 2 * thread + side
     std::unique_ptr<MainControl> m_control;
-    std::unique_ptr<TreeWriter> m_writer;
     Fifos<PuJob> m_jobs;
     Fifos<PuDone> m_dones;
     Fifos<PrimTok> m_prims;      // 3 * pu + axis
     Fifos<BinnedTok> m_binned;   // (3 * pu + axis) * 2T + calculator
     Fifos<SplitTok> m_splits;
-    Fifos<IdTok> m_ids;
-    sc_core::sc_fifo<NodeRec> m_nodes;
 };
 
 }  // namespace bvh::hw

@@ -2,6 +2,7 @@
 
 #include "sim/simcontext.h"
 #include "subtree/subtree_builder.h"
+#include "subtree/tree_writer.h"
 
 #include <systemc>
 
@@ -37,6 +38,35 @@ private:
     std::size_t m_run;
 };
 
+// The subtree builder alone: a loader at its loading port, a tree writer at its
+// output FIFOs.
+struct SubtreeTop : sc_core::sc_module {
+    SubtreeBuilder builder;
+    TreeWriter writer;
+    Loader loader;
+    sc_core::sc_fifo<NodeRec> nodes;
+    std::vector<std::unique_ptr<sc_core::sc_fifo<IdTok>>> ids;
+    sc_core::sc_fifo<uint32_t> idle{"idle", 4};
+
+    SubtreeTop(const sc_core::sc_module_name& n, const SubtreeConfig& cfg,
+               std::shared_ptr<const std::vector<core::PrimRef>> prims)
+        : sc_core::sc_module(n),
+          builder("subtree", cfg),
+          writer("writer", cfg, builder.clock()),
+          loader("loader", prims, cfg.fidelity == Fidelity::detailed ? 1 : prims->size()),
+          nodes("nodes", static_cast<int>(cfg.fifo_depth)) {
+        loader.out.bind(builder.in_load);
+        builder.out_node.bind(nodes);
+        writer.in_node.bind(nodes);
+        builder.out_idle.bind(idle);
+        for (unsigned p = 0; p < cfg.partitioning_units; ++p) {
+            ids.push_back(std::make_unique<sc_core::sc_fifo<IdTok>>(static_cast<int>(cfg.fifo_depth)));
+            builder.out_ids[p].bind(*ids.back());
+            writer.in_ids[p].bind(*ids.back());
+        }
+    }
+};
+
 template <class U, class F>
 UnitActivity activity(const char* unit, const std::vector<std::unique_ptr<U>>& units, uint64_t cycles, F busy) {
     UnitActivity a{unit, static_cast<unsigned>(units.size()), 0, 0.0};
@@ -45,11 +75,11 @@ UnitActivity activity(const char* unit, const std::vector<std::unique_ptr<U>>& u
     return a;
 }
 
-SubtreeReport collect(const SubtreeBuilder& b) {
+SubtreeReport collect(const SubtreeBuilder& b, const TreeWriter& writer) {
     SubtreeReport r;
     r.config = b.config();
     const auto& ctl = b.control().stats();
-    r.cycles = b.writer().stats().done_cycle;
+    r.cycles = writer.stats().done_cycle;
     r.milliseconds = double(r.cycles) * b.config().clock_period_ns * 1e-6;
     r.load_cycles = ctl.load_cycles;
     r.setup_done_cycle = ctl.setup_done_cycle;
@@ -59,7 +89,7 @@ SubtreeReport collect(const SubtreeBuilder& b) {
                                [](const BinningUnit& u) { return u.stats().busy_cycles; }));
     r.units.push_back(activity("sah_calculator", b.sah_calculators(), r.cycles,
                                [](const SahCalculator& u) { return u.stats().busy_cycles; }));
-    UnitActivity w{"tree_writer", 1, b.writer().stats().busy_cycles, 0.0};
+    UnitActivity w{"tree_writer", 1, writer.stats().busy_cycles, 0.0};
     if (r.cycles) w.activity = double(w.busy_cycles) / double(r.cycles);
     r.units.push_back(w);
     for (const auto& pu : b.partitioning_units()) {
@@ -94,7 +124,7 @@ SubtreeReport collect(const SubtreeBuilder& b) {
     r.nodes = r.inner_nodes + r.leaves;
     r.oversize_leaves = ctl.oversize_leaves;
     r.centre_fallbacks = ctl.centre_fallbacks;
-    r.tree_bytes = b.writer().stats().bytes;
+    r.tree_bytes = writer.stats().bytes;
     return r;
 }
 
@@ -113,20 +143,17 @@ SubtreeResult run_subtree(const std::vector<core::PrimRef>& prims, const Subtree
     auto shared = std::make_shared<const std::vector<core::PrimRef>>(prims);
     SubtreeResult out;
     {
-        SubtreeBuilder builder("subtree", cfg);
-        const std::size_t run = cfg.fidelity == Fidelity::detailed ? 1 : prims.size();
-        Loader loader("loader", shared, run);
-        loader.out.bind(builder.in_load);
+        SubtreeTop top("top", cfg, shared);
         try {
             sc_core::sc_start();
         } catch (const sc_core::sc_report& e) {
             throw std::runtime_error(std::string("subtree builder simulation failed: ") + e.what());
         }
-        if (!builder.done())
+        if (!top.writer.done())
             throw std::runtime_error("subtree builder stopped unfinished at cycle " +
-                                     std::to_string(builder.clock().now()) + ":" + builder.control().state());
-        out.bvh = builder.take_tree();
-        out.report = collect(builder);
+                                     std::to_string(top.builder.clock().now()) + ":" + top.builder.control().state());
+        out.bvh = top.writer.take_tree();
+        out.report = collect(top.builder, top.writer);
     }
     out.report.host_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;

@@ -57,6 +57,7 @@ struct PrimTok {
     uint32_t slot = 0;  // buffer slot of prims[0]: side * capacity + address
     const core::PrimRef* prims = nullptr;
     const ThreadJob* job = nullptr;
+    uint64_t produced = 0;  // cycle the run's last primitive leaves its unit (0: as it arrives)
 };
 
 // Binning unit -> SAH calculator: the same run with its bins on one axis.
@@ -84,17 +85,21 @@ struct SplitTok {
 
 // Control -> tree writer.
 struct NodeRec {
-    uint32_t id = 0;
+    static constexpr uint32_t kEnd = ~0u;  // id of the record that closes a subtree
+    uint32_t id = 0;                       // local to the subtree; the root is 0
     core::Aabb box;
     uint32_t left = 0, right = 0;  // inner
-    uint32_t count = 0;            // leaf: > 0
+    uint32_t count = 0;            // leaf: > 0; end record: primitives in the subtree
+    uint32_t subtree = 0;          // tag of the subtree (the upper builder's id for its root)
 };
 
-// Partitioning unit -> tree writer: primitive IDs of one leaf.
+// Partitioning unit -> tree writer: up to kIds primitive IDs of one leaf, by
+// value, as a hardware FIFO holds them (the buffers are reused by the next subtree).
 struct IdTok {
+    static constexpr uint32_t kIds = 8;
     uint32_t node = 0;
     uint32_t count = 0;
-    const core::PrimRef* prims = nullptr;
+    uint32_t ids[kIds] = {};
 };
 
 // sc_fifo needs operator<< for its print(); these are never printed in practice.

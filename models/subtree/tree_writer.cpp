@@ -29,7 +29,7 @@ void TreeWriter::run() {
         NodeRec r;
         while (in_node->nb_read(r)) {
             got = true;
-            if (r.id == ~0u) {
+            if (r.id == NodeRec::kEnd) {
                 ended = true;
                 expected_ids = r.count;
                 continue;
@@ -57,7 +57,7 @@ void TreeWriter::run() {
                     m_nodes.resize(t.node + 1);
                     m_leaf_ids.resize(t.node + 1);
                 }
-                for (uint32_t k = 0; k < t.count; ++k) m_leaf_ids[t.node].push_back(t.prims[k].id);
+                for (uint32_t k = 0; k < t.count; ++k) m_leaf_ids[t.node].push_back(t.ids[k]);
                 m_stats.ids += t.count;
                 account(uint64_t(t.count) * kIdBytes);
             }

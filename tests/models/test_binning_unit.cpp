@@ -18,7 +18,7 @@ struct Bench : sc_core::sc_module {
         cfg.threads = 1;
         cfg.build.bins = 16;
         cfg.buffer_capacity = 64;
-        unit = std::make_unique<hw::BinningUnit>("bin", 0, axis, cfg, clk);
+        unit = std::make_unique<hw::BinningUnit>("bin", 0, axis, cfg, clk, 128);
         unit->in_prims.bind(in);
         for (int c = 0; c < 2; ++c) {
             outs.push_back(std::make_unique<sc_core::sc_fifo<hw::BinnedTok>>(64));

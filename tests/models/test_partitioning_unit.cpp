@@ -133,7 +133,7 @@ TEST_P(PartitioningUnitTest, LeafWritesIdsInsteadOfPartitioning) {
     std::vector<uint32_t> ids;
     for (const auto& it : b.id_sink.got) {
         EXPECT_EQ(it.token.node, 42u);
-        for (uint32_t k = 0; k < it.token.count; ++k) ids.push_back(it.token.prims[k].id);
+        for (uint32_t k = 0; k < it.token.count; ++k) ids.push_back(it.token.ids[k]);
     }
     EXPECT_EQ(ids, (std::vector<uint32_t>{104, 105, 106}));
     EXPECT_EQ(b.buffers.writes(1), 0u);

@@ -33,16 +33,15 @@ struct Bench : sc_core::sc_module {
 
 using TreeWriterTest = test::ScTest;
 
-const core::PrimRef kPrims[4] = {{{}, 3}, {{}, 0}, {{}, 2}, {{}, 1}};
 
 }  // namespace
 
 TEST_F(TreeWriterTest, AssemblesNodesAndIdsFromEveryUnit) {
     Bench b("bench");
     const core::Aabb box{glm::vec3(0), glm::vec3(1)};
-    b.node_todo = {{0, box, 1, 2, 0}, {1, box, 0, 0, 3}, {2, box, 0, 0, 1}, {~0u, {}, 0, 0, 4}};
+    b.node_todo = {{0, box, 1, 2, 0}, {1, box, 0, 0, 3}, {2, box, 0, 0, 1}, {hw::NodeRec::kEnd, {}, 0, 0, 4}};
     // Leaf 1 gets IDs from both units, leaf 2 from one.
-    b.id_todo = {{0, {1, 2, kPrims}}, {1, {1, 1, kPrims + 2}}, {1, {2, 1, kPrims + 3}}};
+    b.id_todo = {{0, {1, 2, {3, 0}}}, {1, {1, 1, {2}}}, {1, {2, 1, {1}}}};
     sc_core::sc_start();
     ASSERT_TRUE(b.writer->done());
     const core::Bvh bvh = b.writer->take_tree();
@@ -59,16 +58,16 @@ TEST_F(TreeWriterTest, AssemblesNodesAndIdsFromEveryUnit) {
 
 TEST_F(TreeWriterTest, WaitsForMissingIds) {
     Bench b("bench");
-    b.node_todo = {{0, core::Aabb{}, 0, 0, 2}, {~0u, {}, 0, 0, 2}};
-    b.id_todo = {{0, {0, 1, kPrims}}};
+    b.node_todo = {{0, core::Aabb{}, 0, 0, 2}, {hw::NodeRec::kEnd, {}, 0, 0, 2}};
+    b.id_todo = {{0, {0, 1, {3}}}};
     sc_core::sc_start();
     EXPECT_FALSE(b.writer->done());
 }
 
 TEST_F(TreeWriterTest, LeafWithTheWrongNumberOfIdsIsAnError) {
     Bench b("bench");
-    b.node_todo = {{0, core::Aabb{}, 0, 0, 2}, {~0u, {}, 0, 0, 3}};
-    b.id_todo = {{0, {0, 3, kPrims}}};
+    b.node_todo = {{0, core::Aabb{}, 0, 0, 2}, {hw::NodeRec::kEnd, {}, 0, 0, 3}};
+    b.id_todo = {{0, {0, 3, {3, 0, 2}}}};
     sc_core::sc_start();
     ASSERT_TRUE(b.writer->done());
     EXPECT_THROW(b.writer->take_tree(), std::runtime_error);

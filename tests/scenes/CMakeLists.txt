@@ -1,6 +1,8 @@
 # Scene library tests: GoogleTest only, no SystemC.
 add_executable(test_scenes test_scenes.cpp)
-target_link_libraries(test_scenes PRIVATE bvh_scenes GTest::gtest GTest::gtest_main bvhsim_warnings)
+# nlohmann_json: the tests write their small malformed glTF files with it.
+target_link_libraries(test_scenes PRIVATE bvh_scenes GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                                          bvhsim_warnings)
 
 # Real scenes live in ../shared/scenes beside the repository (MANIFEST.tsv);
 # tests that need them skip when the folder is absent. tests/CMakeLists.txt
@@ -16,6 +18,7 @@ endif()
 set(BVHSIM_ASSIMP_GLTF2_DIR "/usr/share/assimp/models/glTF2" CACHE PATH "assimp-testmodels glTF2 folder")
 target_compile_definitions(test_scenes PRIVATE
   BVHSIM_SHARED_SCENES="${_shared_scenes}"
-  BVHSIM_ASSIMP_GLTF2_DIR="${BVHSIM_ASSIMP_GLTF2_DIR}")
+  BVHSIM_ASSIMP_GLTF2_DIR="${BVHSIM_ASSIMP_GLTF2_DIR}"
+  BVHSIM_SCENES_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenes/data")
 
 gtest_discover_tests(test_scenes PROPERTIES TIMEOUT 60)

@@ -1,0 +1,104 @@
+#include "memory/dram_channel.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace bvh::mem {
+
+DramChannel::DramChannel(const sc_core::sc_module_name& name, unsigned index, const DramTiming& timing)
+    : sc_core::sc_module(name), m_index(index), m_timing(timing), m_period(timing.clock_period_ns, sc_core::SC_NS) {
+    target_socket.register_b_transport(this, &DramChannel::b_transport);
+    target_socket.register_transport_dbg(this, &DramChannel::transport_dbg);
+    target_socket.register_get_direct_mem_ptr(this, &DramChannel::get_direct_mem_ptr);
+}
+
+bool DramChannel::in_range(const tlm::tlm_generic_payload& gp) const {
+    return gp.get_address() < m_timing.size_bytes && gp.get_data_length() <= m_timing.size_bytes - gp.get_address();
+}
+
+uint8_t* DramChannel::page(uint64_t index, bool create) {
+    auto it = m_pages.find(index);
+    if (it != m_pages.end()) return it->second.get();
+    if (!create) return nullptr;
+    auto& p = m_pages[index];
+    p.reset(new uint8_t[kPageBytes]());
+    return p.get();
+}
+
+void DramChannel::copy(tlm::tlm_generic_payload& gp) {
+    uint64_t addr = gp.get_address();
+    uint8_t* data = gp.get_data_ptr();
+    uint64_t left = gp.get_data_length();
+    const bool write = gp.is_write();
+    while (left) {
+        const uint64_t off = addr % kPageBytes, n = std::min(left, kPageBytes - off);
+        uint8_t* p = page(addr / kPageBytes, write);
+        if (write) std::memcpy(p + off, data, n);
+        else if (p) std::memcpy(data, p + off, n);
+        else std::memset(data, 0, n);  // never written: reads as zeros
+        addr += n;
+        data += n;
+        left -= n;
+    }
+}
+
+void DramChannel::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+    const bool write = gp.is_write();
+    if (!gp.is_read() && !write) {
+        gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+        ++m_stats.errors;
+        return;
+    }
+    if (!in_range(gp)) {
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        ++m_stats.errors;
+        return;
+    }
+    const uint64_t bytes = gp.get_data_length();
+    const uint64_t words = (bytes + m_timing.bytes_per_cycle - 1) / m_timing.bytes_per_cycle;
+    if (words > m_timing.burst_words || gp.get_byte_enable_ptr() || gp.get_streaming_width() < bytes) {
+        gp.set_response_status(words > m_timing.burst_words ? tlm::TLM_BURST_ERROR_RESPONSE
+                                                            : tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+        ++m_stats.errors;
+        return;
+    }
+    copy(gp);
+    // Timing, in cycles of the channel's clock: queue behind the bus, add the
+    // turnaround on a change of direction, move one word per cycle; the first
+    // word comes after the access latency (which overlaps earlier transfers).
+    const sc_core::sc_time at = sc_core::sc_time_stamp() + delay;
+    const uint64_t request = (at.value() + m_period.value() - 1) / m_period.value();
+    uint64_t start = std::max(request, m_bus_free);
+    if (m_any && write != m_last_write) {
+        const uint64_t ready = m_bus_free + m_timing.turnaround_cycles;
+        if (ready > start) {
+            m_stats.turnaround_cycles += ready - start;
+            start = ready;
+        }
+    }
+    m_bus_free = start + words;
+    m_any = true;
+    m_last_write = write;
+    const uint64_t done = start + m_timing.latency_cycles + words;
+    delay = m_period * static_cast<double>(done) - sc_core::sc_time_stamp();
+
+    ++m_stats.transactions;
+    m_stats.busy_cycles += words;
+    (write ? m_stats.bytes_written : m_stats.bytes_read) += bytes;
+    unsigned who = 0;
+    if (auto* tag = gp.get_extension<InitiatorTag>()) who = tag->id;
+    if (m_stats.per_initiator.size() <= who) m_stats.per_initiator.resize(who + 1);
+    (write ? m_stats.per_initiator[who].written : m_stats.per_initiator[who].read) += bytes;
+    if (m_sink)
+        m_sink->record(TransactionRecord{request, start, start + words, m_index, who, write, gp.get_address(),
+                                         static_cast<uint32_t>(bytes)});
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+unsigned int DramChannel::transport_dbg(tlm::tlm_generic_payload& gp) {
+    if (!in_range(gp) || (!gp.is_read() && !gp.is_write())) return 0;
+    copy(gp);
+    return gp.get_data_length();
+}
+
+}  // namespace bvh::mem

@@ -1,0 +1,67 @@
+// One DRAM channel as a TLM-2.0 LT target (DESIGN.md "Memory"): b_transport adds
+// the channel's timing to the annotated delay without waiting (busy-until on the
+// data bus: requests queue, never overlap, so no window exceeds the peak
+// bandwidth); transport_dbg moves data in zero time; DMI is never granted, so
+// every byte is seen and counted per initiator. The backing store is sparse
+// (64 KiB pages made on first write), so a multi-gigabyte address space costs
+// only what is used.
+#pragma once
+
+#include "memory/dram_timing.h"
+#include "memory/transaction_record.h"
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+namespace bvh::mem {
+
+class DramChannel : public sc_core::sc_module {
+public:
+    tlm_utils::simple_target_socket<DramChannel> target_socket{"target_socket"};
+
+    struct InitiatorBytes {
+        uint64_t read = 0, written = 0;
+    };
+    struct Stats {
+        uint64_t transactions = 0;
+        uint64_t bytes_read = 0, bytes_written = 0;
+        uint64_t busy_cycles = 0;        // data-bus cycles
+        uint64_t turnaround_cycles = 0;  // dead cycles for direction changes
+        uint64_t errors = 0;
+        std::vector<InitiatorBytes> per_initiator;  // indexed by InitiatorTag::id
+    };
+
+    DramChannel(const sc_core::sc_module_name& name, unsigned index, const DramTiming& timing);
+
+    void set_sink(TransactionSink* sink) { m_sink = sink; }
+    const Stats& stats() const { return m_stats; }
+    const DramTiming& timing() const { return m_timing; }
+    unsigned index() const { return m_index; }
+    uint64_t pages_touched() const { return m_pages.size(); }
+    static constexpr uint64_t kPageBytes = 64 * 1024;
+
+private:
+    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    unsigned int transport_dbg(tlm::tlm_generic_payload& gp);
+    bool get_direct_mem_ptr(tlm::tlm_generic_payload&, tlm::tlm_dmi&) { return false; }
+    bool in_range(const tlm::tlm_generic_payload& gp) const;
+    void copy(tlm::tlm_generic_payload& gp);
+    uint8_t* page(uint64_t index, bool create);
+
+    const unsigned m_index;
+    const DramTiming m_timing;
+    const sc_core::sc_time m_period;
+    uint64_t m_bus_free = 0;  // first cycle the data bus is free
+    bool m_last_write = false, m_any = false;
+    std::unordered_map<uint64_t, std::unique_ptr<uint8_t[]>> m_pages;
+    TransactionSink* m_sink = nullptr;
+    Stats m_stats;
+};
+
+}  // namespace bvh::mem

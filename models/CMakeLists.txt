@@ -26,6 +26,17 @@ add_library(bvh_models STATIC
   subtree/tree_writer.cpp
   subtree/subtree_builder.cpp
   subtree/subtree_run.cpp
+  memory/dram_timing.cpp
+  memory/dram_channel.cpp
+  memory/mem_port.cpp
+  memory/tree_layout.cpp
+  upper/hw_config.cpp
+  upper/upper_partitioning_unit.cpp
+  upper/upper_control.cpp
+  upper/work_dispatcher.cpp
+  upper/dram_tree_writer.cpp
+  upper/hw_builder.cpp
+  upper/hw_run.cpp
 )
 target_include_directories(bvh_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvh_models PUBLIC bvh_core PkgConfig::SystemC PRIVATE bvhsim_warnings)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 
 namespace bvh::mem {
 
@@ -25,8 +26,34 @@ uint8_t* DramChannel::page(uint64_t index, bool create) {
     return p.get();
 }
 
+void DramChannel::note_write(uint64_t addr, uint64_t bytes) {
+    m_high_water = std::max(m_high_water, addr + bytes);
+    if (addr < m_limit) m_high_water_below = std::max(m_high_water_below, std::min(addr + bytes, m_limit));
+}
+
+void DramChannel::backdoor_write(uint64_t addr, const void* data, uint64_t bytes) {
+    tlm::tlm_generic_payload gp;
+    gp.set_command(tlm::TLM_WRITE_COMMAND);
+    gp.set_address(addr);
+    gp.set_data_ptr(static_cast<unsigned char*>(const_cast<void*>(data)));
+    gp.set_data_length(static_cast<unsigned>(bytes));
+    if (!in_range(gp)) SC_REPORT_ERROR("bvh/dram", (std::string(name()) + ": backdoor write outside the channel").c_str());
+    copy(gp);
+}
+
+void DramChannel::backdoor_read(uint64_t addr, void* data, uint64_t bytes) {
+    tlm::tlm_generic_payload gp;
+    gp.set_command(tlm::TLM_READ_COMMAND);
+    gp.set_address(addr);
+    gp.set_data_ptr(static_cast<unsigned char*>(data));
+    gp.set_data_length(static_cast<unsigned>(bytes));
+    if (!in_range(gp)) SC_REPORT_ERROR("bvh/dram", (std::string(name()) + ": backdoor read outside the channel").c_str());
+    copy(gp);
+}
+
 void DramChannel::copy(tlm::tlm_generic_payload& gp) {
     uint64_t addr = gp.get_address();
+    if (gp.is_write()) note_write(addr, gp.get_data_length());
     uint8_t* data = gp.get_data_ptr();
     uint64_t left = gp.get_data_length();
     const bool write = gp.is_write();
@@ -42,7 +69,7 @@ void DramChannel::copy(tlm::tlm_generic_payload& gp) {
     }
 }
 
-void DramChannel::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+void DramChannel::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
     const bool write = gp.is_write();
     if (!gp.is_read() && !write) {
         gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
@@ -95,7 +122,7 @@ void DramChannel::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& de
     gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
-unsigned int DramChannel::transport_dbg(tlm::tlm_generic_payload& gp) {
+unsigned int DramChannel::transport_dbg(int, tlm::tlm_generic_payload& gp) {
     if (!in_range(gp) || (!gp.is_read() && !gp.is_write())) return 0;
     copy(gp);
     return gp.get_data_length();

@@ -12,7 +12,7 @@
 
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
+#include <tlm_utils/multi_passthrough_target_socket.h>
 
 #include <cstdint>
 #include <memory>
@@ -23,7 +23,8 @@ namespace bvh::mem {
 
 class DramChannel : public sc_core::sc_module {
 public:
-    tlm_utils::simple_target_socket<DramChannel> target_socket{"target_socket"};
+    // Several initiators may bind (e.g. a partitioning unit and the tree writer).
+    tlm_utils::multi_passthrough_target_socket<DramChannel> target_socket{"target_socket"};
 
     struct InitiatorBytes {
         uint64_t read = 0, written = 0;
@@ -44,15 +45,25 @@ public:
     const DramTiming& timing() const { return m_timing; }
     unsigned index() const { return m_index; }
     uint64_t pages_touched() const { return m_pages.size(); }
+    // One past the highest byte ever written (timed or debug): the footprint.
+    uint64_t high_water() const { return m_high_water; }
+    // The same counting only writes below `limit` (set before the run): the
+    // footprint without a region above it, such as the tree.
+    void set_footprint_limit(uint64_t limit) { m_limit = limit; }
+    uint64_t high_water_below_limit() const { return m_high_water_below; }
+    // Backdoor for a host that places data before simulation starts.
+    void backdoor_write(uint64_t addr, const void* data, uint64_t bytes);
+    void backdoor_read(uint64_t addr, void* data, uint64_t bytes);
     static constexpr uint64_t kPageBytes = 64 * 1024;
 
 private:
-    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-    unsigned int transport_dbg(tlm::tlm_generic_payload& gp);
-    bool get_direct_mem_ptr(tlm::tlm_generic_payload&, tlm::tlm_dmi&) { return false; }
+    void b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    unsigned int transport_dbg(int, tlm::tlm_generic_payload& gp);
+    bool get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi&) { return false; }
     bool in_range(const tlm::tlm_generic_payload& gp) const;
     void copy(tlm::tlm_generic_payload& gp);
     uint8_t* page(uint64_t index, bool create);
+    void note_write(uint64_t addr, uint64_t bytes);
 
     const unsigned m_index;
     const DramTiming m_timing;
@@ -61,6 +72,8 @@ private:
     bool m_last_write = false, m_any = false;
     std::unordered_map<uint64_t, std::unique_ptr<uint8_t[]>> m_pages;
     TransactionSink* m_sink = nullptr;
+    uint64_t m_high_water = 0;
+    uint64_t m_limit = ~uint64_t(0), m_high_water_below = 0;
     Stats m_stats;
 };
 

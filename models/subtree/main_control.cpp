@@ -46,8 +46,10 @@ void MainControl::load() {
             root.box.extend(p.box);  // the root AABB register
         }
         const uint64_t cycles = (n + m_cfg.load_prims_per_cycle - 1) / m_cfg.load_prims_per_cycle;
-        m_stats.load_cycles += cycles;
+        const uint64_t start = m_clk.now();
         m_clk.wait_cycles(cycles);
+        m_clk.wait_until(r.produced);  // a sender slower than the port
+        m_stats.load_cycles += m_clk.now() - start;
         if (r.last) break;
     }
     root.count = m_prims;
@@ -196,6 +198,7 @@ void MainControl::complete(unsigned t) {
             if (!next_node(th)) set_active(t, false);
             return;
         case JobKind::partition:
+        case JobKind::handoff:  // not a subtree-builder job
             break;
     }
     Node child[2];

@@ -25,6 +25,7 @@ struct LoadRun {
     std::size_t begin = 0, end = 0;
     bool last = false;
     uint32_t subtree = 0;
+    uint64_t produced = 0;  // cycle the run's last primitive leaves its sender (0: as it arrives)
 };
 inline std::ostream& operator<<(std::ostream& o, const LoadRun& r) { return o << "LoadRun{" << r.end - r.begin << "}"; }
 
@@ -43,7 +44,7 @@ public:
         uint64_t setup_done_cycle = 0;  // of the last subtree
         uint64_t finish_cycle = 0;      // of the last subtree
         uint64_t busy_cycles = 0;       // from the start of each load to the end of its build
-        uint64_t jobs[4] = {0, 0, 0, 0};  // by JobKind
+        uint64_t jobs[kJobKinds] = {};  // by JobKind
         uint64_t inner_nodes = 0, leaves = 0, oversize_leaves = 0, centre_fallbacks = 0;
         uint64_t threads_spawned = 0, stack_pushes = 0;
         unsigned max_stack_depth = 0;

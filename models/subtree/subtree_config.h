@@ -43,8 +43,10 @@ struct SubtreeConfig {
     // Cycles a partitioning unit spends switching to the next thread context and
     // loading its address registers. Assumption: 1 (a register-file read).
     unsigned thread_switch_cycles = 1;
-    // Primitives the loading port accepts per cycle. Assumption: 1 (one wide word).
-    unsigned load_prims_per_cycle = 1;
+    // Primitives the loading port accepts per cycle. Assumption: 4, one per
+    // buffer pair (each buffer has one write port and loading is round-robin);
+    // what feeds the port (the upper builder's DRAM reads) is usually slower.
+    unsigned load_prims_per_cycle = 4;
     // FIFO depths in tokens (not visible in timing at the transaction level).
     unsigned fifo_depth = 64;
 

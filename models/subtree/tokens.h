@@ -20,7 +20,9 @@ enum class JobKind : uint8_t {
     partition,  // partition a node by its split, binning the children (§3.2.1-3.2.2)
     rebin,      // bin a node again into its centre bounds (the fallback, core/bins.h)
     leaf,       // write the node's primitive IDs to the output FIFOs (§3.2.1)
+    handoff,    // upper builder: stream the node's primitives into a subtree builder (§3.2.4)
 };
+inline constexpr int kJobKinds = 5;
 
 // One thread's current job, held in its thread context by the main control and
 // read by the partitioning and binning units. Stable until the job's SAH results

@@ -5,3 +5,6 @@ bvhsim_add_test(test_units SYSTEMC
 bvhsim_add_test(test_subtree_builder SYSTEMC
   SOURCES test_subtree_builder.cpp
   LIBS bvh_models bvh_scenes)
+bvhsim_add_test(test_hw_builder SYSTEMC
+  SOURCES test_hw_builder.cpp
+  LIBS bvh_models bvh_scenes)

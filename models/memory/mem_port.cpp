@@ -1,0 +1,66 @@
+#include "memory/mem_port.h"
+
+#include <cstdio>
+#include <string>
+
+namespace bvh::mem {
+
+MemPort::MemPort(const sc_core::sc_module_name& name, unsigned initiator_id)
+    : sc_core::sc_module(name) {
+    m_gp.set_extension(new InitiatorTag(initiator_id));  // the payload owns and frees it
+}
+
+namespace {
+std::string hex(uint64_t a) {
+    char b[24];
+    std::snprintf(b, sizeof b, "0x%llx", static_cast<unsigned long long>(a));
+    return b;
+}
+}  // namespace
+
+sc_core::sc_time MemPort::access(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes,
+                                 const sc_core::sc_time& offset) {
+    m_gp.set_command(cmd);
+    m_gp.set_address(addr);
+    m_gp.set_data_ptr(static_cast<unsigned char*>(data));
+    m_gp.set_data_length(bytes);
+    m_gp.set_streaming_width(bytes);
+    m_gp.set_byte_enable_ptr(nullptr);
+    m_gp.set_dmi_allowed(false);
+    m_gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    sc_core::sc_time delay = offset;
+    socket->b_transport(m_gp, delay);
+    if (!m_gp.is_response_ok())
+        SC_REPORT_ERROR("bvh/memory", (std::string(name()) + ": " + (cmd == tlm::TLM_READ_COMMAND ? "read" : "write") +
+                                       " of " + std::to_string(bytes) + " bytes at " + hex(addr) +
+                                       " failed: " + m_gp.get_response_string())
+                                          .c_str());
+    (cmd == tlm::TLM_READ_COMMAND ? m_read : m_written) += bytes;
+    return delay;
+}
+
+sc_core::sc_time MemPort::read(uint64_t addr, void* data, uint32_t bytes, const sc_core::sc_time& offset) {
+    return access(tlm::TLM_READ_COMMAND, addr, data, bytes, offset);
+}
+
+sc_core::sc_time MemPort::write(uint64_t addr, const void* data, uint32_t bytes, const sc_core::sc_time& offset) {
+    return access(tlm::TLM_WRITE_COMMAND, addr, const_cast<void*>(data), bytes, offset);
+}
+
+void MemPort::debug(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes) {
+    m_gp.set_command(cmd);
+    m_gp.set_address(addr);
+    m_gp.set_data_ptr(static_cast<unsigned char*>(data));
+    m_gp.set_data_length(bytes);
+    m_gp.set_streaming_width(bytes);
+    m_gp.set_byte_enable_ptr(nullptr);
+    if (socket->transport_dbg(m_gp) != bytes)
+        SC_REPORT_ERROR("bvh/memory", (std::string(name()) + ": debug access outside the channel").c_str());
+}
+
+void MemPort::debug_read(uint64_t addr, void* data, uint32_t bytes) { debug(tlm::TLM_READ_COMMAND, addr, data, bytes); }
+void MemPort::debug_write(uint64_t addr, const void* data, uint32_t bytes) {
+    debug(tlm::TLM_WRITE_COMMAND, addr, const_cast<void*>(data), bytes);
+}
+
+}  // namespace bvh::mem

@@ -1,0 +1,43 @@
+// A unit's port to one DRAM channel: a TLM-2.0 initiator socket with one reused
+// generic payload (no allocation per access) tagged with the unit's initiator
+// id. A response other than OK stops the simulation with an error that names
+// the unit, the address and the response (DESIGN.md invariant 4).
+#pragma once
+
+#include "memory/transaction_record.h"
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include <cstdint>
+
+namespace bvh::mem {
+
+class MemPort : public sc_core::sc_module {
+public:
+    tlm_utils::simple_initiator_socket<MemPort> socket{"socket"};
+
+    MemPort(const sc_core::sc_module_name& name, unsigned initiator_id);
+
+    // Timed access issued `offset` after the current simulation time (temporal
+    // decoupling); returns when, relative to now, the access completes.
+    sc_core::sc_time read(uint64_t addr, void* data, uint32_t bytes, const sc_core::sc_time& offset);
+    sc_core::sc_time write(uint64_t addr, const void* data, uint32_t bytes, const sc_core::sc_time& offset);
+    // Zero-time functional access (loading scenes, reading results back).
+    void debug_read(uint64_t addr, void* data, uint32_t bytes);
+    void debug_write(uint64_t addr, const void* data, uint32_t bytes);
+
+    uint64_t bytes_read() const { return m_read; }
+    uint64_t bytes_written() const { return m_written; }
+
+private:
+    sc_core::sc_time access(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes,
+                            const sc_core::sc_time& offset);
+    void debug(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes);
+
+    tlm::tlm_generic_payload m_gp;
+    uint64_t m_read = 0, m_written = 0;
+};
+
+}  // namespace bvh::mem

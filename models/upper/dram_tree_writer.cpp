@@ -1,0 +1,148 @@
+#include "upper/dram_tree_writer.h"
+
+#include "memory/tree_layout.h"
+
+#include <algorithm>
+
+namespace bvh::hw {
+
+namespace {
+constexpr uint32_t kNone = ~0u;
+}
+
+DramTreeWriter::DramTreeWriter(const sc_core::sc_module_name& name, const HwConfig& cfg, const sim::ClockDomain& clk,
+                               uint64_t base, unsigned initiator)
+    : sc_core::sc_module(name),
+      in_upper_ids("in_upper_ids", cfg.ram_pairs),
+      in_node("in_node", cfg.subtree_builders),
+      in_ids("in_ids", cfg.subtree_builders * cfg.subtree.partitioning_units),
+      mem("mem", initiator),
+      m_cfg(cfg),
+      m_clk(clk),
+      m_base(base),
+      m_burst_bytes(cfg.dram.burst_words * cfg.dram.bytes_per_cycle),
+      m_src(cfg.subtree_builders) {
+    SC_HAS_PROCESS(DramTreeWriter);
+    SC_THREAD(run);
+}
+
+uint32_t DramTreeWriter::global_of(std::vector<uint32_t>& map, uint32_t local) {
+    if (local >= map.size()) map.resize(local + 1, kNone);
+    if (map[local] == kNone) {
+        map[local] = m_next_global++;
+        m_leaf.emplace_back();
+    }
+    return map[local];
+}
+
+void DramTreeWriter::put(Combiner& c, uint64_t addr, const uint8_t* data, uint32_t bytes) {
+    if (!c.data.empty() && (addr != c.addr + c.data.size() || c.data.size() + bytes > m_burst_bytes)) flush(c);
+    if (c.data.empty()) c.addr = addr;
+    c.data.insert(c.data.end(), data, data + bytes);
+}
+
+void DramTreeWriter::flush(Combiner& c) {
+    if (c.data.empty()) return;
+    const sc_core::sc_time done = mem.write(c.addr, c.data.data(), static_cast<uint32_t>(c.data.size()),
+                                            sc_core::SC_ZERO_TIME);
+    m_last_done = std::max<uint64_t>(m_last_done, m_clk.now() + (done.value() + m_clk.period().value() - 1) / m_clk.period().value());
+    m_stats.bytes += c.data.size();
+    ++m_stats.bursts;
+    c.data.clear();
+}
+
+void DramTreeWriter::node(std::vector<uint32_t>& map, const NodeRec& r, uint32_t root_alias) {
+    // A subtree's root (local 0) is the node the upper builder handed off.
+    const uint32_t g = root_alias != kNone && r.id == 0 ? global_of(m_upper, root_alias) : global_of(map, r.id);
+    uint8_t rec[mem::TreeLayout::kNodeBytes];
+    if (r.count) {
+        m_leaf[g].first = m_next_slot;
+        m_next_slot += r.count;
+        mem::TreeLayout::encode_node(r.box, m_leaf[g].first, mem::TreeLayout::kLeafBit | r.count, rec);
+    } else {
+        const uint32_t l = global_of(map, r.left), rr = global_of(map, r.right);
+        mem::TreeLayout::encode_node(r.box, l, rr, rec);
+    }
+    // The root alias must be resolved the same way for children that are local 0 (never: 0 is the root).
+    put(m_nodes, m_base + mem::TreeLayout::kHeaderBytes + uint64_t(g) * mem::TreeLayout::kNodeBytes, rec, sizeof rec);
+    ++m_stats.nodes;
+}
+
+void DramTreeWriter::ids(std::vector<uint32_t>& map, const IdTok& t) {
+    const uint32_t g = global_of(map, t.node);
+    Leaf& leaf = m_leaf[g];
+    const uint64_t addr = m_base + mem::TreeLayout::ids_offset(m_prims) +
+                          uint64_t(leaf.first + leaf.filled) * mem::TreeLayout::kIdBytes;
+    put(m_ids, addr, reinterpret_cast<const uint8_t*>(t.ids), t.count * mem::TreeLayout::kIdBytes);
+    leaf.filled += t.count;
+    m_stats.ids += t.count;
+}
+
+void DramTreeWriter::run() {
+    sc_core::sc_event_or_list any;
+    any |= in_upper_node->data_written_event();
+    for (auto& in : in_upper_ids) any |= in->data_written_event();
+    for (auto& in : in_node) any |= in->data_written_event();
+    for (auto& in : in_ids) any |= in->data_written_event();
+    const unsigned P = m_cfg.subtree.partitioning_units;
+    bool upper_ended = false;
+    uint64_t subtrees_expected = 0;
+    for (;;) {
+        bool got = false;
+        NodeRec r;
+        while (!upper_ended && in_upper_node->nb_read(r)) {
+            got = true;
+            if (r.id == NodeRec::kEnd) {
+                upper_ended = true;
+                subtrees_expected = r.left;
+            } else {
+                node(m_upper, r, kNone);
+            }
+        }
+        for (auto& in : in_upper_ids) {
+            IdTok t;
+            while (in->nb_read(t)) {
+                got = true;
+                ids(m_upper, t);
+            }
+        }
+        for (unsigned k = 0; k < m_src.size(); ++k) {
+            Source& s = m_src[k];
+            for (unsigned p = 0; p < P; ++p) {
+                IdTok t;
+                while (in_ids[k * P + p]->nb_read(t)) {
+                    got = true;
+                    ids(s.global, t);
+                    s.ids += t.count;
+                }
+            }
+            // The next subtree's records wait until this one's IDs are all in.
+            while (!(s.ended && s.ids < s.expected_ids) && in_node[k]->nb_read(r)) {
+                got = true;
+                if (r.id == NodeRec::kEnd) {
+                    s.ended = true;
+                    s.expected_ids = r.count;
+                } else {
+                    node(s.global, r, r.subtree);
+                }
+            }
+            if (s.ended && s.ids >= s.expected_ids) {
+                s = Source{};
+                ++m_stats.subtrees;
+            }
+        }
+        if (upper_ended && m_stats.subtrees == subtrees_expected && m_stats.ids == m_prims) break;
+        if (!got) sc_core::wait(any);
+    }
+    flush(m_nodes);
+    flush(m_ids);
+    uint8_t header[mem::TreeLayout::kHeaderBytes];
+    mem::TreeLayout::encode_header(m_next_global, m_prims, header);
+    put(m_nodes, m_base, header, sizeof header);
+    flush(m_nodes);
+    m_clk.wait_until(m_last_done);
+    m_stats.done_cycle = m_clk.now();
+    m_done = true;
+}
+
+}  // namespace bvh::hw

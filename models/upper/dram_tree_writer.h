@@ -1,0 +1,76 @@
+// The tree writer of the whole builder (paper §3.2.1, §4.2: the tree is output
+// during construction): collects the node and primitive-ID FIFOs of the upper
+// builder and of every subtree builder, gives every node its global index (in
+// order of first mention; the root is 0), and writes the tree into DRAM in the
+// layout of memory/tree_layout.h, combining consecutive records into bursts.
+#pragma once
+
+#include "memory/mem_port.h"
+#include "sim/clock_domain.h"
+#include "subtree/tokens.h"
+#include "upper/hw_config.h"
+
+#include <systemc>
+
+#include <vector>
+
+namespace bvh::hw {
+
+class DramTreeWriter : public sc_core::sc_module {
+public:
+    sc_core::sc_fifo_in<NodeRec> in_upper_node{"in_upper_node"};
+    sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_upper_ids;    // one per RAM pair
+    sc_core::sc_vector<sc_core::sc_fifo_in<NodeRec>> in_node;       // one per subtree builder
+    sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_ids;          // builder * P + partitioning unit
+    mem::MemPort mem;
+
+    struct Stats {
+        uint64_t nodes = 0, ids = 0, bytes = 0, bursts = 0, subtrees = 0;
+        uint64_t done_cycle = 0;
+    };
+
+    // The tree goes to channel-local address `base` of the port's channel.
+    DramTreeWriter(const sc_core::sc_module_name& name, const HwConfig& cfg, const sim::ClockDomain& clk,
+                   uint64_t base, unsigned initiator);
+
+    void set_primitives(uint32_t n) { m_prims = n; }
+    bool done() const { return m_done; }
+    const Stats& stats() const { return m_stats; }
+    uint64_t base() const { return m_base; }
+
+private:
+    struct Source {  // one subtree builder's current subtree
+        std::vector<uint32_t> global;  // local id -> global index (kNone until mentioned)
+        bool ended = false;
+        uint32_t expected_ids = 0, ids = 0;
+    };
+    struct Leaf {
+        uint32_t first = 0, filled = 0;
+    };
+    struct Combiner {  // consecutive writes merged up to one burst
+        uint64_t addr = 0;
+        std::vector<uint8_t> data;
+    };
+
+    void run();
+    uint32_t global_of(std::vector<uint32_t>& map, uint32_t local);
+    void node(std::vector<uint32_t>& map, const NodeRec& r, uint32_t root_alias);
+    void ids(std::vector<uint32_t>& map, const IdTok& t);
+    void put(Combiner& c, uint64_t addr, const uint8_t* data, uint32_t bytes);
+    void flush(Combiner& c);
+
+    const HwConfig& m_cfg;
+    const sim::ClockDomain& m_clk;
+    const uint64_t m_base;
+    const uint32_t m_burst_bytes;
+    uint32_t m_prims = 0, m_next_global = 0, m_next_slot = 0;
+    std::vector<uint32_t> m_upper;  // upper id -> global
+    std::vector<Source> m_src;
+    std::vector<Leaf> m_leaf;  // by global index
+    Combiner m_nodes, m_ids;
+    uint64_t m_last_done = 0;
+    bool m_done = false;
+    Stats m_stats;
+};
+
+}  // namespace bvh::hw

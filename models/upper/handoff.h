@@ -1,0 +1,27 @@
+// Tokens between the upper builder's units.
+#pragma once
+
+#include "subtree/main_control.h"
+#include "subtree/tokens.h"
+
+#include <ostream>
+
+namespace bvh::hw {
+
+// Upper control -> upper partitioning unit.
+struct UpperJob {
+    const ThreadJob* job = nullptr;  // kind, node ranges, split, mappings
+    unsigned builder = 0;            // hand-off: the subtree builder to feed
+};
+
+// Upper partitioning unit -> work dispatcher: part of a node being handed to a
+// subtree builder; `run.last` marks the end of this unit's part.
+struct HandoffRun {
+    unsigned builder = 0;
+    LoadRun run;
+};
+
+inline std::ostream& operator<<(std::ostream& o, const UpperJob& j) { return o << "UpperJob{" << j.builder << "}"; }
+inline std::ostream& operator<<(std::ostream& o, const HandoffRun& r) { return o << "HandoffRun{" << r.builder << "}"; }
+
+}  // namespace bvh::hw

@@ -1,0 +1,51 @@
+#include "upper/hw_config.h"
+
+#include "memory/prim_record.h"
+#include "memory/tree_layout.h"
+
+#include <algorithm>
+
+namespace bvh::hw {
+
+unsigned HwConfig::prims_per_burst() const {
+    return std::max(1u, dram.burst_words * dram.bytes_per_cycle / std::max(1u, prim_record_bytes));
+}
+
+std::vector<std::string> HwConfig::problems(uint64_t prims) const {
+    std::vector<std::string> out = subtree.problems();
+    for (const auto& p : dram.problems()) out.push_back(p);
+    auto range = [&out](const char* name, unsigned v, unsigned lo, unsigned hi) {
+        if (v < lo || v > hi)
+            out.push_back(std::string(name) + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) +
+                          ", " + std::to_string(hi) + "]");
+    };
+    range("ram_pairs", ram_pairs, 1, 8);
+    range("subtree_builders", subtree_builders, 1, 16);
+    if (handoff_threshold > subtree.capacity())
+        out.push_back("handoff_threshold = " + std::to_string(handoff_threshold) +
+                      ": above the subtree builders' capacity of " + std::to_string(subtree.capacity()));
+    if (prim_record_bytes < mem::kPrimRecordMinBytes)
+        out.push_back("prim_record_bytes = " + std::to_string(prim_record_bytes) + ": must be at least " +
+                      std::to_string(mem::kPrimRecordMinBytes));
+    if (prim_record_bytes > dram.burst_words * dram.bytes_per_cycle)
+        out.push_back("prim_record_bytes = " + std::to_string(prim_record_bytes) + ": larger than one DRAM burst");
+    if (tree_channel >= channels())
+        out.push_back("tree_channel = " + std::to_string(tree_channel) + ": there are only " +
+                      std::to_string(channels()) + " channels");
+    if (read_ahead_bursts < 1) out.push_back("read_ahead_bursts must be >= 1");
+    if (prims) {
+        // Each pair's RAMs hold its share twice (the scene and the partitioned copy
+        // swap roles), and the tree channel holds the tree beyond that.
+        const uint64_t share = (prims + ram_pairs - 1) / ram_pairs;
+        const uint64_t need = share * prim_record_bytes;
+        const uint64_t tree_need = (need + 63) / 64 * 64 + mem::TreeLayout::bytes(prims);
+        if (need > dram.size_bytes || tree_need > dram.size_bytes)
+            out.push_back("the scene (" + std::to_string(prims) + " primitives) needs " +
+                          std::to_string(std::max(need, tree_need)) + " bytes in a channel; dram.size_bytes is " +
+                          std::to_string(dram.size_bytes));
+        if (prims >= (uint64_t(1) << 31)) out.push_back("more than 2^31 primitives");
+    }
+    return out;
+}
+
+}  // namespace bvh::hw

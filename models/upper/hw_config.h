@@ -1,0 +1,34 @@
+// Parameters of the whole builder of paper Fig. 1a: R RAM pairs with the upper
+// builder, S subtree builders, the DRAM channels. Defaults are the standard
+// instantiation of §4 (R = 2, S = 2); assumptions are stated next to them.
+#pragma once
+
+#include "memory/dram_timing.h"
+#include "subtree/subtree_config.h"
+
+#include <string>
+#include <vector>
+
+namespace bvh::hw {
+
+struct HwConfig {
+    SubtreeConfig subtree;            // P, T, buffers, bins, leaf size, clock, fidelity (shared by the upper builder)
+    unsigned ram_pairs = 2;           // R (paper §4: two RAM pairs, four DDR ports); 1..8
+    unsigned subtree_builders = 2;    // S (paper §4: two); 1..16
+    unsigned handoff_threshold = 0;   // a node of at most this many primitives goes to a subtree builder; 0 = capacity
+    unsigned prim_record_bytes = 28;  // see memory/prim_record.h
+    mem::DramTiming dram;
+    // Bursts the upper builder's partitioning unit may have in flight ahead of
+    // the one it processes. Assumption: 4 (a small read buffer; enough to cover
+    // the access latency at one word per cycle).
+    unsigned read_ahead_bursts = 4;
+    unsigned tree_channel = 1;  // where the tree writer puts the tree (channel B of pair 0)
+
+    unsigned threshold() const { return handoff_threshold ? handoff_threshold : subtree.capacity(); }
+    unsigned channels() const { return 2 * ram_pairs; }
+    unsigned prims_per_burst() const;
+    // Every problem, each naming the parameter, for a scene of `prims` primitives.
+    std::vector<std::string> problems(uint64_t prims) const;
+};
+
+}  // namespace bvh::hw

@@ -1,0 +1,101 @@
+#include "upper/hw_run.h"
+
+#include "sim/simcontext.h"
+#include "upper/hw_builder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+namespace bvh::hw {
+
+namespace {
+
+HwReport collect(const HwBuilder& b) {
+    HwReport r;
+    r.config = b.config();
+    r.cycles = b.writer().stats().done_cycle;
+    r.milliseconds = double(r.cycles) * b.config().subtree.clock_period_ns * 1e-6;
+    r.scene_bytes = b.scene_bytes();
+    const auto& names = b.initiator_names();
+    r.initiators.resize(names.size());
+    for (std::size_t i = 0; i < names.size(); ++i) r.initiators[i].name = names[i];
+    for (const auto& ch : b.channels()) {
+        const auto& s = ch->stats();
+        ChannelTraffic t{s.bytes_read, s.bytes_written, s.busy_cycles, s.turnaround_cycles, s.transactions, 0.0};
+        if (r.cycles) t.utilisation = double(s.busy_cycles) / double(r.cycles);
+        r.channels.push_back(t);
+        r.bytes_read += s.bytes_read;
+        r.bytes_written += s.bytes_written;
+        for (std::size_t i = 0; i < s.per_initiator.size() && i < r.initiators.size(); ++i) {
+            r.initiators[i].bytes_read += s.per_initiator[i].read;
+            r.initiators[i].bytes_written += s.per_initiator[i].written;
+        }
+        r.footprint_bytes += ch->index() == b.config().tree_channel ? ch->high_water_below_limit() : ch->high_water();
+    }
+    r.tree_bytes = b.writer().stats().bytes;
+    const auto& u = b.upper_control().stats();
+    r.upper_inner_nodes = u.inner_nodes;
+    r.handoffs = u.handoffs;
+    r.upper_oversize_leaves = u.oversize_leaves;
+    r.upper_centre_fallbacks = u.centre_fallbacks;
+    std::copy(std::begin(u.jobs), std::end(u.jobs), r.upper_jobs);
+    r.upper_idle_wait_cycles = u.idle_wait_cycles;
+    r.upper_sah_wait_cycles = u.sah_wait_cycles;
+    r.upper_finish_cycle = u.finish_cycle;
+    uint64_t pu_busy = 0;
+    for (const auto& pu : b.upper_units()) {
+        r.upper_dram_stall_cycles += pu->stats().dram_stall_cycles;
+        pu_busy += pu->stats().busy_cycles;
+    }
+    if (r.cycles) r.upper_pu_activity = double(pu_busy) / double(r.cycles) / double(b.upper_units().size());
+    // Subtree builders: units summed over builders.
+    UnitActivity pus{"partitioning_unit", 0, 0, 0}, bins{"binning_unit", 0, 0, 0}, sah{"sah_calculator", 0, 0, 0};
+    for (const auto& sb : b.subtree_builders()) {
+        r.subtrees_per_builder.push_back(sb->control().stats().subtrees);
+        r.subtree_busy_cycles.push_back(sb->control().stats().busy_cycles);
+        r.leaves += sb->control().stats().leaves;
+        r.nodes += sb->control().stats().inner_nodes + sb->control().stats().leaves;
+        for (const auto& x : sb->partitioning_units()) pus.busy_cycles += x->stats().busy_cycles, ++pus.instances;
+        for (const auto& x : sb->binning_units()) bins.busy_cycles += x->stats().busy_cycles, ++bins.instances;
+        for (const auto& x : sb->sah_calculators()) sah.busy_cycles += x->stats().busy_cycles, ++sah.instances;
+    }
+    for (UnitActivity* a : {&pus, &bins, &sah}) {
+        if (r.cycles && a->instances) a->activity = double(a->busy_cycles) / double(r.cycles) / a->instances;
+        r.subtree_units.push_back(*a);
+    }
+    // Each subtree root is an upper child, counted by its subtree builder.
+    r.nodes += r.upper_inner_nodes + r.upper_oversize_leaves;
+    r.leaves += r.upper_oversize_leaves;
+    return r;
+}
+
+}  // namespace
+
+HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg) {
+    if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
+    const auto problems = cfg.problems(prims.size());
+    if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::fresh_simcontext();
+    HwResult out;
+    {
+        HwBuilder builder("hw", cfg, static_cast<uint32_t>(prims.size()));
+        builder.load_scene(prims);
+        try {
+            sc_core::sc_start();
+        } catch (const sc_core::sc_report& e) {
+            throw std::runtime_error(std::string("hardware builder simulation failed: ") + e.what());
+        }
+        if (!builder.done())
+            throw std::runtime_error("hardware builder stopped unfinished at cycle " +
+                                     std::to_string(builder.clock().now()) + ":" + builder.state());
+        out.bvh = builder.read_tree();
+        out.report = collect(builder);
+        out.report.primitives = static_cast<uint32_t>(prims.size());
+    }
+    out.report.host_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+}  // namespace bvh::hw

@@ -1,0 +1,60 @@
+// Runs the whole builder on a scene and gathers what it reports: cycles, DRAM
+// traffic per channel and per initiator, footprint, the upper builder's and the
+// subtree builders' figures. One fresh SystemC context per call.
+#pragma once
+
+#include "core/bvh.h"
+#include "core/prim_ref.h"
+#include "subtree/subtree_run.h"
+#include "upper/hw_config.h"
+
+#include <string>
+#include <vector>
+
+namespace bvh::hw {
+
+struct ChannelTraffic {
+    uint64_t bytes_read = 0, bytes_written = 0, busy_cycles = 0, turnaround_cycles = 0, transactions = 0;
+    double utilisation = 0.0;  // data-bus cycles / build cycles
+};
+
+struct InitiatorTraffic {
+    std::string name;
+    uint64_t bytes_read = 0, bytes_written = 0;
+};
+
+struct HwReport {
+    HwConfig config;
+    uint32_t primitives = 0;
+    uint64_t cycles = 0;
+    double milliseconds = 0.0;
+    std::vector<ChannelTraffic> channels;
+    std::vector<InitiatorTraffic> initiators;
+    uint64_t bytes_read = 0, bytes_written = 0;
+    uint64_t scene_bytes = 0;
+    uint64_t footprint_bytes = 0;  // peak DRAM footprint, tree excluded (paper §4.2: 2x the scene)
+    uint64_t tree_bytes = 0;       // the tree as written (header, nodes, ids)
+    // Upper builder.
+    uint64_t upper_inner_nodes = 0, handoffs = 0, upper_oversize_leaves = 0, upper_centre_fallbacks = 0;
+    uint64_t upper_jobs[5] = {};
+    uint64_t upper_idle_wait_cycles = 0, upper_sah_wait_cycles = 0, upper_dram_stall_cycles = 0;
+    uint64_t upper_finish_cycle = 0;
+    double upper_pu_activity = 0.0;
+    // Subtree builders.
+    std::vector<uint64_t> subtrees_per_builder, subtree_busy_cycles;
+    std::vector<UnitActivity> subtree_units;  // summed over the subtree builders
+    uint64_t nodes = 0, leaves = 0;
+    double host_seconds = 0.0;
+};
+
+struct HwResult {
+    core::Bvh bvh;  // read back from DRAM
+    HwReport report;
+};
+
+// Throws std::invalid_argument for a bad configuration (naming the parameter)
+// or a scene that does not fit, std::runtime_error for a run that stopped
+// unfinished or a TLM error (naming the unit and the cause).
+HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg);
+
+}  // namespace bvh::hw

@@ -1,0 +1,79 @@
+// The upper builder's control (paper §3, §3.2.4): one thread context and its
+// stack, no multithreading. Builds the top of the tree in DRAM until a node
+// fits a subtree builder (the hand-off threshold), then has that node streamed
+// into an idle subtree builder and goes on; stalls when none is idle.
+#pragma once
+
+#include "core/aabb.h"
+#include "sim/clock_domain.h"
+#include "subtree/tokens.h"
+#include "upper/handoff.h"
+#include "upper/hw_config.h"
+
+#include <systemc>
+
+#include <string>
+#include <vector>
+
+namespace bvh::hw {
+
+class UpperControl : public sc_core::sc_module {
+public:
+    sc_core::sc_vector<sc_core::sc_fifo_out<UpperJob>> out_job;  // one per RAM pair
+    sc_core::sc_vector<sc_core::sc_fifo_in<PuDone>> in_done;
+    sc_core::sc_vector<sc_core::sc_fifo_in<SplitTok>> in_split;  // the SAH calculator pair: left, right
+    sc_core::sc_vector<sc_core::sc_fifo_in<uint32_t>> in_idle;   // one per subtree builder
+    sc_core::sc_fifo_out<NodeRec> out_node{"out_node"};          // upper nodes, upper numbering
+
+    struct Stats {
+        uint64_t jobs[kJobKinds] = {};
+        uint64_t inner_nodes = 0, handoffs = 0, oversize_leaves = 0, centre_fallbacks = 0;
+        uint64_t idle_wait_cycles = 0;  // stalled: no subtree builder idle
+        uint64_t sah_wait_cycles = 0;   // between the partition's end and its split results
+        unsigned max_stack_depth = 0;
+        uint64_t finish_cycle = 0;      // last hand-off issued and every subtree builder idle again
+    };
+
+    UpperControl(const sc_core::sc_module_name& name, const HwConfig& cfg, const sim::ClockDomain& clk);
+
+    // The builder's registers, written by the host before the build: how many
+    // primitives each pair's first channel holds, and the scene's AABB.
+    void set_scene(const std::vector<uint32_t>& per_pair, const core::Aabb& box);
+    const Stats& stats() const { return m_stats; }
+    bool finished() const { return m_finished; }
+    std::string state() const;
+
+private:
+    enum class State : uint8_t { setup, split, rebin, leaf, handoff };
+    struct Node {
+        uint32_t id = 0;
+        core::Aabb box;
+        uint32_t count = 0;
+        uint8_t side = 0;
+        uint32_t lo[8] = {}, hi[8] = {};
+        State state = State::setup;
+        core::SplitResult split;
+        core::Aabb centre_bounds;
+    };
+
+    void run();
+    void run_job(const Node& n, JobKind kind, unsigned builder);  // issue to every pair, wait for them
+    void decide(Node& n, const SplitTok& r);
+    unsigned wait_for_idle_builder();
+
+    const HwConfig& m_cfg;
+    const sim::ClockDomain& m_clk;
+    Node m_root;
+    uint32_t m_prims = 0, m_next_id = 0;
+    ThreadJob m_job;
+    SplitTok m_result[2];
+    uint32_t m_left_count[8] = {};
+    std::vector<bool> m_idle;
+    unsigned m_busy_builders = 0;
+    std::vector<Node> m_stack;
+    bool m_finished = false;
+    std::string m_waiting = "not started";
+    Stats m_stats;
+};
+
+}  // namespace bvh::hw

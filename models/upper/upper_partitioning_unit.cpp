@@ -1,0 +1,212 @@
+#include "upper/upper_partitioning_unit.h"
+
+#include "memory/prim_record.h"
+
+#include <algorithm>
+
+namespace bvh::hw {
+
+UpperPartitioningUnit::UpperPartitioningUnit(const sc_core::sc_module_name& name, unsigned pair, const HwConfig& cfg,
+                                             const sim::ClockDomain& clk, std::size_t slots, unsigned initiator_a,
+                                             unsigned initiator_b)
+    : sc_core::sc_module(name),
+      mem_a("mem_a", initiator_a),
+      mem_b("mem_b", initiator_b),
+      m_pair(pair),
+      m_cfg(cfg),
+      m_clk(clk),
+      m_rec(cfg.prim_record_bytes),
+      m_per_burst(cfg.prims_per_burst()),
+      m_detailed(cfg.subtree.fidelity == Fidelity::detailed),
+      m_slots(slots) {
+    // Reserved once: the tokens point into these, so they must never reallocate.
+    m_left.reserve(slots);
+    m_right.reserve(slots);
+    m_burst.resize(std::size_t(m_per_burst) * m_rec);
+    SC_HAS_PROCESS(UpperPartitioningUnit);
+    SC_THREAD(run);
+}
+
+sc_core::sc_time UpperPartitioningUnit::offset(uint64_t cycle) const {
+    const uint64_t now = m_clk.now();
+    return cycle > now ? m_clk.cycles(cycle - now) : sc_core::SC_ZERO_TIME;
+}
+
+void UpperPartitioningUnit::sync(uint64_t cycle) {
+    if (m_detailed) m_clk.wait_until(cycle);
+}
+
+uint64_t UpperPartitioningUnit::write_burst(uint8_t side, uint32_t first, const std::vector<uint8_t>& bytes,
+                                            uint64_t at) {
+    ++m_stats.write_bursts;
+    const sc_core::sc_time done = port(side).write(uint64_t(first) * m_rec, bytes.data(),
+                                                   static_cast<uint32_t>(bytes.size()), offset(at));
+    return m_clk.now() + (done.value() + m_clk.period().value() - 1) / m_clk.period().value();
+}
+
+template <class Visit>
+uint64_t UpperPartitioningUnit::stream(uint8_t side, uint32_t lo, uint32_t hi, uint64_t t0, Visit&& visit) {
+    const uint32_t n = hi - lo, bursts = (n + m_per_burst - 1) / m_per_burst;
+    const unsigned ahead = m_cfg.read_ahead_bursts;
+    m_ready.assign(bursts, 0);
+    m_done_at.assign(bursts, 0);
+    std::vector<std::vector<uint8_t>> data(std::min<uint32_t>(bursts, ahead),
+                                           std::vector<uint8_t>(std::size_t(m_per_burst) * m_rec));
+    uint32_t issued = 0;
+    uint64_t t = t0;
+    for (uint32_t b = 0; b < bursts; ++b) {
+        // A read is issued as soon as its slot in the read buffer is free.
+        while (issued < bursts && issued < b + ahead) {
+            const uint64_t at = issued < ahead ? t0 : m_done_at[issued - ahead];
+            const uint32_t first = lo + issued * m_per_burst, count = std::min(m_per_burst, hi - first);
+            sync(at);
+            const sc_core::sc_time done =
+                port(side).read(uint64_t(first) * m_rec, data[issued % ahead].data(), count * m_rec, offset(at));
+            m_ready[issued] = m_clk.now() + (done.value() + m_clk.period().value() - 1) / m_clk.period().value();
+            ++m_stats.read_bursts;
+            ++issued;
+        }
+        if (m_ready[b] > t) m_stats.dram_stall_cycles += m_ready[b] - t;
+        t = std::max(t, m_ready[b]);
+        const uint32_t first = lo + b * m_per_burst, count = std::min(m_per_burst, hi - first);
+        const uint8_t* raw = data[b % ahead].data();
+        for (uint32_t k = 0; k < count; ++k) {
+            sync(t);
+            visit(mem::decode_prim(raw + std::size_t(k) * m_rec), t);
+            ++t;  // one primitive per cycle
+        }
+        m_done_at[b] = t;
+    }
+    m_stats.prims += n;
+    m_stats.busy_cycles += n;
+    return t;
+}
+
+void UpperPartitioningUnit::run() {
+    const unsigned bins = m_cfg.subtree.build.bins;
+    const std::size_t cap = m_slots;
+    for (;;) {
+        const UpperJob uj = in_job.read();
+        const ThreadJob& job = *uj.job;
+        ++m_stats.jobs;
+        const uint32_t lo = job.lo[m_pair], hi = job.hi[m_pair];
+        const uint64_t t0 = m_clk.now() + m_cfg.subtree.thread_switch_cycles;
+        m_left.clear();
+        m_right.clear();
+        PuDone done{0, static_cast<uint8_t>(m_pair), 0};
+        uint64_t end = t0, writes_done = t0;
+        auto send = [&](const PrimTok& tok) {
+            for (auto& out : out_prims) out->write(tok);
+        };
+        switch (job.kind) {
+            case JobKind::setup:
+            case JobKind::rebin: {
+                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t) {
+                    m_left.push_back(p);
+                    if (m_detailed)
+                        send(PrimTok{0, 0, false, 1, uint32_t(m_left.size() - 1), &m_left.back(), &job, 0});
+                });
+                if (!m_detailed && !m_left.empty())
+                    send(PrimTok{0, 0, false, uint32_t(m_left.size()), 0, m_left.data(), &job, end});
+                send(PrimTok{0, 0, true, 0, 0, nullptr, &job, end});
+                done.left_count = hi - lo;
+                break;
+            }
+            case JobKind::partition: {
+                // Write buffers: the left one fills upwards from the lower register,
+                // the right one downwards from the upper register.
+                const uint8_t dst = 1 - job.side;
+                uint32_t lower = lo, upper = hi;
+                std::vector<uint8_t> lbuf, rbuf;
+                uint32_t lbuf_first = lo;
+                auto flush_left = [&](uint64_t at) {
+                    if (lbuf.empty()) return;
+                    writes_done = std::max(writes_done, write_burst(dst, lbuf_first, lbuf, at));
+                    lbuf_first += uint32_t(lbuf.size() / m_rec);
+                    lbuf.clear();
+                };
+                auto flush_right = [&](uint64_t at) {
+                    if (rbuf.empty()) return;
+                    // rbuf holds the records from the top down; the burst is the range below the last flush.
+                    const uint32_t count = uint32_t(rbuf.size() / m_rec);
+                    std::vector<uint8_t> ordered(rbuf.size());
+                    for (uint32_t k = 0; k < count; ++k)
+                        std::copy_n(rbuf.data() + std::size_t(k) * m_rec, m_rec,
+                                    ordered.data() + std::size_t(count - 1 - k) * m_rec);
+                    writes_done = std::max(writes_done, write_burst(dst, upper, ordered, at));
+                    rbuf.clear();
+                };
+                uint32_t rbuf_top = hi;
+                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t t) {
+                    const bool left = job.split.goes_left(p, bins);
+                    std::vector<uint8_t>& buf = left ? lbuf : rbuf;
+                    const std::size_t at = buf.size();
+                    buf.resize(at + m_rec);
+                    mem::encode_prim(p, buf.data() + at);
+                    if (left) {
+                        ++lower;
+                        m_left.push_back(p);
+                    } else {
+                        --upper;
+                        m_right.push_back(p);
+                    }
+                    if (m_detailed) {
+                        const core::PrimRef* q = left ? &m_left.back() : &m_right.back();
+                        const uint32_t slot = left ? uint32_t(m_left.size() - 1) : uint32_t(cap + m_right.size() - 1);
+                        send(PrimTok{0, uint8_t(!left), false, 1, slot, q, &job, 0});
+                    }
+                    if (lbuf.size() == std::size_t(m_per_burst) * m_rec) flush_left(t + 1);
+                    if (rbuf.size() == std::size_t(m_per_burst) * m_rec) {
+                        flush_right(t + 1);
+                        rbuf_top = upper;
+                    }
+                });
+                flush_left(end);
+                flush_right(end);
+                (void)rbuf_top;
+                if (!m_detailed) {
+                    if (!m_left.empty()) send(PrimTok{0, 0, false, uint32_t(m_left.size()), 0, m_left.data(), &job, end});
+                    if (!m_right.empty())
+                        send(PrimTok{0, 1, false, uint32_t(m_right.size()), uint32_t(cap), m_right.data(), &job, end});
+                }
+                send(PrimTok{0, 0, true, 0, 0, nullptr, &job, end});
+                done.left_count = lower - lo;
+                break;
+            }
+            case JobKind::handoff: {
+                auto run = std::make_shared<std::vector<core::PrimRef>>();
+                run->reserve(hi - lo);
+                std::size_t sent = 0;
+                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t) {
+                    run->push_back(p);
+                    // Detailed level: a run per burst as it arrives; transaction level: one run.
+                    if (m_detailed && (run->size() - sent == m_per_burst)) {
+                        out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, 0}});
+                        sent = run->size();
+                    }
+                });
+                if (run->size() > sent)
+                    out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, end}});
+                out_handoff->write(HandoffRun{uj.builder, LoadRun{nullptr, 0, 0, true, job.node, end}});
+                break;
+            }
+            case JobKind::leaf: {
+                IdTok tok{job.node, 0, {}};
+                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t) {
+                    tok.ids[tok.count++] = p.id;
+                    if (tok.count == IdTok::kIds) {
+                        out_ids->write(tok);
+                        tok.count = 0;
+                    }
+                });
+                if (tok.count) out_ids->write(tok);
+                break;
+            }
+        }
+        // The node is done when its last primitive is processed and written back.
+        m_clk.wait_until(std::max(end, writes_done));
+        out_done->write(done);
+    }
+}
+
+}  // namespace bvh::hw

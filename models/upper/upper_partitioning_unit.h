@@ -1,0 +1,70 @@
+// The upper builder's partitioning unit for one RAM pair (paper §3.2.4): the
+// subtree builder's unit with the RAM pair in place of the buffer pair. It reads
+// its share of a node from one channel of the pair in bursts (a few bursts
+// ahead), writes the partitioned primitives to the other channel through a
+// lower and an upper address register, buffering the writes into bursts, and
+// feeds its binning units on the way. It also streams nodes into subtree
+// builders (hand-off) and, for the rare leaf too big for any subtree builder,
+// writes the primitive IDs to the tree writer.
+#pragma once
+
+#include "core/prim_ref.h"
+#include "memory/mem_port.h"
+#include "sim/clock_domain.h"
+#include "subtree/tokens.h"
+#include "upper/handoff.h"
+#include "upper/hw_config.h"
+
+#include <systemc>
+
+#include <memory>
+#include <vector>
+
+namespace bvh::hw {
+
+class UpperPartitioningUnit : public sc_core::sc_module {
+public:
+    sc_core::sc_fifo_in<UpperJob> in_job{"in_job"};
+    sc_core::sc_fifo_out<PuDone> out_done{"out_done"};
+    sc_core::sc_vector<sc_core::sc_fifo_out<PrimTok>> out_prims{"out_prims", 3};
+    sc_core::sc_fifo_out<HandoffRun> out_handoff{"out_handoff"};
+    sc_core::sc_fifo_out<IdTok> out_ids{"out_ids"};
+    mem::MemPort mem_a, mem_b;  // channel 2r (side 0) and 2r + 1 (side 1)
+
+    struct Stats {
+        uint64_t jobs = 0, prims = 0;
+        uint64_t busy_cycles = 0;      // cycles producing a primitive
+        uint64_t dram_stall_cycles = 0;  // waiting for read data
+        uint64_t read_bursts = 0, write_bursts = 0;
+    };
+
+    // `slots`: the largest share of a node this unit can hold (primitives).
+    UpperPartitioningUnit(const sc_core::sc_module_name& name, unsigned pair, const HwConfig& cfg,
+                          const sim::ClockDomain& clk, std::size_t slots, unsigned initiator_a, unsigned initiator_b);
+    const Stats& stats() const { return m_stats; }
+
+private:
+    // One pass over the node's share: bursts read with read-ahead, `visit(prim, cycle)`
+    // called for each primitive at the cycle it is processed. Returns the cycle
+    // after the last one.
+    template <class Visit>
+    uint64_t stream(uint8_t side, uint32_t lo, uint32_t hi, uint64_t t0, Visit&& visit);
+    void run();
+    uint64_t write_burst(uint8_t side, uint32_t first, const std::vector<uint8_t>& bytes, uint64_t at);
+    mem::MemPort& port(uint8_t side) { return side ? mem_b : mem_a; }
+    sc_core::sc_time offset(uint64_t cycle) const;
+    void sync(uint64_t cycle);  // detailed level: wait for `cycle` now
+
+    const unsigned m_pair;
+    const HwConfig& m_cfg;
+    const sim::ClockDomain& m_clk;
+    const unsigned m_rec, m_per_burst;
+    const bool m_detailed;
+    const std::size_t m_slots;  // right-side tokens use slots [m_slots, 2 m_slots)
+    std::vector<core::PrimRef> m_left, m_right;  // this job's primitives, for the binning units
+    std::vector<uint8_t> m_burst;
+    std::vector<uint64_t> m_ready, m_done_at;
+    Stats m_stats;
+};
+
+}  // namespace bvh::hw

@@ -1,0 +1,35 @@
+#include "upper/work_dispatcher.h"
+
+namespace bvh::hw {
+
+WorkDispatcher::WorkDispatcher(const sc_core::sc_module_name& name, unsigned pairs, unsigned builders)
+    : sc_core::sc_module(name), in_runs("in_runs", pairs), out_load("out_load", builders), m_parts_done(builders, 0) {
+    SC_HAS_PROCESS(WorkDispatcher);
+    SC_THREAD(run);
+}
+
+void WorkDispatcher::run() {
+    sc_core::sc_event_or_list any;
+    for (auto& in : in_runs) any |= in->data_written_event();
+    for (;;) {
+        bool got = false;
+        for (auto& in : in_runs) {
+            HandoffRun h;
+            while (in->nb_read(h)) {
+                got = true;
+                if (!h.run.last) {
+                    out_load[h.builder]->write(h.run);
+                    continue;
+                }
+                if (++m_parts_done[h.builder] == in_runs.size()) {
+                    m_parts_done[h.builder] = 0;
+                    ++m_handoffs;
+                    out_load[h.builder]->write(LoadRun{nullptr, 0, 0, true, h.run.subtree, h.run.produced});
+                }
+            }
+        }
+        if (!got) sc_core::wait(any);
+    }
+}
+
+}  // namespace bvh::hw

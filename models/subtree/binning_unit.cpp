@@ -28,9 +28,11 @@ void BinningUnit::run() {
                 m_bins[t.slot + k] = static_cast<uint8_t>(m.bin(t.prims[k].centre_half()[a], bins));
             m_stats.prims += t.count;
             m_stats.busy_cycles += t.count;
-            m_clk.wait_cycles(t.count);  // one primitive per cycle
+            // One primitive per cycle from arrival; a run whose producer paced it
+            // (t.produced) has been binned as it was produced, so it ends then.
+            if (t.produced) m_clk.wait_until(t.produced);
+            else m_clk.wait_cycles(t.count);
         }
-        m_clk.wait_until(t.produced);  // a feeding unit slower than one per cycle
         out.ready = m_clk.now() + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
         if (t.last) {
             // The end of a job closes both calculators of the thread's pair.

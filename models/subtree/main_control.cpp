@@ -47,8 +47,10 @@ void MainControl::load() {
         }
         const uint64_t cycles = (n + m_cfg.load_prims_per_cycle - 1) / m_cfg.load_prims_per_cycle;
         const uint64_t start = m_clk.now();
-        m_clk.wait_cycles(cycles);
-        m_clk.wait_until(r.produced);  // a sender slower than the port
+        // A paced sender (r.produced, the upper builder: at most R primitives per
+        // cycle, no faster than the port) ends the load when its run ends.
+        if (r.produced) m_clk.wait_until(r.produced);
+        else m_clk.wait_cycles(cycles);
         m_stats.load_cycles += m_clk.now() - start;
         if (r.last) break;
     }

@@ -25,7 +25,7 @@ struct LoadRun {
     std::size_t begin = 0, end = 0;
     bool last = false;
     uint32_t subtree = 0;
-    uint64_t produced = 0;  // cycle the run's last primitive leaves its sender (0: as it arrives)
+    uint64_t produced = 0;  // cycle a paced sender sent the run's last primitive (0: not paced)
 };
 inline std::ostream& operator<<(std::ostream& o, const LoadRun& r) { return o << "LoadRun{" << r.end - r.begin << "}"; }
 

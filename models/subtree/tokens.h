@@ -59,7 +59,9 @@ struct PrimTok {
     uint32_t slot = 0;  // buffer slot of prims[0]: side * capacity + address
     const core::PrimRef* prims = nullptr;
     const ThreadJob* job = nullptr;
-    uint64_t produced = 0;  // cycle the run's last primitive leaves its unit (0: as it arrives)
+    // Cycle the run's last primitive left its producer, which paced the run at no
+    // more than one per cycle; 0: the run arrives at once and the binning unit paces it.
+    uint64_t produced = 0;
 };
 
 // Binning unit -> SAH calculator: the same run with its bins on one axis.

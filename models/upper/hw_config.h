@@ -22,6 +22,12 @@ struct HwConfig {
     // the one it processes. Assumption: 4 (a small read buffer; enough to cover
     // the access latency at one word per cycle).
     unsigned read_ahead_bursts = 4;
+    // Transaction level: how far (cycles) the upper builder's units may run
+    // ahead of simulation time before they synchronise (the TLM quantum). Their
+    // DRAM requests are booked up to this far in the future, so another
+    // initiator's requests can queue behind them: the error shrinks with the
+    // quantum, the speed grows with it. 512 cycles = 1 us (STYLE.md D6).
+    unsigned quantum_cycles = 512;
     unsigned tree_channel = 1;  // where the tree writer puts the tree (channel B of pair 0)
 
     unsigned threshold() const { return handoff_threshold ? handoff_threshold : subtree.capacity(); }

@@ -72,7 +72,7 @@ HwReport collect(const HwBuilder& b) {
 
 }  // namespace
 
-HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg) {
+HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink) {
     if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
     const auto problems = cfg.problems(prims.size());
     if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
@@ -82,6 +82,8 @@ HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg) {
     {
         HwBuilder builder("hw", cfg, static_cast<uint32_t>(prims.size()));
         builder.load_scene(prims);
+        if (sink)
+            for (const auto& ch : builder.channels()) ch->set_sink(sink);
         try {
             sc_core::sc_start();
         } catch (const sc_core::sc_report& e) {

@@ -76,6 +76,8 @@ uint64_t UpperPartitioningUnit::stream(uint8_t side, uint32_t lo, uint32_t hi, u
             ++t;  // one primitive per cycle
         }
         m_done_at[b] = t;
+        // Transaction level: keep within one quantum of simulation time.
+        if (!m_detailed && t > m_clk.now() + m_cfg.quantum_cycles) m_clk.wait_until(t);
     }
     m_stats.prims += n;
     m_stats.busy_cycles += n;

@@ -9,10 +9,12 @@
 #include "core/tree_metrics.h"
 #include "report/atomic_file.h"
 #include "report/build_report.h"
+#include "report/hw_report.h"
 #include "report/hw_summary.h"
 #include "report/tree_json.h"
 #include "scenes/builtin_scenes.h"
 #include "subtree/subtree_run.h"
+#include "upper/hw_run.h"
 
 #include <CLI/CLI.hpp>
 
@@ -34,7 +36,8 @@ using namespace bvh;
 struct Options {
     std::string scene = "default";
     std::string builder = "reference";
-    hw::SubtreeConfig hw;  // hw.build holds the shared build parameters
+    hw::HwConfig whole;                    // --builder hw; whole.subtree is the subtree builders'
+    hw::SubtreeConfig& hw = whole.subtree;  // hw.build holds the shared build parameters
     std::string fidelity = "both";
     bool no_sweep = false;
     bool list_scenes = false;
@@ -59,7 +62,9 @@ int run(const Options& o) {
             std::cout << std::left << std::setw(24) << s.name << s.description << '\n';
         return 0;
     }
-    const auto problems = o.builder == "subtree" ? o.hw.problems() : o.hw.build.problems();
+    const auto problems = o.builder == "hw"        ? o.whole.problems(0)
+                          : o.builder == "subtree" ? o.hw.problems()
+                                                   : o.hw.build.problems();
     if (!problems.empty()) return fail(2, "bad parameter: " + problems.front());
 
     scenes::Scene scene;
@@ -79,17 +84,43 @@ int run(const Options& o) {
     rep.params = o.hw.build;
     core::Bvh bvh;
     std::vector<hw::SubtreeReport> levels;
-    if (o.builder == "subtree") {
+    std::vector<hw::HwReport> hw_levels;
+    // The requested level first; with "both", detailed (the accuracy reference) after.
+    std::vector<hw::Fidelity> runs;
+    if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
+    if (o.fidelity != "transaction") runs.push_back(hw::Fidelity::detailed);
+    // Every level must build the tree of the first (DESIGN.md invariant 1).
+    auto same_tree = [&](const core::Bvh& other, hw::Fidelity f) -> std::string {
+        const core::CanonicalTree a = core::canonical_form(bvh), b = core::canonical_form(other);
+        if (a == b) return {};
+        return std::string("the ") + to_string(f) + " level built another tree: " + core::first_difference(a, b);
+    };
+    if (o.builder == "hw") {
+        for (hw::Fidelity f : runs) {
+            hw::HwConfig cfg = o.whole;
+            cfg.subtree.fidelity = f;
+            hw::HwResult r;
+            try {
+                r = hw::run_hw(prims, cfg);
+            } catch (const std::invalid_argument& e) {
+                return fail(2, scene.name + ": " + e.what());
+            }
+            if (hw_levels.empty()) {
+                bvh = std::move(r.bvh);
+                rep.host_build_seconds = r.report.host_seconds;
+            } else if (auto d = same_tree(r.bvh, f); !d.empty()) {
+                return fail(3, d);
+            }
+            hw_levels.push_back(r.report);
+        }
+        rep.stats.leaves = hw_levels.front().leaves;
+    } else if (o.builder == "subtree") {
         if (prims.size() > o.hw.capacity())
             return fail(2, scene.name + " has " + std::to_string(prims.size()) +
                                " triangles, more than the subtree builder's capacity of " +
                                std::to_string(o.hw.capacity()) + " (--pu " +
                                std::to_string(o.hw.partitioning_units) + " x --buffer-capacity " +
                                std::to_string(o.hw.buffer_capacity) + ")");
-        // The requested level first; with "both", detailed (the accuracy reference) after.
-        std::vector<hw::Fidelity> runs;
-        if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
-        if (o.fidelity != "transaction") runs.push_back(hw::Fidelity::detailed);
         for (hw::Fidelity f : runs) {
             hw::SubtreeConfig cfg = o.hw;
             cfg.fidelity = f;
@@ -102,11 +133,8 @@ int run(const Options& o) {
                 rep.stats.oversize_leaves = r.report.oversize_leaves;
                 rep.stats.centre_fallbacks = r.report.centre_fallbacks;
                 rep.stats.prim_visits = r.report.prim_visits;
-            } else {
-                const core::CanonicalTree a = core::canonical_form(bvh), b = core::canonical_form(r.bvh);
-                if (!(a == b))
-                    return fail(3, std::string("the ") + to_string(f) + " level built another tree: " +
-                                       core::first_difference(a, b));
+            } else if (auto d = same_tree(r.bvh, f); !d.empty()) {
+                return fail(3, d);
             }
             levels.push_back(r.report);
         }
@@ -138,6 +166,7 @@ int run(const Options& o) {
             report::AtomicFile f(o.json_path);
             nlohmann::json j = rep.to_json();
             if (!levels.empty()) j["hardware"] = report::subtree_json(levels);
+            if (!hw_levels.empty()) j["hardware"] = report::hw_json(hw_levels);
             f.stream() << j.dump(2) << '\n';
             f.commit();
         }
@@ -146,6 +175,7 @@ int run(const Options& o) {
     }
     rep.print(std::cout);
     report::print_subtree(std::cout, levels);
+    report::print_hw(std::cout, hw_levels);
     return 0;
 }
 
@@ -160,15 +190,23 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_flag("--list-scenes", o.list_scenes, "list the built-in scenes and exit");
     app.add_option("--builder", o.builder, "which builder builds the tree")
-        ->check(CLI::IsMember({"reference", "sweep", "subtree"}))
+        ->check(CLI::IsMember({"reference", "sweep", "subtree", "hw"}))
         ->capture_default_str();
-    auto* hwopt = app.add_option_group("hardware model", "with --builder subtree");
+    auto* hwopt = app.add_option_group("hardware model", "with --builder subtree or hw");
     hwopt->add_option("--pu", o.hw.partitioning_units, "partitioning units P (1-16)")->capture_default_str();
     hwopt->add_option("--threads", o.hw.threads, "threads T (1-16)")->capture_default_str();
     hwopt->add_option("--buffer-capacity", o.hw.buffer_capacity, "primitives per buffer")->capture_default_str();
     hwopt->add_option("--clock-ns", o.hw.clock_period_ns, "clock period in ns")->capture_default_str();
     hwopt->add_option("--fidelity", o.fidelity, "simulation level; both = transaction, then detailed as the reference")
         ->check(CLI::IsMember({"detailed", "transaction", "both"}))
+        ->capture_default_str();
+    hwopt->add_option("--pairs", o.whole.ram_pairs, "RAM pairs R (1-8), with --builder hw")->capture_default_str();
+    hwopt->add_option("--builders", o.whole.subtree_builders, "subtree builders S (1-16), with --builder hw")
+        ->capture_default_str();
+    hwopt->add_option("--handoff", o.whole.handoff_threshold,
+                      "largest node handed to a subtree builder (0: its capacity), with --builder hw")
+        ->capture_default_str();
+    hwopt->add_option("--record-bytes", o.whole.prim_record_bytes, "bytes per primitive record in DRAM")
         ->capture_default_str();
     app.add_option("--bins", o.hw.build.bins, "bins per axis (2-64)")->capture_default_str();
     app.add_option("--max-leaf", o.hw.build.max_leaf, "most primitives in a leaf")->capture_default_str();

@@ -1,0 +1,142 @@
+#include "report/hw_report.h"
+
+#include <iomanip>
+#include <ostream>
+
+namespace bvh::report {
+
+namespace {
+std::ostream& row(std::ostream& out, const char* label) {
+    return out << "  " << std::left << std::setw(20) << label << std::right;
+}
+double mb(uint64_t b) { return double(b) / 1e6; }
+const hw::HwReport* detailed_of(const std::vector<hw::HwReport>& levels) {
+    for (const auto& r : levels)
+        if (r.config.subtree.fidelity == hw::Fidelity::detailed) return &r;
+    return nullptr;
+}
+double error_percent(const hw::HwReport& l, const hw::HwReport& d) {
+    return d.cycles ? 100.0 * (double(l.cycles) - double(d.cycles)) / double(d.cycles) : 0.0;
+}
+}  // namespace
+
+void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
+    if (levels.empty()) return;
+    const hw::HwReport& r = levels.front();
+    const hw::HwConfig& c = r.config;
+    const double mhz = 1e3 / c.subtree.clock_period_ns;
+    out << std::fixed;
+    row(out, "instantiation") << "R " << c.ram_pairs << " RAM pairs (" << c.channels() << " channels), S "
+                              << c.subtree_builders << " subtree builders (P " << c.subtree.partitioning_units << ", T "
+                              << c.subtree.threads << ", " << c.subtree.capacity() << " primitives), hand-off at "
+                              << c.threshold() << ", " << std::setprecision(0) << mhz << " MHz\n";
+    row(out, "cycles") << r.cycles << " (" << std::setprecision(3) << r.milliseconds << " ms at " << std::setprecision(0)
+                       << mhz << " MHz; " << to_string(c.subtree.fidelity) << " level)\n";
+    row(out, "DRAM traffic") << std::setprecision(2) << mb(r.bytes_read) << " MB read, " << mb(r.bytes_written)
+                             << " MB written, " << mb(r.bytes_read + r.bytes_written) << " MB in all\n";
+    for (std::size_t i = 0; i < r.channels.size(); ++i) {
+        const auto& ch = r.channels[i];
+        const std::string label = "  channel " + std::to_string(i) + (i % 2 ? " (B)" : " (A)");
+        row(out, label.c_str()) << std::setprecision(2) << mb(ch.bytes_read) << " MB read, " << mb(ch.bytes_written)
+                                << " MB written, bus busy " << std::setprecision(1) << 100.0 * ch.utilisation << " %\n";
+    }
+    row(out, "by initiator");
+    bool first = true;
+    for (const auto& i : r.initiators) {
+        if (!i.bytes_read && !i.bytes_written) continue;
+        out << (first ? "" : "; ") << i.name << " " << std::setprecision(2) << mb(i.bytes_read) << "/"
+            << mb(i.bytes_written);
+        first = false;
+    }
+    out << " MB read/written\n";
+    row(out, "DRAM footprint") << std::setprecision(2) << mb(r.footprint_bytes) << " MB peak, tree excluded ("
+                               << std::setprecision(2) << (r.scene_bytes ? double(r.footprint_bytes) / r.scene_bytes : 0.0)
+                               << "x the scene's " << mb(r.scene_bytes) << " MB); tree " << mb(r.tree_bytes) << " MB\n";
+    row(out, "upper builder") << r.upper_inner_nodes << " nodes split, " << r.handoffs << " subtrees handed off, "
+                              << r.upper_oversize_leaves << " oversize leaves; activity " << std::setprecision(1)
+                              << 100.0 * r.upper_pu_activity << " %; stalls: " << r.upper_idle_wait_cycles
+                              << " cycles for an idle subtree builder, " << r.upper_sah_wait_cycles << " for splits, "
+                              << r.upper_dram_stall_cycles << " unit-cycles for DRAM data\n";
+    row(out, "subtree builders");
+    for (std::size_t k = 0; k < r.subtrees_per_builder.size(); ++k)
+        out << (k ? ", " : "") << "#" << k << " " << r.subtrees_per_builder[k] << " subtrees (busy " << std::setprecision(1)
+            << (r.cycles ? 100.0 * r.subtree_busy_cycles[k] / r.cycles : 0.0) << " %)";
+    out << '\n';
+    row(out, "unit activity");
+    for (std::size_t i = 0; i < r.subtree_units.size(); ++i)
+        out << (i ? ", " : "") << r.subtree_units[i].unit << " " << std::setprecision(1)
+            << 100.0 * r.subtree_units[i].activity << " %";
+    out << " (subtree builders)\n";
+    const hw::HwReport* d = detailed_of(levels);
+    for (const auto& l : levels) {
+        row(out, &l == &levels.front() ? "fidelity" : "") << std::left << std::setw(12)
+                                                           << to_string(l.config.subtree.fidelity) << std::right
+                                                           << l.cycles << " cycles, ";
+        if (d && &l != d) out << "error " << std::showpos << std::setprecision(3) << error_percent(l, *d) << std::noshowpos << " % vs detailed, ";
+        out << "host " << std::setprecision(2) << l.host_seconds << " s\n";
+    }
+    out << std::defaultfloat;
+}
+
+nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
+    nlohmann::json out = nlohmann::json::array();
+    const hw::HwReport* d = detailed_of(levels);
+    for (const auto& r : levels) {
+        const hw::HwConfig& c = r.config;
+        nlohmann::json j;
+        j["fidelity"] = to_string(c.subtree.fidelity);
+        j["config"] = {{"ram_pairs", c.ram_pairs},
+                       {"subtree_builders", c.subtree_builders},
+                       {"handoff_threshold", c.threshold()},
+                       {"prim_record_bytes", c.prim_record_bytes},
+                       {"quantum_cycles", c.quantum_cycles},
+                       {"read_ahead_bursts", c.read_ahead_bursts},
+                       {"tree_channel", c.tree_channel},
+                       {"dram",
+                        {{"bytes_per_cycle", c.dram.bytes_per_cycle},
+                         {"clock_period_ns", c.dram.clock_period_ns},
+                         {"latency_cycles", c.dram.latency_cycles},
+                         {"burst_words", c.dram.burst_words},
+                         {"turnaround_cycles", c.dram.turnaround_cycles},
+                         {"size_bytes", c.dram.size_bytes}}},
+                       {"subtree",
+                        {{"partitioning_units", c.subtree.partitioning_units},
+                         {"threads", c.subtree.threads},
+                         {"buffer_capacity", c.subtree.buffer_capacity},
+                         {"clock_period_ns", c.subtree.clock_period_ns}}}};
+        j["cycles"] = r.cycles;
+        j["milliseconds"] = r.milliseconds;
+        j["dram"] = {{"bytes_read", r.bytes_read},
+                     {"bytes_written", r.bytes_written},
+                     {"footprint_bytes", r.footprint_bytes},
+                     {"scene_bytes", r.scene_bytes},
+                     {"tree_bytes", r.tree_bytes}};
+        for (const auto& ch : r.channels)
+            j["dram"]["channels"].push_back({{"bytes_read", ch.bytes_read},
+                                             {"bytes_written", ch.bytes_written},
+                                             {"busy_cycles", ch.busy_cycles},
+                                             {"turnaround_cycles", ch.turnaround_cycles},
+                                             {"transactions", ch.transactions},
+                                             {"utilisation", ch.utilisation}});
+        for (const auto& i : r.initiators)
+            j["dram"]["initiators"].push_back({{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
+        j["upper"] = {{"inner_nodes", r.upper_inner_nodes},
+                      {"handoffs", r.handoffs},
+                      {"oversize_leaves", r.upper_oversize_leaves},
+                      {"centre_fallbacks", r.upper_centre_fallbacks},
+                      {"idle_wait_cycles", r.upper_idle_wait_cycles},
+                      {"sah_wait_cycles", r.upper_sah_wait_cycles},
+                      {"dram_stall_cycles", r.upper_dram_stall_cycles},
+                      {"activity", r.upper_pu_activity},
+                      {"finish_cycle", r.upper_finish_cycle}};
+        j["subtree_builders"] = {{"subtrees", r.subtrees_per_builder}, {"busy_cycles", r.subtree_busy_cycles}};
+        for (const auto& u : r.subtree_units)
+            j["subtree_builders"]["units"][u.unit] = {{"instances", u.instances}, {"busy_cycles", u.busy_cycles}, {"activity", u.activity}};
+        j["host_seconds"] = r.host_seconds;
+        if (d && &r != d) j["error_percent_vs_detailed"] = error_percent(r, *d);
+        out.push_back(std::move(j));
+    }
+    return out;
+}
+
+}  // namespace bvh::report

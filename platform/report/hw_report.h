@@ -1,0 +1,17 @@
+// The whole builder's figures (upper builder, DRAM, subtree builders) for
+// people and as JSON, one HwReport per fidelity level.
+#pragma once
+
+#include "upper/hw_run.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iosfwd>
+#include <vector>
+
+namespace bvh::report {
+
+void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels);
+nlohmann::json hw_json(const std::vector<hw::HwReport>& levels);
+
+}  // namespace bvh::report

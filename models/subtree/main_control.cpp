@@ -24,11 +24,13 @@ MainControl::MainControl(const sc_core::sc_module_name& name, const SubtreeConfi
 }
 
 void MainControl::load() {
-    const unsigned P = m_cfg.partitioning_units;
+    const unsigned P = m_cfg.partitioning_units, rate = m_cfg.load_prims_per_cycle;
     Node root;
     root.id = m_next_id++;
-    for (;;) {
+    uint64_t start = 0;
+    for (bool first = true;; first = false) {
         const LoadRun r = in_load.read();
+        if (first) start = m_clk.now();
         m_finished = false;
         m_tag = r.subtree;
         const uint64_t n = r.end - r.begin;
@@ -45,15 +47,13 @@ void MainControl::load() {
             m_buffers[m_prims % P]->write(0, root.hi[m_prims % P]++, p);
             root.box.extend(p.box);  // the root AABB register
         }
-        const uint64_t cycles = (n + m_cfg.load_prims_per_cycle - 1) / m_cfg.load_prims_per_cycle;
-        const uint64_t start = m_clk.now();
-        // A paced sender (r.produced, the upper builder: at most R primitives per
-        // cycle, no faster than the port) ends the load when its run ends.
-        if (r.produced) m_clk.wait_until(r.produced);
-        else m_clk.wait_cycles(cycles);
-        m_stats.load_cycles += m_clk.now() - start;
+        // The port takes `rate` primitives per cycle, counted over the whole load
+        // so that runs of one primitive (detailed level) cost no more. A paced
+        // sender (r.produced, the upper builder) may be slower than the port.
+        m_clk.wait_until(std::max<uint64_t>(start + (m_prims + rate - 1) / rate, r.produced));
         if (r.last) break;
     }
+    m_stats.load_cycles += m_clk.now() - start;
     root.count = m_prims;
     root.state = root.count > m_cfg.build.max_leaf ? NodeState::setup : NodeState::leaf;
     m_threads[0].cur = root;

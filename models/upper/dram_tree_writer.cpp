@@ -3,6 +3,7 @@
 #include "memory/tree_layout.h"
 
 #include <algorithm>
+#include <string>
 
 namespace bvh::hw {
 
@@ -51,25 +52,38 @@ void DramTreeWriter::flush(Combiner& c) {
     c.data.clear();
 }
 
-void DramTreeWriter::node(std::vector<uint32_t>& map, const NodeRec& r, uint32_t root_alias) {
+uint32_t DramTreeWriter::global_of(Source* s, uint32_t local) {
+    if (!s) return global_of(m_upper, local);
     // A subtree's root (local 0) is the node the upper builder handed off.
-    const uint32_t g = root_alias != kNone && r.id == 0 ? global_of(m_upper, root_alias) : global_of(map, r.id);
+    if (local == 0) {
+        if (!s->tagged)
+            SC_REPORT_ERROR("bvh/tree_writer", (std::string(name()) + ": a subtree's IDs came before its nodes").c_str());
+        return global_of(m_upper, s->tag);
+    }
+    return global_of(s->global, local);
+}
+
+void DramTreeWriter::node(Source* s, const NodeRec& r) {
+    if (s && !s->tagged) {
+        s->tagged = true;
+        s->tag = r.subtree;
+    }
+    const uint32_t g = global_of(s, r.id);
     uint8_t rec[mem::TreeLayout::kNodeBytes];
     if (r.count) {
         m_leaf[g].first = m_next_slot;
         m_next_slot += r.count;
         mem::TreeLayout::encode_node(r.box, m_leaf[g].first, mem::TreeLayout::kLeafBit | r.count, rec);
     } else {
-        const uint32_t l = global_of(map, r.left), rr = global_of(map, r.right);
+        const uint32_t l = global_of(s, r.left), rr = global_of(s, r.right);
         mem::TreeLayout::encode_node(r.box, l, rr, rec);
     }
-    // The root alias must be resolved the same way for children that are local 0 (never: 0 is the root).
     put(m_nodes, m_base + mem::TreeLayout::kHeaderBytes + uint64_t(g) * mem::TreeLayout::kNodeBytes, rec, sizeof rec);
     ++m_stats.nodes;
 }
 
-void DramTreeWriter::ids(std::vector<uint32_t>& map, const IdTok& t) {
-    const uint32_t g = global_of(map, t.node);
+void DramTreeWriter::ids(Source* s, const IdTok& t) {
+    const uint32_t g = global_of(s, t.node);
     Leaf& leaf = m_leaf[g];
     const uint64_t addr = m_base + mem::TreeLayout::ids_offset(m_prims) +
                           uint64_t(leaf.first + leaf.filled) * mem::TreeLayout::kIdBytes;
@@ -96,34 +110,35 @@ void DramTreeWriter::run() {
                 upper_ended = true;
                 subtrees_expected = r.left;
             } else {
-                node(m_upper, r, kNone);
+                node(nullptr, r);
             }
         }
         for (auto& in : in_upper_ids) {
             IdTok t;
             while (in->nb_read(t)) {
                 got = true;
-                ids(m_upper, t);
+                ids(nullptr, t);
             }
         }
         for (unsigned k = 0; k < m_src.size(); ++k) {
             Source& s = m_src[k];
-            for (unsigned p = 0; p < P; ++p) {
-                IdTok t;
-                while (in_ids[k * P + p]->nb_read(t)) {
-                    got = true;
-                    ids(s.global, t);
-                    s.ids += t.count;
-                }
-            }
-            // The next subtree's records wait until this one's IDs are all in.
-            while (!(s.ended && s.ids < s.expected_ids) && in_node[k]->nb_read(r)) {
+            // Nodes first (a leaf's record precedes its IDs); the next subtree's
+            // records wait until this one's IDs are all in.
+            while (!s.ended && in_node[k]->nb_read(r)) {
                 got = true;
                 if (r.id == NodeRec::kEnd) {
                     s.ended = true;
                     s.expected_ids = r.count;
                 } else {
-                    node(s.global, r, r.subtree);
+                    node(&s, r);
+                }
+            }
+            for (unsigned p = 0; p < P; ++p) {
+                IdTok t;
+                while (in_ids[k * P + p]->nb_read(t)) {
+                    got = true;
+                    ids(&s, t);
+                    s.ids += t.count;
                 }
             }
             if (s.ended && s.ids >= s.expected_ids) {

@@ -41,7 +41,8 @@ public:
 private:
     struct Source {  // one subtree builder's current subtree
         std::vector<uint32_t> global;  // local id -> global index (kNone until mentioned)
-        bool ended = false;
+        bool ended = false, tagged = false;
+        uint32_t tag = 0;  // the upper builder's id of the subtree's root (local 0)
         uint32_t expected_ids = 0, ids = 0;
     };
     struct Leaf {
@@ -54,8 +55,9 @@ private:
 
     void run();
     uint32_t global_of(std::vector<uint32_t>& map, uint32_t local);
-    void node(std::vector<uint32_t>& map, const NodeRec& r, uint32_t root_alias);
-    void ids(std::vector<uint32_t>& map, const IdTok& t);
+    uint32_t global_of(Source* s, uint32_t local);  // nullptr: the upper builder's numbering
+    void node(Source* s, const NodeRec& r);
+    void ids(Source* s, const IdTok& t);
     void put(Combiner& c, uint64_t addr, const uint8_t* data, uint32_t bytes);
     void flush(Combiner& c);
 

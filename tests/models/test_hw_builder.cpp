@@ -1,17 +1,22 @@
-// The whole builder (upper builder, DRAM, S subtree builders, tree writer)
-// against the reference builder, with the tree read back from DRAM.
+// The whole builder (upper builder over RAM pairs, DRAM channels, S subtree
+// builders, tree writer) against the reference builder, the tree read back
+// from DRAM; and its traffic and timing held to inequalities.
 #include "core/bvh_validate.h"
 #include "core/canonical_tree.h"
 #include "core/reference_builder.h"
+#include "memory/tree_layout.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
 #include "upper/hw_run.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
 
 using namespace bvh;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -31,20 +36,219 @@ hw::HwConfig config(unsigned S, unsigned R, hw::Fidelity f) {
     return c;
 }
 
-void expect_reference_tree(const std::vector<core::PrimRef>& prims, const hw::HwConfig& cfg,
-                           const core::CanonicalTree& ref) {
+hw::HwReport expect_reference_tree(const std::vector<core::PrimRef>& prims, const hw::HwConfig& cfg,
+                                   const core::CanonicalTree& ref) {
     const hw::HwResult r = hw::run_hw(prims, cfg);
     const core::ValidationReport v = core::validate(r.bvh, prims, cfg.subtree.build);
-    ASSERT_TRUE(v.ok()) << v.errors.front();
-    ASSERT_EQ(core::first_difference(ref, core::canonical_form(r.bvh)), "")
+    EXPECT_TRUE(v.ok()) << (v.ok() ? "" : v.errors.front());
+    EXPECT_EQ(core::first_difference(ref, core::canonical_form(r.bvh)), "")
         << "S=" << cfg.subtree_builders << " R=" << cfg.ram_pairs << " " << hw::to_string(cfg.subtree.fidelity);
+    return r.report;
+}
+
+core::CanonicalTree reference(const std::vector<core::PrimRef>& prims) {
+    return core::canonical_form(core::build_reference(prims, core::BuildParams{}));
+}
+
+// A 92k-triangle scene (the paper's Cloth size), shared by several tests.
+const std::vector<core::PrimRef>& cloth() {
+    static const std::vector<core::PrimRef> p = prims_of("cloth");
+    return p;
 }
 
 }  // namespace
 
-TEST(HwBuilder, SmokeLegocar) {
-    if (!std::filesystem::exists(shared("legocar_tinybvh.glb"))) GTEST_SKIP();
-    const auto prims = prims_of("legocar_tinybvh.glb");
-    const core::CanonicalTree ref = core::canonical_form(core::build_reference(prims, core::BuildParams{}));
-    expect_reference_tree(prims, config(2, 2, hw::Fidelity::transaction), ref);
+// --- the tree --------------------------------------------------------------------
+
+class EveryInstantiation : public ::testing::TestWithParam<hw::Fidelity> {};
+
+TEST_P(EveryInstantiation, BuildsTheReferenceTree) {
+    // A scene over several hand-offs, with a small threshold so that the upper
+    // builder works several levels deep.
+    const auto prims = prims_of("scan-100k");
+    const core::CanonicalTree ref = reference(prims);
+    for (unsigned S : {1u, 2u, 4u})
+        for (unsigned R : {1u, 2u, 4u}) {
+            hw::HwConfig c = config(S, R, GetParam());
+            c.handoff_threshold = 4096;
+            const hw::HwReport r = expect_reference_tree(prims, c, ref);
+            EXPECT_GE(r.handoffs, 16u);
+        }
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, EveryInstantiation, ::testing::Values(hw::Fidelity::transaction, hw::Fidelity::detailed),
+                         [](const auto& i) { return std::string(hw::to_string(i.param)); });
+
+class EverySharedScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EverySharedScene, BuildsTheReferenceTree) {
+    if (!fs::exists(shared(GetParam()))) GTEST_SKIP() << shared(GetParam()) << " not found";
+    const auto prims = prims_of(GetParam());
+    expect_reference_tree(prims, config(2, 2, hw::Fidelity::transaction), reference(prims));
+}
+
+std::vector<std::string> shared_scenes() {
+    std::vector<std::string> out;
+    if (fs::exists(BVHSIM_SHARED_SCENES))
+        for (const auto& e : fs::directory_iterator(BVHSIM_SHARED_SCENES))
+            if (e.path().extension() == ".glb") out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    if (out.empty()) out.push_back("none.glb");  // keeps the suite instantiated; the test skips
+    return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, EverySharedScene, ::testing::ValuesIn(shared_scenes()), [](const auto& i) {
+    std::string n = i.param.substr(0, i.param.find('.'));
+    for (char& ch : n)
+        if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return n;
+});
+
+class EveryGeneratedClass : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryGeneratedClass, BuildsTheReferenceTree) {
+    const auto prims = prims_of(GetParam());
+    expect_reference_tree(prims, config(2, 2, hw::Fidelity::transaction), reference(prims));
+}
+
+INSTANTIATE_TEST_SUITE_P(Generated, EveryGeneratedClass,
+                         ::testing::Values("cloth", "room", "teapot-stadium", "degenerate-identical", "degenerate-plane",
+                                           "degenerate-line", "huge-coords", "tiny-coords", "area-overflow", "single",
+                                           "few-prims"),
+                         [](const auto& i) {
+                             std::string n = i.param;
+                             std::replace(n.begin(), n.end(), '-', '_');
+                             return n;
+                         });
+
+TEST(HwBuilder, IdenticalCentresAboveTheThresholdMakeAnUpperLeaf) {
+    // 40 identical boxes among 60 others: no split can separate the 40, so with
+    // a threshold of 16 the upper builder must write that leaf itself.
+    std::vector<core::PrimRef> prims;
+    for (uint32_t i = 0; i < 60; ++i)
+        prims.push_back({core::Aabb{glm::vec3(float(i)), glm::vec3(float(i) + 0.5f)}, i});
+    for (uint32_t i = 60; i < 100; ++i) prims.push_back({core::Aabb{glm::vec3(100), glm::vec3(101)}, i});
+    for (hw::Fidelity f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) {
+        hw::HwConfig c = config(1, 2, f);
+        c.handoff_threshold = 16;
+        const hw::HwReport r = expect_reference_tree(prims, c, reference(prims));
+        EXPECT_EQ(r.upper_oversize_leaves, 1u);
+    }
+}
+
+// --- traffic, footprint, timing ----------------------------------------------------
+
+TEST(HwTraffic, NeverBelowReadingTheSceneOncePlusWritingTheTree) {
+    const auto& prims = cloth();
+    const hw::HwResult r = hw::run_hw(prims, config(2, 2, hw::Fidelity::transaction));
+    const uint64_t tree = mem::TreeLayout::kHeaderBytes + r.bvh.nodes.size() * mem::TreeLayout::kNodeBytes +
+                          prims.size() * mem::TreeLayout::kIdBytes;
+    EXPECT_GE(r.report.bytes_read, r.report.scene_bytes);
+    EXPECT_GE(r.report.bytes_written, tree);
+    EXPECT_EQ(r.report.tree_bytes, tree);
+    uint64_t sum_r = 0, sum_w = 0, init_r = 0, init_w = 0;
+    for (const auto& ch : r.report.channels) sum_r += ch.bytes_read, sum_w += ch.bytes_written;
+    for (const auto& i : r.report.initiators) init_r += i.bytes_read, init_w += i.bytes_written;
+    EXPECT_EQ(sum_r, r.report.bytes_read);
+    EXPECT_EQ(sum_w, r.report.bytes_written);
+    EXPECT_EQ(init_r, sum_r);
+    EXPECT_EQ(init_w, sum_w);
+}
+
+TEST(HwTraffic, FootprintIsTwiceTheScene) {
+    const auto& prims = cloth();
+    const hw::HwReport r = hw::run_hw(prims, config(2, 2, hw::Fidelity::transaction)).report;
+    EXPECT_EQ(r.scene_bytes, prims.size() * 28u);
+    EXPECT_EQ(r.footprint_bytes, 2 * r.scene_bytes);  // paper §4.2: 2x the scene, tree excluded
+}
+
+namespace {
+struct Windows : mem::TransactionSink {
+    std::map<unsigned, std::vector<std::pair<uint64_t, uint64_t>>> busy;  // channel -> [start, end)
+    void record(const mem::TransactionRecord& r) override { busy[r.channel].push_back({r.start_cycle, r.end_cycle}); }
+};
+}  // namespace
+
+TEST(HwTraffic, NoChannelEverExceedsItsPeakBandwidth) {
+    Windows w;
+    const hw::HwReport r = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::transaction), &w).report;
+    ASSERT_EQ(w.busy.size(), 4u);
+    for (auto& [ch, v] : w.busy) {
+        std::sort(v.begin(), v.end());
+        for (std::size_t i = 1; i < v.size(); ++i)
+            ASSERT_GE(v[i].first, v[i - 1].second) << "channel " << ch << ": two transfers share a cycle";
+        // Hence every window of W cycles carries at most W words; check 1000-cycle windows directly.
+        std::map<uint64_t, uint64_t> words;
+        for (const auto& [s, e] : v)
+            for (uint64_t c = s; c < e; ++c) ++words[c / 1000];
+        for (const auto& [win, n] : words) ASSERT_LE(n, 1000u) << "channel " << ch << " window " << win;
+        EXPECT_GT(r.channels[ch].busy_cycles, 0u);
+    }
+}
+
+TEST(HwTiming, TwoSubtreeBuildersBeatOne) {
+    const auto t1 = hw::run_hw(cloth(), config(1, 2, hw::Fidelity::transaction)).report;
+    const auto t2 = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::transaction)).report;
+    EXPECT_LT(t2.cycles, t1.cycles);
+    EXPECT_GT(t1.upper_idle_wait_cycles, t2.upper_idle_wait_cycles);
+}
+
+TEST(HwTiming, OneSubtreeBuilderStallsTheUpperBuilder) {
+    const auto r = hw::run_hw(cloth(), config(1, 2, hw::Fidelity::transaction)).report;
+    EXPECT_GE(r.handoffs, 12u);
+    EXPECT_GT(r.upper_idle_wait_cycles, 0u);
+    EXPECT_EQ(r.subtrees_per_builder.at(0), r.handoffs);
+}
+
+TEST(HwTiming, LevelsAgreeClosely) {
+    const auto t = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::transaction)).report;
+    const auto d = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::detailed)).report;
+    EXPECT_NEAR(double(t.cycles) / double(d.cycles), 1.0, 0.05);
+    EXPECT_EQ(t.bytes_read, d.bytes_read);
+    EXPECT_EQ(t.bytes_written, d.bytes_written);
+}
+
+TEST(HwTiming, DeterministicRunAfterRun) {
+    Windows a, b;
+    const auto r1 = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::transaction), &a).report;
+    const auto r2 = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::transaction), &b).report;
+    EXPECT_EQ(r1.cycles, r2.cycles);
+    EXPECT_EQ(a.busy, b.busy);
+}
+
+// --- errors ------------------------------------------------------------------------
+
+namespace {
+std::string error_of(const std::vector<core::PrimRef>& prims, const hw::HwConfig& c) {
+    try {
+        hw::run_hw(prims, c);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST(HwErrors, SceneLargerThanTheDram) {
+    hw::HwConfig c;
+    c.dram.size_bytes = 1 << 20;
+    EXPECT_NE(error_of(cloth(), c).find("dram.size_bytes"), std::string::npos) << error_of(cloth(), c);
+}
+
+TEST(HwErrors, ThresholdAboveCapacity) {
+    hw::HwConfig c;
+    c.handoff_threshold = 9000;
+    EXPECT_NE(error_of(cloth(), c).find("handoff_threshold = 9000"), std::string::npos);
+}
+
+TEST(HwErrors, BadCountsNameTheParameter) {
+    hw::HwConfig c;
+    c.ram_pairs = 9;
+    EXPECT_NE(error_of(cloth(), c).find("ram_pairs = 9"), std::string::npos);
+    c = {};
+    c.subtree_builders = 0;
+    EXPECT_NE(error_of(cloth(), c).find("subtree_builders = 0"), std::string::npos);
+    c = {};
+    c.prim_record_bytes = 20;
+    EXPECT_NE(error_of(cloth(), c).find("prim_record_bytes = 20"), std::string::npos);
 }

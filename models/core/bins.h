@@ -9,6 +9,7 @@
 #include "core/build_params.h"
 #include "core/prim_ref.h"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -50,6 +51,13 @@ struct BinSet {
     }
     void add(const PrimRef& p, const BinMapping& m) { add(p, m.bin(p, 0), m.bin(p, 1), m.bin(p, 2)); }
     void merge(const BinSet& o, unsigned bins);
+    // Empties the first `bins` bins of every axis and the summary (cheaper than
+    // a fresh set when few of the kMaxBins are in use).
+    void clear(unsigned bins) {
+        for (auto& axis : bin) std::fill(axis.begin(), axis.begin() + bins, Bin{});
+        centre_bounds = box = Aabb{};
+        count = 0;
+    }
 };
 
 // Bins refs[0, n) with mapping m into a fresh set.

@@ -20,26 +20,29 @@ void BinningUnit::run() {
     const int a = static_cast<int>(m_axis);
     for (;;) {
         const PrimTok t = in_prims.read();
-        BinnedTok out{static_cast<uint8_t>(m_axis), static_cast<uint8_t>(m_pu), t.last, t.count,
-                      t.prims, m_bins.data() + t.slot, t.job, 0};
-        if (t.count) {
-            const core::AxisMapping& m = t.job->map[t.right].axis[a];
-            for (uint32_t k = 0; k < t.count; ++k)
-                m_bins[t.slot + k] = static_cast<uint8_t>(m.bin(t.prims[k].centre_half()[a], bins));
-            m_stats.prims += t.count;
-            m_stats.busy_cycles += t.count;
+        // Each primitive into the child it goes to: the left or the right mapping.
+        for (int side = 0; side < 2; ++side) {
+            const PrimRun& r = t.run[side];
+            const core::AxisMapping& m = t.job->map[side].axis[a];
+            for (uint32_t k = 0; k < r.count; ++k)
+                m_bins[r.slot + k] = static_cast<uint8_t>(m.bin(r.prims[k].centre_half()[a], bins));
+        }
+        if (const uint32_t n = t.count()) {
+            m_stats.prims += n;
+            m_stats.busy_cycles += n;
             // One primitive per cycle from arrival; a run whose producer paced it
             // (t.produced) has been binned as it was produced, so it ends then.
             if (t.produced) m_clk.wait_until(t.produced);
-            else m_clk.wait_cycles(t.count);
+            else m_clk.wait_cycles(n);
         }
-        out.ready = m_clk.now() + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
-        if (t.last) {
-            // The end of a job closes both calculators of the thread's pair.
-            out_binned[2 * t.thread]->write(out);
-            out_binned[2 * t.thread + 1]->write(out);
-        } else {
-            out_binned[2 * t.thread + t.right]->write(out);
+        const uint64_t ready = m_clk.now() + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
+        // To the thread's left and right calculators; the end of a job closes both.
+        for (int side = 0; side < 2; ++side) {
+            const PrimRun& r = t.run[side];
+            if (r.count || t.last)
+                out_binned[2 * t.thread + side]->write(BinnedTok{static_cast<uint8_t>(m_axis), static_cast<uint8_t>(m_pu),
+                                                                 t.last, r.count, r.prims, m_bins.data() + r.slot, t.job,
+                                                                 ready});
         }
     }
 }

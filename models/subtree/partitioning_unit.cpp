@@ -61,15 +61,15 @@ void PartitioningUnit::stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_
     if (m_cfg.fidelity == Fidelity::detailed) {
         for (uint32_t i = 0; i < n; ++i) {
             const core::PrimRef* p = &m_buf.read(side, lo + i);
-            send(PrimTok{j.thread, 0, false, 1, side * cap + lo + i, p, j.job});
+            send(PrimTok{j.thread, false, {{p, 1, side * cap + lo + i}, {}}, j.job});
             work(1);
         }
-    } else if (n) {
+        send(PrimTok{j.thread, true, {}, j.job});
+    } else {
         const core::PrimRef* p = m_buf.read_run(side, lo, n);
-        send(PrimTok{j.thread, 0, false, n, side * cap + lo, p, j.job});
+        send(PrimTok{j.thread, true, {{p, n, side * cap + lo}, {}}, j.job});
         work(n);
     }
-    send(PrimTok{j.thread, 0, true, 0, 0, nullptr, j.job});
 }
 
 uint32_t PartitioningUnit::partition(const PuJob& j) {
@@ -85,21 +85,24 @@ uint32_t PartitioningUnit::partition(const PuJob& j) {
             const bool left = job.split.goes_left(p, bins);
             const uint32_t addr = left ? lower++ : --upper;
             m_buf.write(dst, addr, p);
-            send(PrimTok{j.thread, uint8_t(!left), false, 1, dst * cap + addr, m_buf.at(dst, addr), j.job});
+            PrimTok t{j.thread, false, {}, j.job};
+            t.run[!left] = PrimRun{m_buf.at(dst, addr), 1, dst * cap + addr};
+            send(t);
             work(1);
         }
-    } else if (hi > lo) {
+        send(PrimTok{j.thread, true, {}, j.job});
+    } else {
         const core::PrimRef* in = m_buf.read_run(src, lo, hi - lo);
         core::PrimRef* out = m_buf.write_run(dst, lo, hi - lo);
         for (uint32_t i = 0; i < hi - lo; ++i) {
             const bool left = job.split.goes_left(in[i], bins);
             out[(left ? lower++ : --upper) - lo] = in[i];
         }
-        if (lower > lo) send(PrimTok{j.thread, 0, false, lower - lo, dst * cap + lo, m_buf.at(dst, lo), j.job});
-        if (hi > upper) send(PrimTok{j.thread, 1, false, hi - upper, dst * cap + upper, m_buf.at(dst, upper), j.job});
+        send(PrimTok{j.thread, true, {{lower > lo ? m_buf.at(dst, lo) : nullptr, lower - lo, dst * cap + lo},
+                                      {hi > upper ? m_buf.at(dst, upper) : nullptr, hi - upper, dst * cap + upper}},
+                     j.job});
         work(hi - lo);
     }
-    send(PrimTok{j.thread, 0, true, 0, 0, nullptr, j.job});
     return lower - lo;
 }
 

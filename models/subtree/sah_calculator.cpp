@@ -23,7 +23,7 @@ void SahCalculator::run() {
     for (auto& in : in_binned) any |= in->data_written_event();
     for (;;) {
         // One node: accumulate until every binning unit has closed it.
-        m_acc = core::BinSet{};
+        m_acc.clear(m_cfg.build.bins);
         unsigned closed = 0;
         const ThreadJob* job = nullptr;
         uint64_t accumulated = 0;

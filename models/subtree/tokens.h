@@ -49,19 +49,27 @@ struct PuDone {
     uint32_t left_count = 0;  // primitives it wrote at its lower register
 };
 
-// Partitioning unit -> binning unit: primitives [prims, prims + count), all on
-// one side (left or right child). `last` closes the job (count may be 0).
+// Primitives [prims, prims + count) of one side; `slot` is the buffer slot of
+// prims[0] (for a subtree builder side * capacity + address).
+struct PrimRun {
+    const core::PrimRef* prims = nullptr;
+    uint32_t count = 0;
+    uint32_t slot = 0;
+};
+
+// Partitioning unit -> binning unit: primitives going to the left child
+// (run[0]) and to the right child (run[1]); `last` closes the job. The detailed
+// level sends one primitive per token and an empty closing token; the
+// transaction level one token per job with both runs and `last` set.
 struct PrimTok {
     uint16_t thread = 0;
-    uint8_t right = 0;
     bool last = false;
-    uint32_t count = 0;
-    uint32_t slot = 0;  // buffer slot of prims[0]: side * capacity + address
-    const core::PrimRef* prims = nullptr;
+    PrimRun run[2];
     const ThreadJob* job = nullptr;
     // Cycle the run's last primitive left its producer, which paced the run at no
     // more than one per cycle; 0: the run arrives at once and the binning unit paces it.
     uint64_t produced = 0;
+    uint32_t count() const { return run[0].count + run[1].count; }
 };
 
 // Binning unit -> SAH calculator: the same run with its bins on one axis.
@@ -109,7 +117,7 @@ struct IdTok {
 // sc_fifo needs operator<< for its print(); these are never printed in practice.
 inline std::ostream& operator<<(std::ostream& o, const PuJob& t) { return o << "PuJob{" << t.thread << "}"; }
 inline std::ostream& operator<<(std::ostream& o, const PuDone& t) { return o << "PuDone{" << t.thread << "}"; }
-inline std::ostream& operator<<(std::ostream& o, const PrimTok& t) { return o << "PrimTok{" << t.count << "}"; }
+inline std::ostream& operator<<(std::ostream& o, const PrimTok& t) { return o << "PrimTok{" << t.count() << "}"; }
 inline std::ostream& operator<<(std::ostream& o, const BinnedTok& t) { return o << "BinnedTok{" << t.count << "}"; }
 inline std::ostream& operator<<(std::ostream& o, const SplitTok& t) { return o << "SplitTok{" << t.count << "}"; }
 inline std::ostream& operator<<(std::ostream& o, const NodeRec& t) { return o << "NodeRec{" << t.id << "}"; }

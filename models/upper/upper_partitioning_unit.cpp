@@ -105,12 +105,10 @@ void UpperPartitioningUnit::run() {
             case JobKind::rebin: {
                 end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t) {
                     m_left.push_back(p);
-                    if (m_detailed)
-                        send(PrimTok{0, 0, false, 1, uint32_t(m_left.size() - 1), &m_left.back(), &job, 0});
+                    if (m_detailed) send(PrimTok{0, false, {{&m_left.back(), 1, uint32_t(m_left.size() - 1)}, {}}, &job, 0});
                 });
-                if (!m_detailed && !m_left.empty())
-                    send(PrimTok{0, 0, false, uint32_t(m_left.size()), 0, m_left.data(), &job, end});
-                send(PrimTok{0, 0, true, 0, 0, nullptr, &job, end});
+                if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
+                else send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0}, {}}, &job, end});
                 done.left_count = hi - lo;
                 break;
             }
@@ -153,9 +151,10 @@ void UpperPartitioningUnit::run() {
                         m_right.push_back(p);
                     }
                     if (m_detailed) {
-                        const core::PrimRef* q = left ? &m_left.back() : &m_right.back();
-                        const uint32_t slot = left ? uint32_t(m_left.size() - 1) : uint32_t(cap + m_right.size() - 1);
-                        send(PrimTok{0, uint8_t(!left), false, 1, slot, q, &job, 0});
+                        PrimTok tok{0, false, {}, &job, 0};
+                        tok.run[!left] = left ? PrimRun{&m_left.back(), 1, uint32_t(m_left.size() - 1)}
+                                              : PrimRun{&m_right.back(), 1, uint32_t(cap + m_right.size() - 1)};
+                        send(tok);
                     }
                     if (lbuf.size() == std::size_t(m_per_burst) * m_rec) flush_left(t + 1);
                     if (rbuf.size() == std::size_t(m_per_burst) * m_rec) {
@@ -166,12 +165,10 @@ void UpperPartitioningUnit::run() {
                 flush_left(end);
                 flush_right(end);
                 (void)rbuf_top;
-                if (!m_detailed) {
-                    if (!m_left.empty()) send(PrimTok{0, 0, false, uint32_t(m_left.size()), 0, m_left.data(), &job, end});
-                    if (!m_right.empty())
-                        send(PrimTok{0, 1, false, uint32_t(m_right.size()), uint32_t(cap), m_right.data(), &job, end});
-                }
-                send(PrimTok{0, 0, true, 0, 0, nullptr, &job, end});
+                if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
+                else
+                    send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0},
+                                           {m_right.data(), uint32_t(m_right.size()), uint32_t(cap)}}, &job, end});
                 done.left_count = lower - lo;
                 break;
             }

@@ -48,9 +48,9 @@ TEST_F(BinningUnitTest, EdgeCentresOnX) {
     // A boundary, the max face, the min face, the middle of a bin; then the same on the right child.
     const std::vector<core::PrimRef> prims{point(4, 0, 0),  point(16, 0, 0), point(0, 0, 0),
                                            point(9.5f, 0, 0), point(18, 0, 0), point(48, 0, 0)};
-    b.todo.push_back(hw::PrimTok{0, 0, false, 4, 0, prims.data(), &job});
-    b.todo.push_back(hw::PrimTok{0, 1, false, 2, 4, prims.data() + 4, &job});
-    b.todo.push_back(hw::PrimTok{0, 0, true, 0, 0, nullptr, &job});
+    b.todo.push_back(hw::PrimTok{0, false, {{prims.data(), 4, 0}, {}}, &job});
+    b.todo.push_back(hw::PrimTok{0, false, {{}, {prims.data() + 4, 2, 4}}, &job});
+    b.todo.push_back(hw::PrimTok{0, true, {}, &job});
     sc_core::sc_start();
     ASSERT_EQ(b.sinks[0]->got.size(), 2u);  // the run and the close
     ASSERT_EQ(b.sinks[1]->got.size(), 2u);
@@ -68,7 +68,7 @@ TEST_F(BinningUnitTest, ZeroExtentAxisBinsToZero) {
     hw::ThreadJob job;
     job.map[0] = core::BinMapping::of_node(core::Aabb{{0, 0, 5}, {16, 1, 5}}, 16);
     const std::vector<core::PrimRef> prims{point(1, 0, 5), point(15, 1, 5)};
-    b.todo.push_back(hw::PrimTok{0, 0, false, 2, 0, prims.data(), &job});
+    b.todo.push_back(hw::PrimTok{0, false, {{prims.data(), 2, 0}, {}}, &job});
     sc_core::sc_start();
     ASSERT_EQ(b.sinks[0]->got.size(), 1u);
     EXPECT_EQ(b.sinks[0]->got[0].token.bins[0], 0);
@@ -81,7 +81,7 @@ TEST_F(BinningUnitTest, OnePerCycleThroughAPipeline) {
     hw::ThreadJob job;
     job.map[0] = core::BinMapping::of_node(core::Aabb{{0, 0, 0}, {16, 1, 1}}, 16);
     std::vector<core::PrimRef> prims(10, point(3, 0, 0));
-    b.todo.push_back(hw::PrimTok{0, 0, false, 10, 0, prims.data(), &job});
+    b.todo.push_back(hw::PrimTok{0, false, {{prims.data(), 10, 0}, {}}, &job});
     sc_core::sc_start();
     ASSERT_EQ(b.sinks[0]->got.size(), 1u);
     // Ten cycles of work; the last bin leaves after the buffer and binning latencies.

@@ -83,7 +83,7 @@ TEST_P(PartitioningUnitTest, SplitsBothSidesWithLowerAndUpperRegisters) {
     // Every primitive reached every binning unit, on the right side, then the close.
     for (const auto& sink : b.prim_sinks) {
         uint32_t left = 0, right = 0;
-        for (const auto& it : sink->got) (it.token.right ? right : left) += it.token.count;
+        for (const auto& it : sink->got) left += it.token.run[0].count, right += it.token.run[1].count;
         EXPECT_EQ(left, 3u);
         EXPECT_EQ(right, 5u);
         ASSERT_FALSE(sink->got.empty());
@@ -101,11 +101,12 @@ TEST_P(PartitioningUnitTest, AllOnOneSideLeavesTheOtherEmpty) {
     EXPECT_EQ(b.finished[0].first.left_count, 8u);
     EXPECT_EQ(b.finished[1].first.left_count, 0u);
     EXPECT_EQ(b.finished[1].second, 9u + 1u + 6u);
-    for (const auto& it : b.prim_sinks[0]->got) {
-        if (it.token.right) {
-            EXPECT_GT(it.token.count, 0u) << "no empty runs are sent";
-        }
-    }
+    // All eight went left in the first job and right in the second.
+    uint32_t left = 0, right = 0, closes = 0;
+    for (const auto& it : b.prim_sinks[0]->got) left += it.token.run[0].count, right += it.token.run[1].count, closes += it.token.last;
+    EXPECT_EQ(left, 8u);
+    EXPECT_EQ(right, 6u);
+    EXPECT_EQ(closes, 2u);
 }
 
 TEST_P(PartitioningUnitTest, EmptyRangeOnlyClosesTheJob) {
@@ -150,8 +151,8 @@ TEST_P(PartitioningUnitTest, SetupStreamsWithoutWriting) {
     sc_core::sc_start();
     uint32_t n = 0;
     for (const auto& it : b.prim_sinks[2]->got) {
-        EXPECT_FALSE(it.token.right);
-        n += it.token.count;
+        EXPECT_EQ(it.token.run[1].count, 0u);
+        n += it.token.run[0].count;
     }
     EXPECT_EQ(n, 8u);
     EXPECT_EQ(b.buffers.writes(1), 0u);

@@ -124,7 +124,7 @@ TEST_P(UpperPuTest, PartitionLandsInTheOtherRamInBursts) {
     EXPECT_EQ(written, 40u * 28u);
     // Every primitive reached the binning units on its side.
     uint32_t l = 0, rr = 0;
-    for (const auto& it : bench.prim_sinks[0]->got) (it.token.right ? rr : l) += it.token.count;
+    for (const auto& it : bench.prim_sinks[0]->got) l += it.token.run[0].count, rr += it.token.run[1].count;
     EXPECT_EQ(l, 15u);
     EXPECT_EQ(rr, 25u);
 }

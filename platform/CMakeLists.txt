@@ -5,6 +5,8 @@ add_library(bvh_report STATIC
   report/build_report.cpp
   report/hw_summary.cpp
   report/hw_report.cpp
+  report/paper_comparison.cpp
+  trace/trace_writer.cpp
 )
 target_include_directories(bvh_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvh_report PUBLIC bvh_core bvh_models nlohmann_json::nlohmann_json PRIVATE bvhsim_warnings)

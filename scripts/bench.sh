@@ -9,3 +9,6 @@ echo "## Reference and sweep builders"
 echo
 echo "## Subtree-builder simulation speed"
 ./build/tests/bench/bench_subtree "$scenes" 3
+echo
+echo "## Simulator speed against Embree (the Dragon)"
+python3 scripts/bench_speed.py "$scenes/stanford_dragon_871k.glb"

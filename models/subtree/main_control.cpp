@@ -54,6 +54,8 @@ void MainControl::load() {
         if (r.last) break;
     }
     m_stats.load_cycles += m_clk.now() - start;
+    if (m_activity) m_activity->span(name(), "load subtree", start, m_clk.now());
+    m_build_start = m_clk.now();
     root.count = m_prims;
     root.state = root.count > m_cfg.build.max_leaf ? NodeState::setup : NodeState::leaf;
     m_threads[0].cur = root;
@@ -76,6 +78,7 @@ void MainControl::run() {
         m_prims = 0;
         const uint64_t start = m_clk.now();
         build_one();
+        if (m_activity) m_activity->span(name(), "build subtree", m_build_start, m_clk.now());
         m_stats.busy_cycles += m_clk.now() - start;
         ++m_stats.subtrees;
         m_finished = true;

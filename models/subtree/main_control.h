@@ -5,6 +5,7 @@
 // next thread round-robin instead of stalling for a split.
 #pragma once
 
+#include "sim/activity.h"
 #include "sim/clock_domain.h"
 #include "subtree/buffer_pair.h"
 #include "subtree/subtree_config.h"
@@ -56,6 +57,8 @@ public:
                 const sim::ClockDomain& clk, std::vector<std::unique_ptr<BufferPair>>& buffers);
 
     const Stats& stats() const { return m_stats; }
+    // Spans: each subtree's load and build, under the builder's name.
+    void set_activity_sink(sim::ActivitySink* s) { m_activity = s; }
     bool finished() const { return m_finished; }  // idle: no subtree in progress
     uint32_t primitives() const { return m_prims; }
     std::string state() const;  // for a stuck simulation: what each thread waits for
@@ -99,7 +102,9 @@ private:
     uint32_t m_next_id = 0, m_prims = 0;
     bool m_finished = true;
     uint32_t m_tag = 0;
+    uint64_t m_build_start = 0;
     Stats m_stats;
+    sim::ActivitySink* m_activity = nullptr;
 };
 
 }  // namespace bvh::hw

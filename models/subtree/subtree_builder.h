@@ -35,6 +35,7 @@ public:
     const SubtreeConfig& config() const { return m_cfg; }
     const sim::ClockDomain& clock() const { return m_clk; }
     const MainControl& control() const { return *m_control; }
+    MainControl& control_mut() { return *m_control; }
     const std::vector<std::unique_ptr<BufferPair>>& buffers() const { return m_buffers; }
     const std::vector<std::unique_ptr<PartitioningUnit>>& partitioning_units() const { return m_pus; }
     const std::vector<std::unique_ptr<BinningUnit>>& binning_units() const { return m_binning; }

@@ -21,6 +21,16 @@ SubtreeConfig unit_config(const HwConfig& cfg) {
 }
 }  // namespace
 
+std::vector<std::string> initiator_names(const HwConfig& cfg) {
+    std::vector<std::string> n{"host"};
+    for (unsigned r = 0; r < cfg.ram_pairs; ++r) {
+        n.push_back("upper.pu_" + std::to_string(r) + ".mem_a");
+        n.push_back("upper.pu_" + std::to_string(r) + ".mem_b");
+    }
+    n.push_back("tree_writer");
+    return n;
+}
+
 template <class T>
 sc_core::sc_fifo<T>& HwBuilder::fifo(Fifos<T>& v, const std::string& n, unsigned depth) {
     v.push_back(std::make_unique<sc_core::sc_fifo<T>>(n.c_str(), static_cast<int>(depth)));
@@ -40,16 +50,14 @@ HwBuilder::HwBuilder(const sc_core::sc_module_name& name, const HwConfig& cfg, u
     // The tree goes above the partition area of its channel.
     m_tree_base = (share * m_cfg.prim_record_bytes + 63) / 64 * 64;
 
-    m_initiators.push_back("host");
+    m_initiators = bvh::hw::initiator_names(m_cfg);
     for (unsigned c = 0; c < m_cfg.channels(); ++c) {
         m_channels.push_back(std::make_unique<mem::DramChannel>(("dram_" + std::to_string(c)).c_str(), c, m_cfg.dram));
         if (c == m_cfg.tree_channel) m_channels.back()->set_footprint_limit(m_tree_base);
     }
     for (unsigned r = 0; r < R; ++r) {
         const std::string s = std::to_string(r);
-        const unsigned ia = static_cast<unsigned>(m_initiators.size());
-        m_initiators.push_back("upper.pu_" + s + ".mem_a");
-        m_initiators.push_back("upper.pu_" + s + ".mem_b");
+        const unsigned ia = 1 + 2 * r;  // as initiator_names() numbers them
         m_upper_pus.push_back(std::make_unique<UpperPartitioningUnit>(("upper_pu_" + s).c_str(), r, m_cfg, m_clk,
                                                                       share, ia, ia + 1));
         m_upper_pus.back()->mem_a.socket.bind(m_channels[2 * r]->target_socket);
@@ -65,7 +73,6 @@ HwBuilder::HwBuilder(const sc_core::sc_module_name& name, const HwConfig& cfg, u
     m_dispatcher = std::make_unique<WorkDispatcher>("dispatcher", R, S);
     for (unsigned k = 0; k < S; ++k)
         m_subtrees.push_back(std::make_unique<SubtreeBuilder>(("subtree_" + std::to_string(k)).c_str(), m_cfg.subtree));
-    m_initiators.push_back("tree_writer");
     m_writer = std::make_unique<DramTreeWriter>("tree_writer", m_cfg, m_clk, m_tree_base,
                                                 static_cast<unsigned>(m_initiators.size() - 1));
     m_writer->mem.socket.bind(m_channels[m_cfg.tree_channel]->target_socket);
@@ -146,6 +153,12 @@ void HwBuilder::load_scene(const std::vector<core::PrimRef>& prims) {
     // The host computes the scene's AABB as it writes it (an assumption: a
     // register of the builder, as the subtree builder's root AABB is, §3.2).
     m_upper->set_scene(per_pair, box);
+}
+
+void HwBuilder::set_activity_sink(sim::ActivitySink* s) {
+    for (auto& pu : m_upper_pus) pu->set_activity_sink(s);
+    m_upper->set_activity_sink(s);
+    for (auto& sb : m_subtrees) sb->control_mut().set_activity_sink(s);
 }
 
 core::Bvh HwBuilder::read_tree() const {

@@ -8,6 +8,7 @@
 #include "core/bvh.h"
 #include "core/prim_ref.h"
 #include "memory/dram_channel.h"
+#include "sim/activity.h"
 #include "sim/clock_domain.h"
 #include "subtree/binning_unit.h"
 #include "subtree/sah_calculator.h"
@@ -26,6 +27,9 @@
 
 namespace bvh::hw {
 
+// Names of the DRAM initiators, indexed by their InitiatorTag id.
+std::vector<std::string> initiator_names(const HwConfig& cfg);
+
 class HwBuilder : public sc_core::sc_module {
 public:
     // `prims`: the scene size, which sizes the staging of the upper builder and
@@ -40,6 +44,7 @@ public:
 
     bool done() const { return m_writer->done(); }
     std::string state() const;  // what each part waits for, for a stuck simulation
+    void set_activity_sink(sim::ActivitySink* s);
 
     const HwConfig& config() const { return m_cfg; }
     const sim::ClockDomain& clock() const { return m_clk; }

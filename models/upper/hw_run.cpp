@@ -72,7 +72,8 @@ HwReport collect(const HwBuilder& b) {
 
 }  // namespace
 
-HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink) {
+HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink,
+                sim::ActivitySink* activity) {
     if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
     const auto problems = cfg.problems(prims.size());
     if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
@@ -84,6 +85,7 @@ HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, me
         builder.load_scene(prims);
         if (sink)
             for (const auto& ch : builder.channels()) ch->set_sink(sink);
+        if (activity) builder.set_activity_sink(activity);
         try {
             sc_core::sc_start();
         } catch (const sc_core::sc_report& e) {

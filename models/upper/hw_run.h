@@ -6,6 +6,7 @@
 #include "core/bvh.h"
 #include "core/prim_ref.h"
 #include "memory/transaction_record.h"
+#include "sim/activity.h"
 #include "subtree/subtree_run.h"
 #include "upper/hw_config.h"
 
@@ -56,7 +57,9 @@ struct HwResult {
 // Throws std::invalid_argument for a bad configuration (naming the parameter)
 // or a scene that does not fit, std::runtime_error for a run that stopped
 // unfinished or a TLM error (naming the unit and the cause).
-// `sink`, when given, receives every DRAM transaction (trace dumps).
-HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink = nullptr);
+// `sink`, when given, receives every DRAM transaction, `activity` the units'
+// busy spans (trace dumps).
+HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink = nullptr,
+                sim::ActivitySink* activity = nullptr);
 
 }  // namespace bvh::hw

@@ -87,6 +87,8 @@ unsigned UpperControl::wait_for_idle_builder() {
         for (unsigned k = 0; k < m_cfg.subtree_builders; ++k)
             if (m_idle[k]) {
                 m_stats.idle_wait_cycles += m_clk.now() - from;
+                if (m_activity && m_clk.now() > from)
+                    m_activity->span(name(), "stall: no idle subtree builder", from, m_clk.now());
                 m_waiting = "nothing";
                 return k;
             }

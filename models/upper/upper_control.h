@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/aabb.h"
+#include "sim/activity.h"
 #include "sim/clock_domain.h"
 #include "subtree/tokens.h"
 #include "upper/handoff.h"
@@ -40,6 +41,7 @@ public:
     // primitives each pair's first channel holds, and the scene's AABB.
     void set_scene(const std::vector<uint32_t>& per_pair, const core::Aabb& box);
     const Stats& stats() const { return m_stats; }
+    void set_activity_sink(sim::ActivitySink* s) { m_activity = s; }
     bool finished() const { return m_finished; }
     std::string state() const;
 
@@ -74,6 +76,7 @@ private:
     bool m_finished = false;
     std::string m_waiting = "not started";
     Stats m_stats;
+    sim::ActivitySink* m_activity = nullptr;
 };
 
 }  // namespace bvh::hw

@@ -204,6 +204,10 @@ void UpperPartitioningUnit::run() {
         }
         // The node is done when its last primitive is processed and written back.
         m_clk.wait_until(std::max(end, writes_done));
+        if (m_activity) {
+            static const char* const kNames[] = {"setup", "partition", "rebin", "leaf", "handoff"};
+            m_activity->span(name(), kNames[static_cast<int>(job.kind)], t0 - m_cfg.subtree.thread_switch_cycles, m_clk.now());
+        }
         out_done->write(done);
     }
 }

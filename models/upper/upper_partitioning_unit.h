@@ -10,6 +10,7 @@
 
 #include "core/prim_ref.h"
 #include "memory/mem_port.h"
+#include "sim/activity.h"
 #include "sim/clock_domain.h"
 #include "subtree/tokens.h"
 #include "upper/handoff.h"
@@ -42,6 +43,7 @@ public:
     UpperPartitioningUnit(const sc_core::sc_module_name& name, unsigned pair, const HwConfig& cfg,
                           const sim::ClockDomain& clk, std::size_t slots, unsigned initiator_a, unsigned initiator_b);
     const Stats& stats() const { return m_stats; }
+    void set_activity_sink(sim::ActivitySink* s) { m_activity = s; }
 
 private:
     // One pass over the node's share: bursts read with read-ahead, `visit(prim, cycle)`
@@ -65,6 +67,7 @@ private:
     std::vector<uint8_t> m_burst;
     std::vector<uint64_t> m_ready, m_done_at;
     Stats m_stats;
+    sim::ActivitySink* m_activity = nullptr;
 };
 
 }  // namespace bvh::hw

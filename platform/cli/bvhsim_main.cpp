@@ -11,9 +11,12 @@
 #include "report/build_report.h"
 #include "report/hw_report.h"
 #include "report/hw_summary.h"
+#include "report/paper_comparison.h"
 #include "report/tree_json.h"
 #include "scenes/builtin_scenes.h"
 #include "subtree/subtree_run.h"
+#include "trace/trace_writer.h"
+#include "upper/hw_builder.h"
 #include "upper/hw_run.h"
 
 #include <CLI/CLI.hpp>
@@ -35,13 +38,14 @@ using namespace bvh;
 
 struct Options {
     std::string scene = "default";
-    std::string builder = "reference";
+    std::string builder = "hw";
     hw::HwConfig whole;                    // --builder hw; whole.subtree is the subtree builders'
     hw::SubtreeConfig& hw = whole.subtree;  // hw.build holds the shared build parameters
     std::string fidelity = "both";
     bool no_sweep = false;
     bool list_scenes = false;
-    std::string json_path, tree_path;
+    std::string json_path, tree_path, trace_dir;
+    uint64_t trace_window = 1000;
 };
 
 template <class F>
@@ -95,13 +99,26 @@ int run(const Options& o) {
         if (a == b) return {};
         return std::string("the ") + to_string(f) + " level built another tree: " + core::first_difference(a, b);
     };
+    std::unique_ptr<trace::TraceWriter> tracer;
+    if (!o.trace_dir.empty()) {
+        if (o.builder != "hw") return fail(1, "--trace needs --builder hw (the DRAM is modelled there)");
+        try {
+            tracer = std::make_unique<trace::TraceWriter>(o.trace_dir, hw::initiator_names(o.whole),
+                                                          o.whole.channels(), o.whole.subtree.clock_period_ns,
+                                                          o.trace_window);
+        } catch (const std::exception& e) {
+            return fail(4, e.what());
+        }
+    }
     if (o.builder == "hw") {
         for (hw::Fidelity f : runs) {
             hw::HwConfig cfg = o.whole;
             cfg.subtree.fidelity = f;
             hw::HwResult r;
             try {
-                r = hw::run_hw(prims, cfg);
+                // The trace is of the first (reported) level.
+                trace::TraceWriter* t = hw_levels.empty() ? tracer.get() : nullptr;
+                r = hw::run_hw(prims, cfg, t, t);
             } catch (const std::invalid_argument& e) {
                 return fail(2, scene.name + ": " + e.what());
             }
@@ -156,17 +173,27 @@ int run(const Options& o) {
         rep.sweep_tree = core::measure_tree(sweep, o.hw.build);
     }
 
+    // Beside the paper: our figures for a scene that stands in for one of its own.
+    std::optional<report::PaperFigures> paper;
+    double paper_ms = 0.0, paper_mb = 0.0;
+    if (!hw_levels.empty() && report::is_standard_instantiation(o.whole)) {
+        paper = report::paper_figures_for(scene.name);
+        paper_ms = hw_levels.front().milliseconds;
+        paper_mb = double(hw_levels.front().bytes_read + hw_levels.front().bytes_written) / 1e6;
+    }
     try {
         if (!o.tree_path.empty()) {
             report::AtomicFile f(o.tree_path);
             report::write_tree_json(f.stream(), bvh, prims.size());
             f.commit();
         }
+        if (tracer) tracer->finish();
         if (!o.json_path.empty()) {
             report::AtomicFile f(o.json_path);
             nlohmann::json j = rep.to_json();
             if (!levels.empty()) j["hardware"] = report::subtree_json(levels);
             if (!hw_levels.empty()) j["hardware"] = report::hw_json(hw_levels);
+            if (paper) j["paper_comparison"] = report::paper_comparison_json(*paper, paper_ms, paper_mb, rep.sah_percent_of_sweep());
             f.stream() << j.dump(2) << '\n';
             f.commit();
         }
@@ -176,6 +203,7 @@ int run(const Options& o) {
     rep.print(std::cout);
     report::print_subtree(std::cout, levels);
     report::print_hw(std::cout, hw_levels);
+    if (paper) report::print_paper_comparison(std::cout, *paper, paper_ms, paper_mb, rep.sah_percent_of_sweep());
     return 0;
 }
 
@@ -215,6 +243,9 @@ int main(int argc, char** argv) {
     app.add_flag("--no-sweep", o.no_sweep, "do not build the sweep tree for the SAH comparison");
     app.add_option("--json", o.json_path, "write every figure as JSON to this file");
     app.add_option("--tree-out", o.tree_path, "write the tree as bvhsim-tree-1 JSON to this file");
+    app.add_option("--trace", o.trace_dir,
+                   "write trace dumps into this folder: transactions.csv, bandwidth.csv, activity.json (--builder hw)");
+    app.add_option("--trace-window", o.trace_window, "bandwidth window in cycles")->capture_default_str()->check(CLI::PositiveNumber);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

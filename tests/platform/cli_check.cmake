@@ -1,5 +1,6 @@
 # Runs CMD ("|"-separated) and checks: RC 0 or nonzero; REGEX against
-# stdout+stderr; FILE exists and is a bvhsim-tree-1 document; NO_FILE absent.
+# stdout+stderr; FILE exists and is a bvhsim-tree-1 document; NO_FILE absent;
+# FILE_EXISTS exists.
 string(REPLACE "|" ";" cmd "${CMD}")
 if(NO_FILE)
   file(REMOVE "${NO_FILE}")
@@ -33,5 +34,8 @@ if(FILE)
   if(NOT format STREQUAL "bvhsim-tree-1" OR nodes LESS 1)
     message(FATAL_ERROR "${FILE}: not a bvhsim-tree-1 tree (format '${format}', ${nodes} nodes)")
   endif()
+endif()
+if(FILE_EXISTS AND NOT EXISTS "${FILE_EXISTS}")
+  message(FATAL_ERROR "${FILE_EXISTS} was not written")
 endif()
 message(STATUS "ok (exit ${rc})")

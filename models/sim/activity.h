@@ -1,0 +1,18 @@
+// Where units report what they were busy with, for the trace dumps (a
+// Chrome/Perfetto trace of unit activity). Off unless the platform sets a sink,
+// so it costs nothing otherwise.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace bvh::sim {
+
+class ActivitySink {
+public:
+    virtual ~ActivitySink() = default;
+    // `unit` was doing `what` from cycle `begin` to `end` (exclusive).
+    virtual void span(const std::string& unit, const char* what, uint64_t begin, uint64_t end) = 0;
+};
+
+}  // namespace bvh::sim

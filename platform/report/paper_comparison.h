@@ -1,0 +1,34 @@
+// The paper's own figures (Doyle et al. 2013, Table 1 and Table 2, standard
+// instantiation at 500 MHz) for the scenes that stand in for its test scenes
+// (../shared/scenes/README.md), printed beside ours.
+#pragma once
+
+#include "upper/hw_config.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace bvh::report {
+
+struct PaperFigures {
+    const char* paper_scene;  // the paper's name
+    const char* our_scene;    // scene name (file name or built-in) that stands in
+    bool same_model;          // the very model the paper used, not a stand-in
+    double ms, megabytes;     // Table 1: build time, bandwidth usage (reads and writes)
+    double sah_percent;       // Table 2: SAH cost as % of a sweep build
+};
+
+// The paper's figures for a scene, if it stands in for one of the paper's.
+std::optional<PaperFigures> paper_figures_for(const std::string& scene_name);
+// True when `c` is the paper's standard instantiation (§4).
+bool is_standard_instantiation(const hw::HwConfig& c);
+
+void print_paper_comparison(std::ostream& out, const PaperFigures& p, double ms, double megabytes,
+                            std::optional<double> sah_percent);
+nlohmann::json paper_comparison_json(const PaperFigures& p, double ms, double megabytes,
+                                     std::optional<double> sah_percent);
+
+}  // namespace bvh::report

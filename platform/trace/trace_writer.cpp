@@ -1,0 +1,118 @@
+#include "trace/trace_writer.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace bvh::trace {
+
+namespace fs = std::filesystem;
+
+namespace {
+const char* kFiles[] = {"transactions.csv", "bandwidth.csv", "activity.json"};
+
+std::string json_string(const std::string& s) {
+    std::string o = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') o += '\\';
+        o += c;
+    }
+    return o + "\"";
+}
+}  // namespace
+
+TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initiators, unsigned channels,
+                         double clock_ns, uint64_t window_cycles)
+    : m_dir(dir), m_initiators(std::move(initiators)), m_channels(channels), m_clock_ns(clock_ns),
+      m_window(window_cycles ? window_cycles : 1) {
+    std::error_code ec;
+    fs::create_directories(m_dir, ec);
+    if (ec || !fs::is_directory(m_dir)) throw std::runtime_error(m_dir + ": cannot create the trace folder");
+    m_csv.open(path("transactions.csv", true));
+    m_json.open(path("activity.json", true));
+    if (!m_csv || !m_json) throw std::runtime_error(m_dir + ": cannot write trace files there");
+    m_csv << "request_cycle,start_cycle,end_cycle,start_ns,channel,initiator,op,address,bytes\n";
+    m_json << "{\"displayTimeUnit\": \"ns\", \"traceEvents\": [\n";
+}
+
+TraceWriter::~TraceWriter() {
+    if (m_done) return;
+    m_csv.close();
+    m_json.close();
+    for (const char* f : kFiles) std::remove(path(f, true).c_str());
+}
+
+std::string TraceWriter::path(const char* name, bool tmp) const {
+    return (fs::path(m_dir) / name).string() + (tmp ? ".tmp" : "");
+}
+
+void TraceWriter::record(const mem::TransactionRecord& r) {
+    ++m_count;
+    const std::string& who = r.initiator < m_initiators.size() ? m_initiators[r.initiator] : "?";
+    m_csv << r.request_cycle << ',' << r.start_cycle << ',' << r.end_cycle << ',' << double(r.start_cycle) * m_clock_ns
+          << ',' << r.channel << ',' << who << ',' << (r.write ? 'W' : 'R') << ",0x" << std::hex << r.address
+          << std::dec << ',' << r.bytes << '\n';
+    // Spread the bytes over the data cycles they occupy, window by window.
+    const uint64_t cycles = r.end_cycle > r.start_cycle ? r.end_cycle - r.start_cycle : 1;
+    uint64_t left = r.bytes;
+    for (uint64_t c = r.start_cycle; left;) {
+        const uint64_t w = c / m_window, w_end = (w + 1) * m_window;
+        const uint64_t in_window = std::min(w_end, r.start_cycle + cycles) - c;
+        const uint64_t share = c + in_window >= r.start_cycle + cycles ? left : r.bytes * in_window / cycles;
+        auto& v = m_windows[w];
+        if (v.empty()) v.resize(m_channels, {0, 0});
+        if (r.channel < m_channels) v[r.channel][r.write] += share;
+        left -= share;
+        c += in_window;
+    }
+}
+
+unsigned TraceWriter::tid_of(const std::string& unit) {
+    auto it = m_tids.find(unit);
+    if (it != m_tids.end()) return it->second;
+    const unsigned tid = static_cast<unsigned>(m_tids.size()) + 1;
+    m_tids[unit] = tid;
+    m_json << (m_first_event ? "" : ",\n") << "{\"name\": \"thread_name\", \"ph\": \"M\", \"pid\": 1, \"tid\": " << tid
+           << ", \"args\": {\"name\": " << json_string(unit) << "}}";
+    m_first_event = false;
+    return tid;
+}
+
+void TraceWriter::span(const std::string& unit, const char* what, uint64_t begin, uint64_t end) {
+    const unsigned tid = tid_of(unit);
+    // Trace-event times are in microseconds.
+    m_json << ",\n{\"name\": " << json_string(what) << ", \"ph\": \"X\", \"pid\": 1, \"tid\": " << tid
+           << ", \"ts\": " << double(begin) * m_clock_ns * 1e-3 << ", \"dur\": " << double(end - begin) * m_clock_ns * 1e-3
+           << "}";
+}
+
+void TraceWriter::finish() {
+    std::ofstream bw(path("bandwidth.csv", true));
+    bw << "window_start_cycle,window_start_ns,channel,read_bytes,write_bytes,read_GBps,write_GBps\n";
+    const double seconds = double(m_window) * m_clock_ns * 1e-9;
+    for (const auto& [w, v] : m_windows)
+        for (unsigned c = 0; c < m_channels; ++c) {
+            bw << w * m_window << ',' << double(w * m_window) * m_clock_ns << ',' << c << ',' << v[c][0] << ','
+               << v[c][1] << ',' << double(v[c][0]) / seconds * 1e-9 << ',' << double(v[c][1]) / seconds * 1e-9 << '\n';
+            // Counter track per channel in the activity trace.
+            m_json << (m_first_event ? "" : ",\n") << "{\"name\": \"dram_" << c << " GB/s\", \"ph\": \"C\", \"pid\": 2, "
+                   << "\"ts\": " << double(w * m_window) * m_clock_ns * 1e-3 << ", \"args\": {\"read\": "
+                   << double(v[c][0]) / seconds * 1e-9 << ", \"write\": " << double(v[c][1]) / seconds * 1e-9 << "}}";
+            m_first_event = false;
+        }
+    m_json << "\n]}\n";
+    m_csv.flush();
+    m_json.flush();
+    bw.flush();
+    const bool ok = m_csv.good() && m_json.good() && bw.good();
+    m_csv.close();
+    m_json.close();
+    bw.close();
+    if (!ok) throw std::runtime_error(m_dir + ": writing the trace failed");
+    for (const char* f : kFiles)
+        if (std::rename(path(f, true).c_str(), path(f, false).c_str()) != 0)
+            throw std::runtime_error(m_dir + ": cannot rename " + f);
+    m_done = true;
+}
+
+}  // namespace bvh::trace

@@ -1,0 +1,53 @@
+// Bandwidth trace dumps (DESIGN.md "Outputs"), written into one folder:
+//   transactions.csv  every DRAM transaction, streamed to disk as it happens
+//   bandwidth.csv     bytes and GB/s per channel per window of `window` cycles
+//   activity.json     Chrome/Perfetto trace events: unit activity spans and the
+//                     bandwidth of each channel as counter tracks
+// Files are written under temporary names and renamed by finish(); a run that
+// fails (or never calls finish) leaves nothing behind.
+#pragma once
+
+#include "memory/transaction_record.h"
+#include "sim/activity.h"
+
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace bvh::trace {
+
+class TraceWriter : public mem::TransactionSink, public sim::ActivitySink {
+public:
+    // Throws std::runtime_error naming the folder when it cannot be written.
+    TraceWriter(const std::string& dir, std::vector<std::string> initiators, unsigned channels, double clock_ns,
+                uint64_t window_cycles);
+    ~TraceWriter() override;
+
+    void record(const mem::TransactionRecord& r) override;
+    void span(const std::string& unit, const char* what, uint64_t begin, uint64_t end) override;
+    void finish();  // throws std::runtime_error on a write error
+
+    uint64_t transactions() const { return m_count; }
+    // Bytes per (window, channel): [0] read, [1] written.
+    const std::map<uint64_t, std::vector<std::array<uint64_t, 2>>>& windows() const { return m_windows; }
+
+private:
+    std::string path(const char* name, bool tmp) const;
+    unsigned tid_of(const std::string& unit);
+
+    std::string m_dir;
+    std::vector<std::string> m_initiators;
+    unsigned m_channels;
+    double m_clock_ns;
+    uint64_t m_window;
+    std::ofstream m_csv, m_json;
+    bool m_first_event = true, m_done = false;
+    uint64_t m_count = 0;
+    std::map<uint64_t, std::vector<std::array<uint64_t, 2>>> m_windows;
+    std::map<std::string, unsigned> m_tids;
+};
+
+}  // namespace bvh::trace

@@ -158,6 +158,7 @@ void DramTreeWriter::run() {
     m_clk.wait_until(m_last_done);
     m_stats.done_cycle = m_clk.now();
     m_done = true;
+    m_done_event.notify(sc_core::SC_ZERO_TIME);
 }
 
 }  // namespace bvh::hw

@@ -35,6 +35,7 @@ public:
 
     void set_primitives(uint32_t n) { m_prims = n; }
     bool done() const { return m_done; }
+    const sc_core::sc_event& done_event() const { return m_done_event; }
     const Stats& stats() const { return m_stats; }
     uint64_t base() const { return m_base; }
 
@@ -72,6 +73,7 @@ private:
     Combiner m_nodes, m_ids;
     uint64_t m_last_done = 0;
     bool m_done = false;
+    sc_core::sc_event m_done_event;
     Stats m_stats;
 };
 

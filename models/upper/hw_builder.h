@@ -43,6 +43,9 @@ public:
     core::Bvh read_tree() const;
 
     bool done() const { return m_writer->done(); }
+    // Fires when the whole tree is in DRAM (the builder's interrupt).
+    const sc_core::sc_event& done_event() const { return m_writer->done_event(); }
+    mem::DramChannel& channel(unsigned c) { return *m_channels[c]; }
     std::string state() const;  // what each part waits for, for a stuck simulation
     void set_activity_sink(sim::ActivitySink* s);
 

@@ -9,9 +9,7 @@
 
 namespace bvh::hw {
 
-namespace {
-
-HwReport collect(const HwBuilder& b) {
+HwReport collect_report(const HwBuilder& b) {
     HwReport r;
     r.config = b.config();
     r.cycles = b.writer().stats().done_cycle;
@@ -70,8 +68,6 @@ HwReport collect(const HwBuilder& b) {
     return r;
 }
 
-}  // namespace
-
 HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink,
                 sim::ActivitySink* activity) {
     if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
@@ -95,7 +91,7 @@ HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, me
             throw std::runtime_error("hardware builder stopped unfinished at cycle " +
                                      std::to_string(builder.clock().now()) + ":" + builder.state());
         out.bvh = builder.read_tree();
-        out.report = collect(builder);
+        out.report = collect_report(builder);
         out.report.primitives = static_cast<uint32_t>(prims.size());
     }
     out.report.host_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -59,6 +59,10 @@ struct HwResult {
 // unfinished or a TLM error (naming the unit and the cause).
 // `sink`, when given, receives every DRAM transaction, `activity` the units'
 // busy spans (trace dumps).
+// The figures of a finished build (used by run_hw and by platform tops).
+class HwBuilder;
+HwReport collect_report(const HwBuilder& b);
+
 HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink = nullptr,
                 sim::ActivitySink* activity = nullptr);
 

@@ -17,6 +17,7 @@
 #include "subtree/subtree_run.h"
 #include "trace/trace_writer.h"
 #include "upper/hw_builder.h"
+#include "vp/platform_top.h"
 #include "upper/hw_run.h"
 
 #include <CLI/CLI.hpp>
@@ -46,6 +47,8 @@ struct Options {
     bool list_scenes = false;
     std::string json_path, tree_path, trace_dir;
     uint64_t trace_window = 1000;
+    vp::TraversalConfig traversal;
+    bool no_traversal = false;
 };
 
 template <class F>
@@ -89,6 +92,7 @@ int run(const Options& o) {
     core::Bvh bvh;
     std::vector<hw::SubtreeReport> levels;
     std::vector<hw::HwReport> hw_levels;
+    std::optional<vp::TraversalReport> traversal;
     // The requested level first; with "both", detailed (the accuracy reference) after.
     std::vector<hw::Fidelity> runs;
     if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
@@ -103,7 +107,7 @@ int run(const Options& o) {
     if (!o.trace_dir.empty()) {
         if (o.builder != "hw") return fail(1, "--trace needs --builder hw (the DRAM is modelled there)");
         try {
-            tracer = std::make_unique<trace::TraceWriter>(o.trace_dir, hw::initiator_names(o.whole),
+            tracer = std::make_unique<trace::TraceWriter>(o.trace_dir, vp::platform_initiators(o.whole),
                                                           o.whole.channels(), o.whole.subtree.clock_period_ns,
                                                           o.trace_window);
         } catch (const std::exception& e) {
@@ -116,9 +120,13 @@ int run(const Options& o) {
             cfg.subtree.fidelity = f;
             hw::HwResult r;
             try {
-                // The trace is of the first (reported) level.
-                trace::TraceWriter* t = hw_levels.empty() ? tracer.get() : nullptr;
-                r = hw::run_hw(prims, cfg, t, t);
+                // The trace and the traversal are of the first (reported) level.
+                const bool first = hw_levels.empty();
+                trace::TraceWriter* t = first ? tracer.get() : nullptr;
+                vp::PlatformResult p =
+                    vp::run_platform(scene, cfg, first && !o.no_traversal ? &o.traversal : nullptr, t, t);
+                r = std::move(p.build);
+                if (p.traversed) traversal = p.traversal;
             } catch (const std::invalid_argument& e) {
                 return fail(2, scene.name + ": " + e.what());
             }
@@ -161,6 +169,10 @@ int run(const Options& o) {
                                        : core::build_reference(prims, o.hw.build, &rep.stats);
         });
     }
+    if (traversal && traversal->mismatches)
+        return fail(3, "traversal stub: " + std::to_string(traversal->mismatches) + " of " +
+                           std::to_string(traversal->checked) + " checked rays disagree with brute force; " +
+                           traversal->first_mismatch);
     const core::ValidationReport check = core::validate(bvh, prims, o.hw.build);
     if (!check.ok()) return fail(3, "the " + o.builder + " tree is invalid: " + check.errors.front());
     rep.tree = core::measure_tree(bvh, o.hw.build);
@@ -193,6 +205,7 @@ int run(const Options& o) {
             nlohmann::json j = rep.to_json();
             if (!levels.empty()) j["hardware"] = report::subtree_json(levels);
             if (!hw_levels.empty()) j["hardware"] = report::hw_json(hw_levels);
+            if (traversal) j["traversal"] = report::traversal_json(*traversal);
             if (paper) j["paper_comparison"] = report::paper_comparison_json(*paper, paper_ms, paper_mb, rep.sah_percent_of_sweep());
             f.stream() << j.dump(2) << '\n';
             f.commit();
@@ -203,6 +216,7 @@ int run(const Options& o) {
     rep.print(std::cout);
     report::print_subtree(std::cout, levels);
     report::print_hw(std::cout, hw_levels);
+    if (traversal) report::print_traversal(std::cout, *traversal);
     if (paper) report::print_paper_comparison(std::cout, *paper, paper_ms, paper_mb, rep.sah_percent_of_sweep());
     return 0;
 }
@@ -245,12 +259,20 @@ int main(int argc, char** argv) {
     app.add_option("--tree-out", o.tree_path, "write the tree as bvhsim-tree-1 JSON to this file");
     app.add_option("--trace", o.trace_dir,
                    "write trace dumps into this folder: transactions.csv, bandwidth.csv, activity.json (--builder hw)");
+    auto* tr = app.add_option_group("traversal stub", "after the build, with --builder hw");
+    tr->add_option("--camera-rays", o.traversal.width, "primary rays per side of the camera (N x N)")->capture_default_str();
+    tr->add_option("--random-rays", o.traversal.random_rays, "random rays")->capture_default_str();
+    tr->add_option("--check-every", o.traversal.check_every, "brute-force check of every N-th ray")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    tr->add_flag("--no-traversal", o.no_traversal, "build only");
     app.add_option("--trace-window", o.trace_window, "bandwidth window in cycles")->capture_default_str()->check(CLI::PositiveNumber);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 1;
     }
+    o.traversal.height = o.traversal.width;
     try {
         return run(o);
     } catch (const std::exception& e) {

@@ -139,4 +139,30 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
     return out;
 }
 
+void print_traversal(std::ostream& out, const vp::TraversalReport& t) {
+    out << std::fixed;
+    row(out, "traversal stub") << t.rays << " rays, " << t.hits << " hits; " << std::setprecision(1)
+                               << (t.rays ? double(t.nodes_visited) / t.rays : 0.0) << " nodes and "
+                               << (t.rays ? double(t.triangles_tested) / t.rays : 0.0) << " triangles per ray; "
+                               << t.checked << " checked against brute force, " << t.mismatches << " mismatches\n";
+    row(out, "") << "its DRAM traffic " << std::setprecision(2) << mb(t.bytes_read) << " MB in " << t.reads
+                 << " reads, " << t.end_cycle - t.start_cycle << " cycles after the build; host "
+                 << std::setprecision(2) << t.host_seconds << " s\n";
+    out << std::defaultfloat;
+}
+
+nlohmann::json traversal_json(const vp::TraversalReport& t) {
+    return {{"rays", t.rays},
+            {"hits", t.hits},
+            {"nodes_visited", t.nodes_visited},
+            {"triangles_tested", t.triangles_tested},
+            {"checked", t.checked},
+            {"mismatches", t.mismatches},
+            {"first_mismatch", t.first_mismatch},
+            {"bytes_read", t.bytes_read},
+            {"reads", t.reads},
+            {"cycles", t.end_cycle - t.start_cycle},
+            {"host_seconds", t.host_seconds}};
+}
+
 }  // namespace bvh::report

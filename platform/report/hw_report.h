@@ -2,6 +2,7 @@
 // people and as JSON, one HwReport per fidelity level.
 #pragma once
 
+#include "traversal/traversal_stub.h"
 #include "upper/hw_run.h"
 
 #include <nlohmann/json.hpp>
@@ -13,5 +14,8 @@ namespace bvh::report {
 
 void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels);
 nlohmann::json hw_json(const std::vector<hw::HwReport>& levels);
+
+void print_traversal(std::ostream& out, const vp::TraversalReport& t);
+nlohmann::json traversal_json(const vp::TraversalReport& t);
 
 }  // namespace bvh::report

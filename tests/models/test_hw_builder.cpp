@@ -16,7 +16,6 @@
 #include <map>
 
 using namespace bvh;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -79,30 +78,7 @@ TEST_P(EveryInstantiation, BuildsTheReferenceTree) {
 INSTANTIATE_TEST_SUITE_P(Levels, EveryInstantiation, ::testing::Values(hw::Fidelity::transaction, hw::Fidelity::detailed),
                          [](const auto& i) { return std::string(hw::to_string(i.param)); });
 
-class EverySharedScene : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(EverySharedScene, BuildsTheReferenceTree) {
-    if (!fs::exists(shared(GetParam()))) GTEST_SKIP() << shared(GetParam()) << " not found";
-    const auto prims = prims_of(GetParam());
-    expect_reference_tree(prims, config(2, 2, hw::Fidelity::transaction), reference(prims));
-}
-
-std::vector<std::string> shared_scenes() {
-    std::vector<std::string> out;
-    if (fs::exists(BVHSIM_SHARED_SCENES))
-        for (const auto& e : fs::directory_iterator(BVHSIM_SHARED_SCENES))
-            if (e.path().extension() == ".glb") out.push_back(e.path().filename().string());
-    std::sort(out.begin(), out.end());
-    if (out.empty()) out.push_back("none.glb");  // keeps the suite instantiated; the test skips
-    return out;
-}
-
-INSTANTIATE_TEST_SUITE_P(Shared, EverySharedScene, ::testing::ValuesIn(shared_scenes()), [](const auto& i) {
-    std::string n = i.param.substr(0, i.param.find('.'));
-    for (char& ch : n)
-        if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-    return n;
-});
+// Every shared scene is built (and traversed) in tests/platform/test_platform.cpp.
 
 class EveryGeneratedClass : public ::testing::TestWithParam<std::string> {};
 

@@ -4,6 +4,9 @@ bvhsim_add_test(test_report
 bvhsim_add_test(test_trace SYSTEMC
   SOURCES test_trace.cpp
   LIBS bvh_report bvh_models bvh_scenes)
+bvhsim_add_test(test_platform SYSTEMC
+  SOURCES test_platform.cpp
+  LIBS bvh_report bvh_models bvh_scenes)
 
 # The command itself, through cli_check.cmake: exit code, message, files.
 # bvhsim_cli_test(name RC <0|nonzero> [REGEX re] [FILE f] [NO_FILE f] ARGS ...)

@@ -1,0 +1,165 @@
+#include "traversal/traversal_stub.h"
+
+#include "memory/tree_layout.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+namespace bvh::vp {
+
+TraversalStub::TraversalStub(const sc_core::sc_module_name& name, const TraversalConfig& cfg,
+                             const sim::ClockDomain& clk, unsigned initiator, uint64_t tree_base,
+                             const std::vector<glm::vec3>& vertices, const std::vector<uint32_t>& indices)
+    : sc_core::sc_module(name),
+      mem("mem", initiator),
+      m_cfg(cfg),
+      m_clk(clk),
+      m_base(tree_base),
+      m_vertices(vertices),
+      m_indices(indices) {
+    SC_HAS_PROCESS(TraversalStub);
+    SC_THREAD(run);
+}
+
+void TraversalStub::fetch(uint64_t offset, void* data, uint32_t bytes) {
+    // A dependent load: the next one is issued when this one's data is back.
+    m_offset = mem.read(m_base + offset, data, bytes, m_offset);
+    m_report.bytes_read += bytes;
+    ++m_report.reads;
+    if (m_offset > m_clk.cycles(512)) {  // keep within a quantum of simulation time
+        sc_core::wait(m_offset);
+        m_offset = sc_core::SC_ZERO_TIME;
+    }
+}
+
+std::vector<Ray> TraversalStub::make_rays(const core::Aabb& box) const {
+    std::vector<Ray> rays;
+    const glm::dvec3 lo(box.lo), hi(box.hi), centre = (lo + hi) * 0.5;
+    const glm::dvec3 ext = hi - lo;
+    const double radius = std::max(1e-30, 0.5 * std::sqrt(ext.x * ext.x + ext.y * ext.y + ext.z * ext.z));
+    // Camera on a diagonal, looking at the centre, its view covering the bounding sphere.
+    const glm::dvec3 eye = centre + glm::dvec3(0.6, 0.5, 0.62) * (3.0 * radius);
+    glm::dvec3 fwd = centre - eye;
+    fwd /= std::sqrt(fwd.x * fwd.x + fwd.y * fwd.y + fwd.z * fwd.z);
+    glm::dvec3 right(fwd.z, 0.0, -fwd.x);
+    right /= std::max(1e-300, std::sqrt(right.x * right.x + right.z * right.z));
+    const glm::dvec3 up(right.y * fwd.z - right.z * fwd.y, right.z * fwd.x - right.x * fwd.z,
+                        right.x * fwd.y - right.y * fwd.x);
+    for (unsigned y = 0; y < m_cfg.height; ++y)
+        for (unsigned x = 0; x < m_cfg.width; ++x) {
+            const double u = (x + 0.5) / m_cfg.width * 2.0 - 1.0, v = (y + 0.5) / m_cfg.height * 2.0 - 1.0;
+            rays.push_back(Ray::make(eye, fwd + right * (0.4 * u) + up * (0.4 * v)));
+        }
+    // Random rays between points of the box (splitmix64: the same rays everywhere).
+    uint64_t s = m_cfg.seed;
+    auto next = [&s] {
+        uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return double((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
+    };
+    for (unsigned i = 0; i < m_cfg.random_rays; ++i) {
+        const glm::dvec3 a = lo + ext * glm::dvec3(next(), next(), next());
+        const glm::dvec3 b = lo + ext * glm::dvec3(next(), next(), next());
+        if (a == b) continue;
+        rays.push_back(Ray::make(a, b - a));
+    }
+    return rays;
+}
+
+Hit TraversalStub::trace(const Ray& r) {
+    Hit best;
+    std::vector<uint32_t> stack{0};
+    uint8_t rec[mem::TreeLayout::kNodeBytes];
+    while (!stack.empty()) {
+        const uint32_t i = stack.back();
+        stack.pop_back();
+        if (i >= m_nodes) break;  // a corrupt index: the check will tell
+        fetch(mem::TreeLayout::kHeaderBytes + uint64_t(i) * mem::TreeLayout::kNodeBytes, rec, sizeof rec);
+        ++m_report.nodes_visited;
+        float f[6];
+        uint32_t a, b;
+        std::memcpy(f, rec, 24);
+        std::memcpy(&a, rec + 24, 4);
+        std::memcpy(&b, rec + 28, 4);
+        double t_near;
+        if (!intersect_box(r, core::Aabb{{f[0], f[1], f[2]}, {f[3], f[4], f[5]}}, best.t, t_near)) continue;
+        if (b & mem::TreeLayout::kLeafBit) {
+            const uint32_t count = b & ~mem::TreeLayout::kLeafBit;
+            if (uint64_t(a) + count > m_prims) continue;
+            std::vector<uint32_t> ids(count);
+            fetch(m_ids_offset + uint64_t(a) * 4, ids.data(), count * 4);
+            for (uint32_t id : ids) {
+                if (id >= m_indices.size() / 3) continue;
+                ++m_report.triangles_tested;
+                double t;
+                if (intersect_triangle(r, glm::dvec3(m_vertices[m_indices[3 * id]]),
+                                       glm::dvec3(m_vertices[m_indices[3 * id + 1]]),
+                                       glm::dvec3(m_vertices[m_indices[3 * id + 2]]), best.t, t) &&
+                    (t < best.t || (t == best.t && id < best.triangle)))
+                    best = Hit{t, id};
+            }
+        } else {
+            stack.push_back(b);
+            stack.push_back(a);
+        }
+    }
+    return best;
+}
+
+Hit TraversalStub::brute_force(const Ray& r) const {
+    Hit best;
+    const std::size_t n = m_indices.size() / 3;
+    for (uint32_t id = 0; id < n; ++id) {
+        double t;
+        if (intersect_triangle(r, glm::dvec3(m_vertices[m_indices[3 * id]]), glm::dvec3(m_vertices[m_indices[3 * id + 1]]),
+                               glm::dvec3(m_vertices[m_indices[3 * id + 2]]), best.t, t) &&
+            (t < best.t || (t == best.t && id < best.triangle)))
+            best = Hit{t, id};
+    }
+    return best;
+}
+
+void TraversalStub::run() {
+    if (m_start) sc_core::wait(*m_start);
+    m_report.start_cycle = m_clk.now();
+    uint32_t h[16];
+    fetch(0, h, sizeof h);
+    m_nodes = h[0] == mem::TreeLayout::kMagic ? h[2] : 0;
+    m_prims = h[3];
+    m_ids_offset = h[6];
+    if (!m_nodes) {
+        m_report.first_mismatch = "no valid tree header in DRAM";
+        ++m_report.mismatches;
+    }
+    // Rays from the true scene bounds (the host knows its scene), not the tree's.
+    core::Aabb truth;
+    for (const auto& v : m_vertices) truth.extend(v);
+    const std::vector<Ray> rays = make_rays(truth);
+    for (std::size_t k = 0; k < rays.size() && m_nodes; ++k) {
+        const Hit got = trace(rays[k]);
+        ++m_report.rays;
+        m_report.hits += got.hit();
+        if (k % std::max(1u, m_cfg.check_every)) continue;
+        ++m_report.checked;
+        const Hit want = brute_force(rays[k]);
+        // Two triangles may share the closest distance (a shared edge): compare distances.
+        const bool same = got.hit() == want.hit() && (!want.hit() || std::abs(got.t - want.t) <= 1e-9 * want.t);
+        if (!same) {
+            if (!m_report.mismatches) {
+                std::ostringstream s;
+                s << "ray " << k << ": tree gives " << (got.hit() ? "triangle " + std::to_string(got.triangle) : "no hit")
+                  << ", brute force " << (want.hit() ? "triangle " + std::to_string(want.triangle) : "no hit");
+                m_report.first_mismatch = s.str();
+            }
+            ++m_report.mismatches;
+        }
+    }
+    sc_core::wait(m_offset);
+    m_offset = sc_core::SC_ZERO_TIME;
+    m_report.end_cycle = m_clk.now();
+    m_finished = true;
+}
+
+}  // namespace bvh::vp

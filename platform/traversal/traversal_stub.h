@@ -1,0 +1,71 @@
+// The traversal stub of the virtual platform (DESIGN.md "Platform"): a TLM
+// initiator that, once started, reads the finished tree from DRAM in the
+// documented layout (memory/tree_layout.h) node by node as rays need them,
+// traces primary rays of a camera framing the scene and random rays, checks the
+// closest hit of a sample against brute force, and counts its own traffic.
+// Each node or ID fetch is one dependent DRAM read: the traversal's time is the
+// chain of their latencies.
+#pragma once
+
+#include "core/aabb.h"
+#include "memory/mem_port.h"
+#include "sim/clock_domain.h"
+#include "traversal/ray_query.h"
+
+#include <systemc>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bvh::vp {
+
+struct TraversalConfig {
+    unsigned width = 32, height = 32;  // primary rays of a camera framing the scene
+    unsigned random_rays = 1024;       // rays between random points of the scene box
+    unsigned check_every = 16;         // brute-force check of every N-th ray (1: all)
+    uint64_t seed = 1;
+};
+
+struct TraversalReport {
+    uint64_t rays = 0, hits = 0, nodes_visited = 0, triangles_tested = 0;
+    uint64_t checked = 0, mismatches = 0;
+    std::string first_mismatch;
+    uint64_t bytes_read = 0, reads = 0;
+    uint64_t start_cycle = 0, end_cycle = 0;
+    double host_seconds = 0.0;  // set by the platform
+};
+
+class TraversalStub : public sc_core::sc_module {
+public:
+    mem::MemPort mem;  // to the channel that holds the tree
+
+    TraversalStub(const sc_core::sc_module_name& name, const TraversalConfig& cfg, const sim::ClockDomain& clk,
+                  unsigned initiator, uint64_t tree_base, const std::vector<glm::vec3>& vertices,
+                  const std::vector<uint32_t>& indices);
+
+    // Traversal starts when this event fires (the builder's done interrupt).
+    void start_on(const sc_core::sc_event& e) { m_start = &e; }
+    const TraversalReport& report() const { return m_report; }
+    bool finished() const { return m_finished; }
+
+private:
+    void run();
+    Hit trace(const Ray& r);  // through the tree in DRAM
+    Hit brute_force(const Ray& r) const;
+    void fetch(uint64_t offset, void* data, uint32_t bytes);
+    std::vector<Ray> make_rays(const core::Aabb& scene) const;
+
+    const TraversalConfig m_cfg;
+    const sim::ClockDomain& m_clk;
+    const uint64_t m_base;
+    const std::vector<glm::vec3>& m_vertices;
+    const std::vector<uint32_t>& m_indices;
+    const sc_core::sc_event* m_start = nullptr;
+    sc_core::sc_time m_offset;  // local time ahead of simulation (temporal decoupling)
+    uint32_t m_nodes = 0, m_prims = 0, m_ids_offset = 0;
+    TraversalReport m_report;
+    bool m_finished = false;
+};
+
+}  // namespace bvh::vp

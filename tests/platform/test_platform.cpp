@@ -1,0 +1,104 @@
+// The platform end to end: the builder builds the reference tree of every
+// shared scene, and the traversal stub, reading that tree from DRAM, finds the
+// closest hits brute force finds; a corrupted tree in DRAM is caught.
+#include "core/canonical_tree.h"
+#include "core/reference_builder.h"
+#include "memory/tree_layout.h"
+#include "scenes/builtin_scenes.h"
+#include "scenes/gltf_loader.h"
+#include "upper/hw_builder.h"
+#include "vp/platform_top.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+using namespace bvh;
+namespace fs = std::filesystem;
+
+namespace {
+
+vp::TraversalConfig rays(unsigned side, unsigned random, unsigned check_every) {
+    vp::TraversalConfig t;
+    t.width = t.height = side;
+    t.random_rays = random;
+    t.check_every = check_every;
+    return t;
+}
+
+std::vector<std::string> shared_scenes() {
+    std::vector<std::string> out;
+    if (fs::exists(BVHSIM_SHARED_SCENES))
+        for (const auto& e : fs::directory_iterator(BVHSIM_SHARED_SCENES))
+            if (e.path().extension() == ".glb") out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    if (out.empty()) out.push_back("none.glb");  // keeps the suite instantiated; the test skips
+    return out;
+}
+
+class EverySharedScene : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(EverySharedScene, ReferenceTreeAndBruteForceHits) {
+    const std::string path = std::string(BVHSIM_SHARED_SCENES) + "/" + GetParam();
+    if (!fs::exists(path)) GTEST_SKIP() << path << " not found";
+    const scenes::Scene s = scenes::load_gltf(path);
+    const auto prims = core::make_prim_refs(s.vertices, s.indices);
+    const auto tc = rays(12, 96, prims.size() > 300000 ? 8 : 2);
+    const vp::PlatformResult r = vp::run_platform(s, hw::HwConfig{}, &tc);
+    EXPECT_EQ(core::first_difference(core::canonical_form(core::build_reference(prims, core::BuildParams{})),
+                                     core::canonical_form(r.build.bvh)),
+              "");
+    ASSERT_TRUE(r.traversed);
+    EXPECT_EQ(r.traversal.rays, 12u * 12u + 96u);
+    EXPECT_GE(r.traversal.checked, r.traversal.rays / tc.check_every);
+    EXPECT_EQ(r.traversal.mismatches, 0u) << r.traversal.first_mismatch;
+    EXPECT_GT(r.traversal.hits, 0u);
+    EXPECT_GT(r.traversal.bytes_read, 0u);
+    // Every node fetch is a record, every leaf fetch its IDs.
+    EXPECT_GE(r.traversal.bytes_read, r.traversal.nodes_visited * mem::TreeLayout::kNodeBytes);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, EverySharedScene, ::testing::ValuesIn(shared_scenes()), [](const auto& i) {
+    std::string n = i.param.substr(0, i.param.find('.'));
+    for (char& ch : n)
+        if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return n;
+});
+
+TEST(Platform, CorruptedTreeInDramIsCaught) {
+    const scenes::Scene s = scenes::load_scene("cloth");
+    const auto tc = rays(16, 256, 1);
+    // Shrink the root's second child's box to a point: the rays into it find nothing.
+    const auto corrupt = [](hw::HwBuilder& b) {
+        mem::DramChannel& ch = b.channel(b.config().tree_channel);
+        uint8_t root[32];
+        ch.backdoor_read(b.tree_base() + mem::TreeLayout::kHeaderBytes, root, 32);
+        uint32_t right;
+        std::memcpy(&right, root + 28, 4);
+        uint8_t node[32];
+        const uint64_t at = b.tree_base() + mem::TreeLayout::kHeaderBytes + uint64_t(right) * 32;
+        ch.backdoor_read(at, node, 32);
+        std::memcpy(node + 12, node, 12);  // max = min
+        ch.backdoor_write(at, node, 32);
+    };
+    const vp::PlatformResult bad = vp::run_platform(s, hw::HwConfig{}, &tc, nullptr, nullptr, corrupt);
+    EXPECT_GT(bad.traversal.mismatches, 0u);
+    EXPECT_NE(bad.traversal.first_mismatch.find("brute force"), std::string::npos);
+    const vp::PlatformResult good = vp::run_platform(s, hw::HwConfig{}, &tc);
+    EXPECT_EQ(good.traversal.mismatches, 0u) << good.traversal.first_mismatch;
+}
+
+TEST(Platform, TraversalTrafficIsNotCountedAsBuildTraffic) {
+    const scenes::Scene s = scenes::load_scene("scan-100k");
+    const auto tc = rays(8, 64, 4);
+    const vp::PlatformResult with = vp::run_platform(s, hw::HwConfig{}, &tc);
+    const vp::PlatformResult without = vp::run_platform(s, hw::HwConfig{}, nullptr);
+    EXPECT_EQ(with.build.report.bytes_read, without.build.report.bytes_read);
+    EXPECT_EQ(with.build.report.cycles, without.build.report.cycles);
+    EXPECT_FALSE(without.traversed);
+    EXPECT_GT(with.traversal.end_cycle, with.build.report.cycles);
+}

@@ -9,6 +9,7 @@ add_library(bvh_report STATIC
   trace/trace_writer.cpp
   traversal/traversal_stub.cpp
   vp/platform_top.cpp
+  config/run_config.cpp
 )
 target_include_directories(bvh_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvh_report PUBLIC bvh_core bvh_models bvh_scenes nlohmann_json::nlohmann_json PRIVATE bvhsim_warnings)

@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 1 bad command line, 2 bad input (scene, parameters),
 // 3 a build that failed its own checks, 4 an output file that could not be written.
 #include "core/build_params.h"
+#include "config/run_config.h"
 #include "core/canonical_tree.h"
 #include "core/bvh_validate.h"
 #include "core/reference_builder.h"
@@ -38,17 +39,16 @@ namespace {
 using namespace bvh;
 
 struct Options {
+    config::RunConfig cfg;  // what --config and --print-config read and show
+    std::string& builder = cfg.builder;
+    hw::HwConfig& whole = cfg.hw;           // --builder hw; whole.subtree is the subtree builders'
+    hw::SubtreeConfig& hw = cfg.hw.subtree;  // hw.build holds the shared build parameters
+    std::string& fidelity = cfg.fidelity;
+    uint64_t& trace_window = cfg.trace_window_cycles;
+    vp::TraversalConfig& traversal = cfg.traversal;
     std::string scene = "default";
-    std::string builder = "hw";
-    hw::HwConfig whole;                    // --builder hw; whole.subtree is the subtree builders'
-    hw::SubtreeConfig& hw = whole.subtree;  // hw.build holds the shared build parameters
-    std::string fidelity = "both";
-    bool no_sweep = false;
-    bool list_scenes = false;
-    std::string json_path, tree_path, trace_dir;
-    uint64_t trace_window = 1000;
-    vp::TraversalConfig traversal;
-    bool no_traversal = false;
+    bool no_sweep = false, list_scenes = false, no_traversal = false, print_config = false;
+    std::string json_path, tree_path, trace_dir, config_path;
 };
 
 template <class F>
@@ -124,7 +124,7 @@ int run(const Options& o) {
                 const bool first = hw_levels.empty();
                 trace::TraceWriter* t = first ? tracer.get() : nullptr;
                 vp::PlatformResult p =
-                    vp::run_platform(scene, cfg, first && !o.no_traversal ? &o.traversal : nullptr, t, t);
+                    vp::run_platform(scene, cfg, first && o.cfg.traversal_enabled ? &o.traversal : nullptr, t, t);
                 r = std::move(p.build);
                 if (p.traversed) traversal = p.traversal;
             } catch (const std::invalid_argument& e) {
@@ -226,11 +226,26 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
     setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);  // no SystemC banner on stderr
     Options o;
+    // --config is read before the other options, which then override it.
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--config" && i + 1 < argc) o.config_path = argv[i + 1];
+        else if (a.rfind("--config=", 0) == 0) o.config_path = a.substr(9);
+    }
+    if (!o.config_path.empty()) {
+        try {
+            o.cfg = config::load(o.config_path, o.cfg);
+        } catch (const config::ConfigError& e) {
+            return fail(2, e.what());
+        }
+    }
     CLI::App app{"bvhsim: binned-SAH BVH builder model (Doyle, Fowler, Manzke 2013)"};
     app.add_option("scene", o.scene,
                    "glTF file (.gltf/.glb) or built-in scene name (see --list-scenes)")
         ->capture_default_str();
     app.add_flag("--list-scenes", o.list_scenes, "list the built-in scenes and exit");
+    app.add_option("--config", o.config_path, "read the configuration from this JSON file (options below override it)");
+    app.add_flag("--print-config", o.print_config, "print the effective configuration as JSON and exit");
     app.add_option("--builder", o.builder, "which builder builds the tree")
         ->check(CLI::IsMember({"reference", "sweep", "subtree", "hw"}))
         ->capture_default_str();
@@ -273,6 +288,13 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 1;
     }
     o.traversal.height = o.traversal.width;
+    if (o.no_traversal) o.cfg.traversal_enabled = false;
+    if (o.print_config) {
+        const auto problems = o.cfg.problems();
+        if (!problems.empty()) return fail(2, "bad configuration: " + problems.front());
+        std::cout << config::to_json(o.cfg).dump(2) << '\n';
+        return 0;
+    }
     try {
         return run(o);
     } catch (const std::exception& e) {

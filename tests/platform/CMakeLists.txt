@@ -4,6 +4,10 @@ bvhsim_add_test(test_report
 bvhsim_add_test(test_trace SYSTEMC
   SOURCES test_trace.cpp
   LIBS bvh_report bvh_models bvh_scenes)
+bvhsim_add_test(test_config SYSTEMC
+  SOURCES test_config.cpp
+  LIBS bvh_report)
+target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 bvhsim_add_test(test_platform SYSTEMC
   SOURCES test_platform.cpp
   LIBS bvh_report bvh_models bvh_scenes)
@@ -33,6 +37,14 @@ bvhsim_cli_test(unwritable_output RC nonzero REGEX "/nonexistent-dir/t.json" ARG
 bvhsim_cli_test(sweep_builder RC 0 REGEX "builder +sweep" ARGS --builder sweep)
 bvhsim_cli_test(trace_dump RC 0 REGEX "DRAM traffic" FILE_EXISTS ${out}/trace/bandwidth.csv
   ARGS cloth --fidelity transaction --no-sweep --trace ${out}/trace)
+file(WRITE ${out}/unknown_key.json "{\"upper\": {\"ram_pairz\": 2}}")
+file(WRITE ${out}/bad_range.json "{\"subtree\": {\"threads\": 0}}")
+bvhsim_cli_test(print_config RC 0 REGEX "\"threads\": 8.*\"ram_pairs\": 2" ARGS --print-config)
+bvhsim_cli_test(config_override RC 0 REGEX "\"ram_pairs\": 4"
+  ARGS --config ${CMAKE_SOURCE_DIR}/platform/configs/standard.json --pairs 4 --print-config)
+bvhsim_cli_test(config_unknown_key RC nonzero REGEX "unknown_key.json: upper.ram_pairz: unknown key"
+  ARGS --config ${out}/unknown_key.json)
+bvhsim_cli_test(config_bad_range RC nonzero REGEX "threads = 0" ARGS --config ${out}/bad_range.json)
 bvhsim_cli_test(trace_needs_hw RC nonzero REGEX "--trace needs --builder hw" ARGS --builder reference --trace ${out}/t2)
 if(EXISTS ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb)
   bvhsim_cli_test(shared_scene_tree_out RC 0 REGEX "triangles +10992.*SAH vs sweep +[0-9.]+ %"

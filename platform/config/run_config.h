@@ -1,0 +1,43 @@
+// Everything a bvhsim run is configured by, as one JSON document: the shipped
+// default (platform/configs/standard.json) is the paper's standard
+// instantiation; --config FILE reads one, command-line options override it,
+// --print-config shows the result. Keys are documented in the README.
+#pragma once
+
+#include "traversal/traversal_stub.h"
+#include "upper/hw_config.h"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace bvh::config {
+
+struct RunConfig {
+    std::string builder = "hw";      // reference | sweep | subtree | hw
+    std::string fidelity = "both";   // detailed | transaction | both
+    hw::HwConfig hw;                 // hw.subtree.build: bins, leaf size, K_T, K_I
+    vp::TraversalConfig traversal;   // height follows width (a square camera)
+    bool traversal_enabled = true;
+    uint64_t trace_window_cycles = 1000;
+
+    // Every problem, each naming its key; empty when the configuration is usable.
+    std::vector<std::string> problems() const;
+};
+
+// A configuration document that cannot be used; what() names the key.
+class ConfigError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+nlohmann::json to_json(const RunConfig& c);
+// Reads the keys present in `j` over `base`. Unknown keys, wrong types and
+// out-of-range values throw ConfigError naming the key (e.g. "upper.ram_pairs").
+RunConfig from_json(const nlohmann::json& j, RunConfig base = {});
+// Reads a file; errors name the file as well.
+RunConfig load(const std::string& path, RunConfig base = {});
+
+}  // namespace bvh::config

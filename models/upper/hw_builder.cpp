@@ -13,6 +13,19 @@ const HwConfig& checked(const HwConfig& cfg, uint32_t prims) {
     if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
     return cfg;
 }
+// Elaborate only what the scene can use (DESIGN.md "Platform"): a scene that
+// fits one subtree builder is one subtree, so one subtree builder.
+HwConfig elaborated(const HwConfig& cfg, uint32_t prims, std::vector<std::string>& left_out) {
+    HwConfig e = cfg;
+    if (prims <= cfg.threshold() && cfg.subtree_builders > 1) {
+        e.subtree_builders = 1;
+        left_out.push_back(std::to_string(cfg.subtree_builders - 1) + " of " + std::to_string(cfg.subtree_builders) +
+                           " subtree builders: the scene (" + std::to_string(prims) +
+                           " primitives) fits one, so it is one subtree");
+    }
+    return e;
+}
+
 SubtreeConfig unit_config(const HwConfig& cfg) {
     SubtreeConfig u = cfg.subtree;
     u.partitioning_units = cfg.ram_pairs;
@@ -39,7 +52,7 @@ sc_core::sc_fifo<T>& HwBuilder::fifo(Fifos<T>& v, const std::string& n, unsigned
 
 HwBuilder::HwBuilder(const sc_core::sc_module_name& name, const HwConfig& cfg, uint32_t prims)
     : sc_core::sc_module(name),
-      m_cfg(checked(cfg, prims)),
+      m_cfg(elaborated(checked(cfg, prims), prims, m_left_out)),
       m_unit_cfg(unit_config(cfg)),
       m_clk(cfg.subtree.clock_period_ns),
       m_prims(prims) {

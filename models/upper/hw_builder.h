@@ -50,6 +50,8 @@ public:
     void set_activity_sink(sim::ActivitySink* s);
 
     const HwConfig& config() const { return m_cfg; }
+    // What the configuration asked for but the scene cannot use, and why.
+    const std::vector<std::string>& left_out() const { return m_left_out; }
     const sim::ClockDomain& clock() const { return m_clk; }
     const std::vector<std::unique_ptr<mem::DramChannel>>& channels() const { return m_channels; }
     const std::vector<std::unique_ptr<UpperPartitioningUnit>>& upper_units() const { return m_upper_pus; }
@@ -68,7 +70,8 @@ private:
     template <class T>
     sc_core::sc_fifo<T>& fifo(Fifos<T>& v, const std::string& n, unsigned depth);
 
-    const HwConfig m_cfg;
+    std::vector<std::string> m_left_out;  // before m_cfg: filled while it is made
+    const HwConfig m_cfg;                 // as elaborated (see left_out())
     const SubtreeConfig m_unit_cfg;  // the upper builder's binning units and SAH pair: P = R, T = 1
     const sim::ClockDomain m_clk;
     const uint32_t m_prims;

@@ -12,6 +12,7 @@ namespace bvh::hw {
 HwReport collect_report(const HwBuilder& b) {
     HwReport r;
     r.config = b.config();
+    r.left_out = b.left_out();
     r.cycles = b.writer().stats().done_cycle;
     r.milliseconds = double(r.cycles) * b.config().subtree.clock_period_ns * 1e-6;
     r.scene_bytes = b.scene_bytes();

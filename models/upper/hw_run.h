@@ -46,6 +46,7 @@ struct HwReport {
     std::vector<uint64_t> subtrees_per_builder, subtree_busy_cycles;
     std::vector<UnitActivity> subtree_units;  // summed over the subtree builders
     uint64_t nodes = 0, leaves = 0;
+    std::vector<std::string> left_out;  // units not elaborated, and why
     double host_seconds = 0.0;
 };
 

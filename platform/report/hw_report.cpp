@@ -30,6 +30,7 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
                               << c.subtree_builders << " subtree builders (P " << c.subtree.partitioning_units << ", T "
                               << c.subtree.threads << ", " << c.subtree.capacity() << " primitives), hand-off at "
                               << c.threshold() << ", " << std::setprecision(0) << mhz << " MHz\n";
+    for (const auto& l : r.left_out) row(out, "not elaborated") << l << '\n';
     row(out, "cycles") << r.cycles << " (" << std::setprecision(3) << r.milliseconds << " ms at " << std::setprecision(0)
                        << mhz << " MHz; " << to_string(c.subtree.fidelity) << " level)\n";
     row(out, "DRAM traffic") << std::setprecision(2) << mb(r.bytes_read) << " MB read, " << mb(r.bytes_written)
@@ -133,6 +134,7 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
         for (const auto& u : r.subtree_units)
             j["subtree_builders"]["units"][u.unit] = {{"instances", u.instances}, {"busy_cycles", u.busy_cycles}, {"activity", u.activity}};
         j["host_seconds"] = r.host_seconds;
+        j["not_elaborated"] = r.left_out;
         if (d && &r != d) j["error_percent_vs_detailed"] = error_percent(r, *d);
         out.push_back(std::move(j));
     }

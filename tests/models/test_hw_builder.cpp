@@ -228,3 +228,14 @@ TEST(HwErrors, BadCountsNameTheParameter) {
     c.prim_record_bytes = 20;
     EXPECT_NE(error_of(cloth(), c).find("prim_record_bytes = 20"), std::string::npos);
 }
+
+TEST(HwElaboration, OnlyWhatTheSceneNeeds) {
+    const auto small = prims_of("few-prims");
+    const hw::HwReport r = hw::run_hw(small, config(4, 2, hw::Fidelity::transaction)).report;
+    EXPECT_EQ(r.subtrees_per_builder.size(), 1u);  // one subtree, one builder
+    ASSERT_EQ(r.left_out.size(), 1u);
+    EXPECT_NE(r.left_out[0].find("3 of 4 subtree builders"), std::string::npos) << r.left_out[0];
+    const hw::HwReport big = hw::run_hw(cloth(), config(4, 2, hw::Fidelity::transaction)).report;
+    EXPECT_EQ(big.subtrees_per_builder.size(), 4u);
+    EXPECT_TRUE(big.left_out.empty());
+}

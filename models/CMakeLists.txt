@@ -35,6 +35,7 @@ add_library(bvh_models STATIC
   upper/upper_control.cpp
   upper/work_dispatcher.cpp
   upper/dram_tree_writer.cpp
+  upper/builder_component.cpp
   upper/hw_builder.cpp
   upper/hw_run.cpp
 )

@@ -20,6 +20,7 @@ std::string hex(uint64_t a) {
 
 sc_core::sc_time MemPort::access(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes,
                                  const sc_core::sc_time& offset) {
+    addr += m_base;
     m_gp.set_command(cmd);
     m_gp.set_address(addr);
     m_gp.set_data_ptr(static_cast<unsigned char*>(data));
@@ -48,6 +49,7 @@ sc_core::sc_time MemPort::write(uint64_t addr, const void* data, uint32_t bytes,
 }
 
 void MemPort::debug(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes) {
+    addr += m_base;
     m_gp.set_command(cmd);
     m_gp.set_address(addr);
     m_gp.set_data_ptr(static_cast<unsigned char*>(data));

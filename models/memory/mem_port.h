@@ -28,6 +28,10 @@ public:
     void debug_read(uint64_t addr, void* data, uint32_t bytes);
     void debug_write(uint64_t addr, const void* data, uint32_t bytes);
 
+    // Added to every address: where this port's region starts in its target's map.
+    void set_base(uint64_t base) { m_base = base; }
+    uint64_t base() const { return m_base; }
+
     uint64_t bytes_read() const { return m_read; }
     uint64_t bytes_written() const { return m_written; }
 
@@ -37,7 +41,7 @@ private:
     void debug(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes);
 
     tlm::tlm_generic_payload m_gp;
-    uint64_t m_read = 0, m_written = 0;
+    uint64_t m_read = 0, m_written = 0, m_base = 0;
 };
 
 }  // namespace bvh::mem

@@ -12,7 +12,7 @@ constexpr uint32_t kNone = ~0u;
 }
 
 DramTreeWriter::DramTreeWriter(const sc_core::sc_module_name& name, const HwConfig& cfg, const sim::ClockDomain& clk,
-                               uint64_t base, unsigned initiator)
+                               unsigned initiator)
     : sc_core::sc_module(name),
       in_upper_ids("in_upper_ids", cfg.ram_pairs),
       in_node("in_node", cfg.subtree_builders),
@@ -20,7 +20,6 @@ DramTreeWriter::DramTreeWriter(const sc_core::sc_module_name& name, const HwConf
       mem("mem", initiator),
       m_cfg(cfg),
       m_clk(clk),
-      m_base(base),
       m_burst_bytes(cfg.dram.burst_words * cfg.dram.bytes_per_cycle),
       m_src(cfg.subtree_builders) {
     SC_HAS_PROCESS(DramTreeWriter);
@@ -92,7 +91,29 @@ void DramTreeWriter::ids(Source* s, const IdTok& t) {
     m_stats.ids += t.count;
 }
 
+void DramTreeWriter::start(uint32_t prims, uint64_t base) {
+    m_prims = prims;
+    m_base = base;
+    m_pending = true;
+    m_done = false;
+    m_start_event.notify(sc_core::SC_ZERO_TIME);
+}
+
 void DramTreeWriter::run() {
+    for (;;) {
+        while (!m_pending) sc_core::wait(m_start_event);
+        m_pending = false;
+        // A fresh numbering for every tree.
+        m_upper.clear();
+        m_src.assign(m_src.size(), Source{});
+        m_leaf.clear();
+        m_next_global = m_next_slot = 0;
+        m_build_ids = m_build_subtrees = 0;
+        write_one_tree();
+    }
+}
+
+void DramTreeWriter::write_one_tree() {
     sc_core::sc_event_or_list any;
     any |= in_upper_node->data_written_event();
     for (auto& in : in_upper_ids) any |= in->data_written_event();
@@ -118,6 +139,7 @@ void DramTreeWriter::run() {
             while (in->nb_read(t)) {
                 got = true;
                 ids(nullptr, t);
+                m_build_ids += t.count;
             }
         }
         for (unsigned k = 0; k < m_src.size(); ++k) {
@@ -139,14 +161,16 @@ void DramTreeWriter::run() {
                     got = true;
                     ids(&s, t);
                     s.ids += t.count;
+                    m_build_ids += t.count;
                 }
             }
             if (s.ended && s.ids >= s.expected_ids) {
                 s = Source{};
                 ++m_stats.subtrees;
+                ++m_build_subtrees;
             }
         }
-        if (upper_ended && m_stats.subtrees == subtrees_expected && m_stats.ids == m_prims) break;
+        if (upper_ended && m_build_subtrees == subtrees_expected && m_build_ids == m_prims) break;
         if (!got) sc_core::wait(any);
     }
     flush(m_nodes);

@@ -29,11 +29,12 @@ public:
         uint64_t done_cycle = 0;
     };
 
-    // The tree goes to channel-local address `base` of the port's channel.
     DramTreeWriter(const sc_core::sc_module_name& name, const HwConfig& cfg, const sim::ClockDomain& clk,
-                   uint64_t base, unsigned initiator);
+                   unsigned initiator);
 
-    void set_primitives(uint32_t n) { m_prims = n; }
+    // A build of `prims` primitives starts; its tree goes to address `base`
+    // (the OUTPUT address register). May be called before simulation.
+    void start(uint32_t prims, uint64_t base);
     bool done() const { return m_done; }
     const sc_core::sc_event& done_event() const { return m_done_event; }
     const Stats& stats() const { return m_stats; }
@@ -55,6 +56,7 @@ private:
     };
 
     void run();
+    void write_one_tree();
     uint32_t global_of(std::vector<uint32_t>& map, uint32_t local);
     uint32_t global_of(Source* s, uint32_t local);  // nullptr: the upper builder's numbering
     void node(Source* s, const NodeRec& r);
@@ -64,7 +66,7 @@ private:
 
     const HwConfig& m_cfg;
     const sim::ClockDomain& m_clk;
-    const uint64_t m_base;
+    uint64_t m_base = 0;
     const uint32_t m_burst_bytes;
     uint32_t m_prims = 0, m_next_global = 0, m_next_slot = 0;
     std::vector<uint32_t> m_upper;  // upper id -> global
@@ -72,8 +74,9 @@ private:
     std::vector<Leaf> m_leaf;  // by global index
     Combiner m_nodes, m_ids;
     uint64_t m_last_done = 0;
-    bool m_done = false;
-    sc_core::sc_event m_done_event;
+    bool m_done = false, m_pending = false;
+    sc_core::sc_event m_done_event, m_start_event;
+    uint64_t m_build_ids = 0, m_build_subtrees = 0;
     Stats m_stats;
 };
 

@@ -17,7 +17,10 @@ UpperControl::UpperControl(const sc_core::sc_module_name& name, const HwConfig& 
     SC_THREAD(run);
 }
 
-void UpperControl::set_scene(const std::vector<uint32_t>& per_pair, const core::Aabb& box) {
+void UpperControl::start(const std::vector<uint32_t>& per_pair, const core::Aabb& box) {
+    m_pending = true;
+    m_finished = false;
+    m_start_event.notify(sc_core::SC_ZERO_TIME);
     m_root = Node{};
     m_root.box = box;
     m_prims = 0;
@@ -99,8 +102,16 @@ unsigned UpperControl::wait_for_idle_builder() {
 }
 
 void UpperControl::run() {
-    if (m_prims == 0) return;  // no scene programmed
+    for (;;) {
+        while (!m_pending) sc_core::wait(m_start_event);
+        m_pending = false;
+        if (m_prims) build();
+    }
+}
+
+void UpperControl::build() {
     m_next_id = 1;
+    m_stack.clear();
     Node cur = m_root;
     cur.id = 0;
     cur.state = cur.count <= m_cfg.threshold() ? State::handoff : State::setup;

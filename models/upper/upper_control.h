@@ -37,9 +37,9 @@ public:
 
     UpperControl(const sc_core::sc_module_name& name, const HwConfig& cfg, const sim::ClockDomain& clk);
 
-    // The builder's registers, written by the host before the build: how many
-    // primitives each pair's first channel holds, and the scene's AABB.
-    void set_scene(const std::vector<uint32_t>& per_pair, const core::Aabb& box);
+    // Starts a build (the START register): how many primitives each pair's
+    // first RAM holds, and the scene's AABB. May be called before simulation.
+    void start(const std::vector<uint32_t>& per_pair, const core::Aabb& box);
     const Stats& stats() const { return m_stats; }
     void set_activity_sink(sim::ActivitySink* s) { m_activity = s; }
     bool finished() const { return m_finished; }
@@ -59,6 +59,7 @@ private:
     };
 
     void run();
+    void build();
     void run_job(const Node& n, JobKind kind, unsigned builder);  // issue to every pair, wait for them
     void decide(Node& n, const SplitTok& r);
     unsigned wait_for_idle_builder();
@@ -73,7 +74,8 @@ private:
     std::vector<bool> m_idle;
     unsigned m_busy_builders = 0;
     std::vector<Node> m_stack;
-    bool m_finished = false;
+    bool m_finished = false, m_pending = false;
+    sc_core::sc_event m_start_event;
     std::string m_waiting = "not started";
     Stats m_stats;
     sim::ActivitySink* m_activity = nullptr;

@@ -44,6 +44,11 @@ public:
                           const sim::ClockDomain& clk, std::size_t slots, unsigned initiator_a, unsigned initiator_b);
     const Stats& stats() const { return m_stats; }
     void set_activity_sink(sim::ActivitySink* s) { m_activity = s; }
+    // Where this pair's two RAMs are (the SCENE and SCRATCH address registers).
+    void set_bases(uint64_t a, uint64_t b) {
+        mem_a.set_base(a);
+        mem_b.set_base(b);
+    }
 
 private:
     // One pass over the node's share: bursts read with read-ahead, `visit(prim, cycle)`

@@ -1,0 +1,280 @@
+#include "upper/builder_component.h"
+
+#include "memory/prim_record.h"
+#include "memory/tree_layout.h"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace bvh::hw {
+
+namespace {
+const HwConfig& checked(const HwConfig& cfg, uint32_t prims) {
+    const auto problems = cfg.problems(prims);
+    if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
+    return cfg;
+}
+// Elaborate only what the scene can use (DESIGN.md "Platform"): a scene that
+// fits one subtree builder is one subtree, so one subtree builder.
+HwConfig elaborated(const HwConfig& cfg, uint32_t prims, std::vector<std::string>& left_out) {
+    HwConfig e = cfg;
+    if (prims <= cfg.threshold() && cfg.subtree_builders > 1) {
+        e.subtree_builders = 1;
+        left_out.push_back(std::to_string(cfg.subtree_builders - 1) + " of " + std::to_string(cfg.subtree_builders) +
+                           " subtree builders: the scene (" + std::to_string(prims) +
+                           " primitives) fits one, so it is one subtree");
+    }
+    return e;
+}
+
+SubtreeConfig unit_config(const HwConfig& cfg) {
+    SubtreeConfig u = cfg.subtree;
+    u.partitioning_units = cfg.ram_pairs;
+    u.threads = 1;
+    return u;
+}
+}  // namespace
+
+std::vector<std::string> initiator_names(const HwConfig& cfg) {
+    std::vector<std::string> n{"host"};
+    for (unsigned r = 0; r < cfg.ram_pairs; ++r) {
+        n.push_back("upper.pu_" + std::to_string(r) + ".mem_a");
+        n.push_back("upper.pu_" + std::to_string(r) + ".mem_b");
+    }
+    n.push_back("tree_writer");
+    return n;
+}
+
+template <class T>
+sc_core::sc_fifo<T>& BuilderComponent::fifo(Fifos<T>& v, const std::string& n, unsigned depth) {
+    v.push_back(std::make_unique<sc_core::sc_fifo<T>>(n.c_str(), static_cast<int>(depth)));
+    return *v.back();
+}
+
+BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const HwConfig& cfg, uint32_t max_primitives)
+    : sc_core::sc_module(name),
+      mem("mem", 2 * cfg.ram_pairs + 1),
+      m_cfg(elaborated(checked(cfg, max_primitives), max_primitives, m_left_out)),
+      m_unit_cfg(unit_config(cfg)),
+      m_clk(cfg.subtree.clock_period_ns),
+      m_max_prims(max_primitives) {
+    const unsigned R = m_cfg.ram_pairs, S = m_cfg.subtree_builders, P = m_cfg.subtree.partitioning_units;
+    const unsigned D = m_cfg.subtree.fifo_depth;
+    const std::size_t share = (std::size_t(max_primitives) + R - 1) / R;
+    reg_socket.register_b_transport(this, &BuilderComponent::b_transport);
+    irq.bind(m_irq);
+
+    for (unsigned r = 0; r < R; ++r) {
+        const std::string s = std::to_string(r);
+        const unsigned ia = 1 + 2 * r;  // as initiator_names() numbers them
+        m_upper_pus.push_back(std::make_unique<UpperPartitioningUnit>(("upper_pu_" + s).c_str(), r, m_cfg, m_clk,
+                                                                      share, ia, ia + 1));
+        m_upper_pus.back()->mem_a.socket.bind(mem[2 * r]);
+        m_upper_pus.back()->mem_b.socket.bind(mem[2 * r + 1]);
+        for (unsigned a = 0; a < 3; ++a)
+            m_upper_binning.push_back(std::make_unique<BinningUnit>(("upper_bin_" + s + "_" + "xyz"[a]).c_str(), r, a,
+                                                                    m_unit_cfg, m_clk, 2 * share));
+    }
+    for (unsigned side = 0; side < 2; ++side)
+        m_upper_sah.push_back(
+            std::make_unique<SahCalculator>(side ? "upper_sah_right" : "upper_sah_left", 0, side == 1, m_unit_cfg, m_clk));
+    m_upper = std::make_unique<UpperControl>("upper_control", m_cfg, m_clk);
+    m_dispatcher = std::make_unique<WorkDispatcher>("dispatcher", R, S);
+    for (unsigned k = 0; k < S; ++k)
+        m_subtrees.push_back(std::make_unique<SubtreeBuilder>(("subtree_" + std::to_string(k)).c_str(), m_cfg.subtree));
+    m_writer = std::make_unique<DramTreeWriter>("tree_writer", m_cfg, m_clk, 1 + 2 * R);
+    m_writer->mem.socket.bind(mem[2 * R]);
+    SC_HAS_PROCESS(BuilderComponent);
+    SC_THREAD(interrupt);
+
+    // Upper builder wiring: control <-> units, units -> binning -> SAH pair -> control.
+    for (unsigned r = 0; r < R; ++r) {
+        const std::string s = std::to_string(r);
+        UpperPartitioningUnit& pu = *m_upper_pus[r];
+        auto& job = fifo(m_jobs, "upper_job_" + s, 2);
+        m_upper->out_job[r].bind(job);
+        pu.in_job.bind(job);
+        auto& done = fifo(m_dones, "upper_done_" + s, 2);
+        pu.out_done.bind(done);
+        m_upper->in_done[r].bind(done);
+        auto& ho = fifo(m_handoff, "handoff_" + s, D);
+        pu.out_handoff.bind(ho);
+        m_dispatcher->in_runs[r].bind(ho);
+        auto& ids = fifo(m_ids, "upper_ids_" + s, D);
+        pu.out_ids.bind(ids);
+        m_writer->in_upper_ids[r].bind(ids);
+        for (unsigned a = 0; a < 3; ++a) {
+            BinningUnit& b = *m_upper_binning[3 * r + a];
+            auto& pf = fifo(m_prims_f, "upper_prims_" + s + "_" + "xyz"[a], D);
+            pu.out_prims[a].bind(pf);
+            b.in_prims.bind(pf);
+            for (unsigned c = 0; c < 2; ++c) {
+                auto& bf = fifo(m_binned, "upper_binned_" + s + "_" + "xyz"[a] + std::to_string(c), D);
+                b.out_binned[c].bind(bf);
+                m_upper_sah[c]->in_binned[3 * r + a].bind(bf);
+            }
+        }
+    }
+    for (unsigned c = 0; c < 2; ++c) {
+        auto& sf = fifo(m_splits, "upper_split_" + std::to_string(c), 2);
+        m_upper_sah[c]->out_split.bind(sf);
+        m_upper->in_split[c].bind(sf);
+    }
+    auto& un = fifo(m_nodes, "upper_nodes", D);
+    m_upper->out_node.bind(un);
+    m_writer->in_upper_node.bind(un);
+    // Subtree builders: loading port from the dispatcher, outputs to the writer, idle to the control.
+    for (unsigned k = 0; k < S; ++k) {
+        const std::string s = std::to_string(k);
+        SubtreeBuilder& sb = *m_subtrees[k];
+        m_dispatcher->out_load[k].bind(sb.in_load);
+        auto& nf = fifo(m_nodes, "subtree_nodes_" + s, D);
+        sb.out_node.bind(nf);
+        m_writer->in_node[k].bind(nf);
+        for (unsigned p = 0; p < P; ++p) {
+            auto& idf = fifo(m_ids, "subtree_ids_" + s + "_" + std::to_string(p), D);
+            sb.out_ids[p].bind(idf);
+            m_writer->in_ids[k * P + p].bind(idf);
+        }
+        auto& idle = fifo(m_idle, "idle_" + s, 4);
+        sb.out_idle.bind(idle);
+        m_upper->in_idle[k].bind(idle);
+    }
+}
+
+void BuilderComponent::start(const BuilderRegisters& regs) {
+    m_regs = regs;
+    const unsigned R = m_cfg.ram_pairs;
+    std::vector<uint32_t> per_pair(R);
+    uint64_t total = 0;
+    for (unsigned r = 0; r < R; ++r) {
+        per_pair[r] = regs.count[r];
+        total += regs.count[r];
+        m_upper_pus[r]->set_bases(regs.scene[r], regs.scratch[r]);
+    }
+    if (total == 0 || total > m_max_prims) {
+        SC_REPORT_ERROR("bvh/builder", (std::string(name()) + ": START with " + std::to_string(total) +
+                                        " primitives; this builder was elaborated for 1 to " + std::to_string(m_max_prims))
+                                           .c_str());
+        return;
+    }
+    m_busy = true;
+    m_done_flag = false;
+    m_started_at = sc_core::sc_get_status() == sc_core::SC_ELABORATION ? 0 : m_clk.now();
+    m_upper->start(per_pair, regs.root_box);
+    m_writer->start(static_cast<uint32_t>(total), regs.out);
+}
+
+void BuilderComponent::interrupt() {
+    for (;;) {
+        sc_core::wait(m_writer->done_event());
+        m_busy = false;
+        m_done_flag = true;
+        m_last_cycles = m_clk.now() - m_started_at;
+        m_irq.write(true);
+    }
+}
+
+uint32_t BuilderComponent::read_reg(uint32_t off) const {
+    auto lo = [](uint64_t v) { return static_cast<uint32_t>(v); };
+    auto hi = [](uint64_t v) { return static_cast<uint32_t>(v >> 32); };
+    switch (off) {
+        case kRegId: return kId;
+        case kRegStatus: return (m_busy ? kStatusBusy : 0) | (m_done_flag ? kStatusDone : 0);
+        case kRegPrims: {
+            uint32_t n = 0;
+            for (unsigned r = 0; r < m_cfg.ram_pairs; ++r) n += m_regs.count[r];
+            return n;
+        }
+        case kRegOutLo: return lo(m_regs.out);
+        case kRegOutHi: return hi(m_regs.out);
+        case kRegCyclesLo: return lo(m_last_cycles);
+        case kRegCyclesHi: return hi(m_last_cycles);
+        default: break;
+    }
+    if (off >= kRegRootBox && off < kRegRootBox + 24) {
+        const float f[6] = {m_regs.root_box.lo.x, m_regs.root_box.lo.y, m_regs.root_box.lo.z,
+                            m_regs.root_box.hi.x, m_regs.root_box.hi.y, m_regs.root_box.hi.z};
+        uint32_t v;
+        std::memcpy(&v, &f[(off - kRegRootBox) / 4], 4);
+        return v;
+    }
+    const uint32_t r = (off - kRegPairs) / kPairStride, field = (off - kRegPairs) % kPairStride;
+    switch (field) {
+        case kPairSceneLo: return lo(m_regs.scene[r]);
+        case kPairSceneHi: return hi(m_regs.scene[r]);
+        case kPairScratchLo: return lo(m_regs.scratch[r]);
+        case kPairScratchHi: return hi(m_regs.scratch[r]);
+        default: return m_regs.count[r];
+    }
+}
+
+void BuilderComponent::write_reg(uint32_t off, uint32_t v) {
+    auto set_lo = [v](uint64_t& x) { x = (x & ~uint64_t(0xffffffffu)) | v; };
+    auto set_hi = [v](uint64_t& x) { x = (x & 0xffffffffu) | (uint64_t(v) << 32); };
+    if (off == kRegCtrl) {
+        if (v & 1) start(m_regs);
+    } else if (off == kRegStatus) {
+        if (v & kStatusDone) {
+            m_done_flag = false;
+            m_irq.write(false);
+        }
+    } else if (off == kRegOutLo) set_lo(m_regs.out);
+    else if (off == kRegOutHi) set_hi(m_regs.out);
+    else if (off >= kRegRootBox && off < kRegRootBox + 24) {
+        float f[6] = {m_regs.root_box.lo.x, m_regs.root_box.lo.y, m_regs.root_box.lo.z,
+                      m_regs.root_box.hi.x, m_regs.root_box.hi.y, m_regs.root_box.hi.z};
+        std::memcpy(&f[(off - kRegRootBox) / 4], &v, 4);
+        m_regs.root_box = core::Aabb{{f[0], f[1], f[2]}, {f[3], f[4], f[5]}};
+    } else {
+        const uint32_t r = (off - kRegPairs) / kPairStride, field = (off - kRegPairs) % kPairStride;
+        switch (field) {
+            case kPairSceneLo: set_lo(m_regs.scene[r]); break;
+            case kPairSceneHi: set_hi(m_regs.scene[r]); break;
+            case kPairScratchLo: set_lo(m_regs.scratch[r]); break;
+            case kPairScratchHi: set_hi(m_regs.scratch[r]); break;
+            default: m_regs.count[r] = v; break;
+        }
+    }
+}
+
+void BuilderComponent::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+    const uint64_t off = gp.get_address();
+    const bool pair_reg = off >= kRegPairs && off < kRegPairs + uint64_t(kPairStride) * m_cfg.ram_pairs &&
+                          (off - kRegPairs) % kPairStride <= kPairCount;
+    const bool known = off <= kRegCyclesHi || pair_reg;
+    if (gp.get_data_length() != 4 || off % 4 || gp.get_byte_enable_ptr() || !known) {
+        gp.set_response_status(known ? tlm::TLM_BURST_ERROR_RESPONSE : tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return;
+    }
+    uint32_t v;
+    if (gp.is_read()) {
+        v = read_reg(static_cast<uint32_t>(off));
+        std::memcpy(gp.get_data_ptr(), &v, 4);
+    } else if (gp.is_write()) {
+        if (m_busy && off != kRegStatus) {  // registers are fixed while a build runs
+            gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+            return;
+        }
+        std::memcpy(&v, gp.get_data_ptr(), 4);
+        write_reg(static_cast<uint32_t>(off), v);
+    }
+    delay += m_clk.period();  // one cycle per register access
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void BuilderComponent::set_activity_sink(sim::ActivitySink* s) {
+    for (auto& pu : m_upper_pus) pu->set_activity_sink(s);
+    m_upper->set_activity_sink(s);
+    for (auto& sb : m_subtrees) sb->control_mut().set_activity_sink(s);
+}
+
+std::string BuilderComponent::state() const {
+    std::string s = m_upper->state();
+    for (const auto& sb : m_subtrees)
+        if (!sb->control().finished()) s += " " + std::string(sb->name()) + ":" + sb->control().state();
+    if (!m_writer->done()) s += " tree writer has " + std::to_string(m_writer->stats().ids) + " ids;";
+    return s;
+}
+
+}  // namespace bvh::hw

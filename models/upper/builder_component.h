@@ -1,0 +1,136 @@
+// The builder of paper Fig. 1a as a reusable virtual-platform component: the
+// upper builder (a partitioning unit per RAM pair with its three binning units,
+// one SAH calculator pair, one-thread control), the work dispatcher, S subtree
+// builders and the tree writer, without any memory of its own. Another platform
+// binds `mem` to its interconnect or memories, programs the registers through
+// `reg_socket`, writes START and waits for `irq` (or done_event()).
+//
+// Memory ports (TLM-2.0 initiator sockets, 32-bit bus-width class, addresses
+// are the platform's): mem[2r] and mem[2r+1] are RAM pair r's two RAMs (the
+// partitioning unit of pair r), mem[2R] is the tree writer.
+//
+// Registers (32-bit little endian, offsets from the socket's base):
+//   0x000 ID      (ro) 0x31485642 "BVH1"
+//   0x004 CTRL    (wo) bit 0: start a build with the registers below
+//   0x008 STATUS  (ro) bit 0 busy, bit 1 done (the interrupt); (w) 1 to bit 1 clears it
+//   0x00c PRIMS   (ro) primitives of the last build (sum of the pairs' counts)
+//   0x010 OUT_LO, 0x014 OUT_HI      where the tree goes (memory/tree_layout.h)
+//   0x018..0x02c  ROOT_BOX          six float32: min x y z, max x y z of the scene
+//   0x030 CYCLES_LO, 0x034 CYCLES_HI (ro) cycles of the last build
+//   0x040 + 0x20 r, for pair r < R:
+//         +0x00 SCENE_LO, +0x04 SCENE_HI      the pair's first RAM: the primitive records
+//         +0x08 SCRATCH_LO, +0x0c SCRATCH_HI  the pair's second RAM (as large)
+//         +0x10 COUNT                         primitive records of the pair
+// Primitive records: memory/prim_record.h (prim_record_bytes each, contiguous).
+#pragma once
+
+#include "core/aabb.h"
+#include "sim/activity.h"
+#include "sim/clock_domain.h"
+#include "subtree/binning_unit.h"
+#include "subtree/sah_calculator.h"
+#include "subtree/subtree_builder.h"
+#include "upper/dram_tree_writer.h"
+#include "upper/hw_config.h"
+#include "upper/upper_control.h"
+#include "upper/upper_partitioning_unit.h"
+#include "upper/work_dispatcher.h"
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bvh::hw {
+
+// Names of the memory initiators, indexed by their InitiatorTag id (0 is left
+// for the platform's host).
+std::vector<std::string> initiator_names(const HwConfig& cfg);
+
+struct BuilderRegisters {
+    uint64_t scene[8] = {}, scratch[8] = {};
+    uint32_t count[8] = {};
+    uint64_t out = 0;
+    core::Aabb root_box;
+};
+
+class BuilderComponent : public sc_core::sc_module {
+public:
+    static constexpr uint32_t kId = 0x31485642u;
+    enum Reg : uint32_t {
+        kRegId = 0x000, kRegCtrl = 0x004, kRegStatus = 0x008, kRegPrims = 0x00c, kRegOutLo = 0x010,
+        kRegOutHi = 0x014, kRegRootBox = 0x018, kRegCyclesLo = 0x030, kRegCyclesHi = 0x034, kRegPairs = 0x040,
+        kPairStride = 0x20, kPairSceneLo = 0x00, kPairSceneHi = 0x04, kPairScratchLo = 0x08, kPairScratchHi = 0x0c,
+        kPairCount = 0x10,
+    };
+    static constexpr uint32_t kStatusBusy = 1, kStatusDone = 2;
+
+    tlm_utils::simple_target_socket<BuilderComponent> reg_socket{"reg_socket"};
+    sc_core::sc_vector<tlm::tlm_initiator_socket<>> mem;
+    sc_core::sc_export<sc_core::sc_signal_in_if<bool>> irq{"irq"};
+
+    // `max_primitives`: the largest scene it will build (sizes the upper
+    // builder's staging); throws std::invalid_argument naming the parameter.
+    BuilderComponent(const sc_core::sc_module_name& name, const HwConfig& cfg, uint32_t max_primitives);
+
+    // The same as programming the registers and writing START, for a platform
+    // that sets them directly (allowed before simulation starts).
+    void start(const BuilderRegisters& regs);
+    const sc_core::sc_event& done_event() const { return m_writer->done_event(); }
+    bool done() const { return m_writer->done(); }
+    bool busy() const { return m_busy; }
+    std::string state() const;  // what each part waits for, for a stuck simulation
+    void set_activity_sink(sim::ActivitySink* s);
+
+    const HwConfig& config() const { return m_cfg; }
+    const std::vector<std::string>& left_out() const { return m_left_out; }
+    const sim::ClockDomain& clock() const { return m_clk; }
+    const std::vector<std::unique_ptr<UpperPartitioningUnit>>& upper_units() const { return m_upper_pus; }
+    const std::vector<std::unique_ptr<BinningUnit>>& upper_binning() const { return m_upper_binning; }
+    const std::vector<std::unique_ptr<SahCalculator>>& upper_sah() const { return m_upper_sah; }
+    const UpperControl& upper_control() const { return *m_upper; }
+    const std::vector<std::unique_ptr<SubtreeBuilder>>& subtree_builders() const { return m_subtrees; }
+    const DramTreeWriter& writer() const { return *m_writer; }
+    uint64_t last_build_cycles() const { return m_last_cycles; }
+
+private:
+    template <class T>
+    using Fifos = std::vector<std::unique_ptr<sc_core::sc_fifo<T>>>;
+    template <class T>
+    sc_core::sc_fifo<T>& fifo(Fifos<T>& v, const std::string& n, unsigned depth);
+    void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    uint32_t read_reg(uint32_t off) const;
+    void write_reg(uint32_t off, uint32_t v);
+    void interrupt();  // SC_THREAD: raises irq when a tree is complete
+
+    std::vector<std::string> m_left_out;  // before m_cfg: filled while it is made
+    const HwConfig m_cfg;                 // as elaborated (see left_out())
+    const SubtreeConfig m_unit_cfg;       // the upper builder's binning units and SAH pair: P = R, T = 1
+    const sim::ClockDomain m_clk;
+    const uint32_t m_max_prims;
+    BuilderRegisters m_regs;
+    bool m_busy = false, m_done_flag = false;
+    uint64_t m_started_at = 0, m_last_cycles = 0;
+    sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> m_irq{"irq_signal"};
+    std::vector<std::unique_ptr<UpperPartitioningUnit>> m_upper_pus;
+    std::vector<std::unique_ptr<BinningUnit>> m_upper_binning;
+    std::vector<std::unique_ptr<SahCalculator>> m_upper_sah;
+    std::unique_ptr<UpperControl> m_upper;
+    std::unique_ptr<WorkDispatcher> m_dispatcher;
+    std::vector<std::unique_ptr<SubtreeBuilder>> m_subtrees;
+    std::unique_ptr<DramTreeWriter> m_writer;
+    Fifos<UpperJob> m_jobs;
+    Fifos<PuDone> m_dones;
+    Fifos<PrimTok> m_prims_f;
+    Fifos<BinnedTok> m_binned;
+    Fifos<SplitTok> m_splits;
+    Fifos<HandoffRun> m_handoff;
+    Fifos<IdTok> m_ids;
+    Fifos<NodeRec> m_nodes;
+    Fifos<uint32_t> m_idle;
+};
+
+}  // namespace bvh::hw

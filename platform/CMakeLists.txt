@@ -9,6 +9,8 @@ add_library(bvh_report STATIC
   trace/trace_writer.cpp
   traversal/traversal_stub.cpp
   vp/platform_top.cpp
+  vp/memory_router.cpp
+  vp/host_stub.cpp
   config/run_config.cpp
 )
 target_include_directories(bvh_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

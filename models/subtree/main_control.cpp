@@ -30,7 +30,7 @@ void MainControl::load() {
     uint64_t start = 0;
     for (bool first = true;; first = false) {
         const LoadRun r = in_load.read();
-        if (first) start = m_clk.now();
+        if (first) start = m_load_start = m_clk.now();
         m_finished = false;
         m_tag = r.subtree;
         const uint64_t n = r.end - r.begin;
@@ -76,10 +76,9 @@ void MainControl::run() {
         m_active = 0;
         m_next_id = 0;
         m_prims = 0;
-        const uint64_t start = m_clk.now();
         build_one();
         if (m_activity) m_activity->span(name(), "build subtree", m_build_start, m_clk.now());
-        m_stats.busy_cycles += m_clk.now() - start;
+        m_stats.busy_cycles += m_clk.now() - m_load_start;  // idle waiting for work is not busy
         ++m_stats.subtrees;
         m_finished = true;
         out_idle->write(m_tag);

@@ -102,7 +102,7 @@ private:
     uint32_t m_next_id = 0, m_prims = 0;
     bool m_finished = true;
     uint32_t m_tag = 0;
-    uint64_t m_build_start = 0;
+    uint64_t m_build_start = 0, m_load_start = 0;
     Stats m_stats;
     sim::ActivitySink* m_activity = nullptr;
 };

@@ -1,6 +1,7 @@
 #include "upper/hw_run.h"
 
 #include "sim/simcontext.h"
+#include "upper/builder_component.h"
 #include "upper/hw_builder.h"
 
 #include <algorithm>
@@ -10,26 +11,39 @@
 namespace bvh::hw {
 
 HwReport collect_report(const HwBuilder& b) {
+    return collect_report(b.component(), b.channels(), b.initiator_names(), b.scene_bytes(), 0);
+}
+
+HwReport collect_report(const BuilderComponent& b, const std::vector<std::unique_ptr<mem::DramChannel>>& channels,
+                        const std::vector<std::string>& names, uint64_t scene_bytes, uint64_t start_cycle) {
     HwReport r;
     r.config = b.config();
     r.left_out = b.left_out();
-    r.cycles = b.writer().stats().done_cycle;
+    r.cycles = b.writer().stats().done_cycle - start_cycle;
     r.milliseconds = double(r.cycles) * b.config().subtree.clock_period_ns * 1e-6;
-    r.scene_bytes = b.scene_bytes();
-    const auto& names = b.initiator_names();
+    r.scene_bytes = scene_bytes;
     r.initiators.resize(names.size());
     for (std::size_t i = 0; i < names.size(); ++i) r.initiators[i].name = names[i];
-    for (const auto& ch : b.channels()) {
+    const std::size_t first = 1, last = 2 * b.config().ram_pairs + 1;  // the builder's own initiator ids
+    for (const auto& ch : channels) {
         const auto& s = ch->stats();
-        ChannelTraffic t{s.bytes_read, s.bytes_written, s.busy_cycles, s.turnaround_cycles, s.transactions, 0.0};
-        if (r.cycles) t.utilisation = double(s.busy_cycles) / double(r.cycles);
-        r.channels.push_back(t);
-        r.bytes_read += s.bytes_read;
-        r.bytes_written += s.bytes_written;
-        for (std::size_t i = 0; i < s.per_initiator.size() && i < r.initiators.size(); ++i) {
-            r.initiators[i].bytes_read += s.per_initiator[i].read;
-            r.initiators[i].bytes_written += s.per_initiator[i].written;
+        ChannelTraffic t{0, 0, s.busy_cycles, s.turnaround_cycles, s.transactions, 0.0};
+        for (std::size_t i = 0; i < s.per_initiator.size(); ++i) {
+            if (i < r.initiators.size()) {
+                r.initiators[i].bytes_read += s.per_initiator[i].read;
+                r.initiators[i].bytes_written += s.per_initiator[i].written;
+            }
+            if (i >= first && i <= last) {
+                t.bytes_read += s.per_initiator[i].read;
+                t.bytes_written += s.per_initiator[i].written;
+            }
         }
+        // The builder's share of the data bus (a host's or traversal's transfers excluded).
+        if (r.cycles)
+            t.utilisation = double(t.bytes_read + t.bytes_written) / b.config().dram.bytes_per_cycle / double(r.cycles);
+        r.channels.push_back(t);
+        r.bytes_read += t.bytes_read;
+        r.bytes_written += t.bytes_written;
         r.footprint_bytes += ch->index() == b.config().tree_channel ? ch->high_water_below_limit() : ch->high_water();
     }
     r.tree_bytes = b.writer().stats().bytes;

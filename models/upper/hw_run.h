@@ -5,11 +5,13 @@
 
 #include "core/bvh.h"
 #include "core/prim_ref.h"
+#include "memory/dram_channel.h"
 #include "memory/transaction_record.h"
 #include "sim/activity.h"
 #include "subtree/subtree_run.h"
 #include "upper/hw_config.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,9 +62,14 @@ struct HwResult {
 // unfinished or a TLM error (naming the unit and the cause).
 // `sink`, when given, receives every DRAM transaction, `activity` the units'
 // busy spans (trace dumps).
-// The figures of a finished build (used by run_hw and by platform tops).
+// The figures of a finished build (used by run_hw and by platform tops). DRAM
+// traffic counts the builder's own initiators only (not a host's upload or a
+// traversal); `start_cycle` is when the build was started.
 class HwBuilder;
+class BuilderComponent;
 HwReport collect_report(const HwBuilder& b);
+HwReport collect_report(const BuilderComponent& b, const std::vector<std::unique_ptr<mem::DramChannel>>& channels,
+                        const std::vector<std::string>& initiator_names, uint64_t scene_bytes, uint64_t start_cycle);
 
 HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink = nullptr,
                 sim::ActivitySink* activity = nullptr);

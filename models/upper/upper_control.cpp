@@ -110,6 +110,7 @@ void UpperControl::run() {
 }
 
 void UpperControl::build() {
+    const uint64_t handoffs_before = m_stats.handoffs;
     m_next_id = 1;
     m_stack.clear();
     Node cur = m_root;
@@ -196,7 +197,7 @@ void UpperControl::build() {
     m_finished = true;
     m_waiting = "nothing (finished)";
     // Closes the tree: total primitives, and how many subtrees the writer must see end.
-    out_node->write(NodeRec{NodeRec::kEnd, {}, uint32_t(m_stats.handoffs), 0, m_prims, 0});
+    out_node->write(NodeRec{NodeRec::kEnd, {}, uint32_t(m_stats.handoffs - handoffs_before), 0, m_prims, 0});
 }
 
 std::string UpperControl::state() const {

@@ -46,6 +46,8 @@ public:
 
     // Traversal starts when this event fires (the builder's done interrupt).
     void start_on(const sc_core::sc_event& e) { m_start = &e; }
+    // Where the tree is, in the stub's memory map (set before the start event).
+    void set_tree_address(uint64_t a) { m_base = a; }
     const TraversalReport& report() const { return m_report; }
     bool finished() const { return m_finished; }
 
@@ -58,7 +60,7 @@ private:
 
     const TraversalConfig m_cfg;
     const sim::ClockDomain& m_clk;
-    const uint64_t m_base;
+    uint64_t m_base;
     const std::vector<glm::vec3>& m_vertices;
     const std::vector<uint32_t>& m_indices;
     const sc_core::sc_event* m_start = nullptr;

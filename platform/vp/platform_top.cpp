@@ -1,7 +1,11 @@
 #include "vp/platform_top.h"
 
+#include "memory/dram_channel.h"
+#include "memory/tree_layout.h"
 #include "sim/simcontext.h"
-#include "upper/hw_builder.h"
+#include "upper/builder_component.h"
+#include "vp/host_stub.h"
+#include "vp/memory_router.h"
 
 #include <chrono>
 #include <memory>
@@ -18,70 +22,107 @@ std::vector<std::string> platform_initiators(const hw::HwConfig& cfg) {
 namespace {
 
 struct Top : sc_core::sc_module {
-    hw::HwBuilder builder;
+    const hw::HwConfig cfg;
+    MemoryMap map;
+    std::vector<std::unique_ptr<mem::DramChannel>> channels;
+    MemoryRouter router{"router"};
+    hw::BuilderComponent builder;
+    HostStub host;
     std::unique_ptr<TraversalStub> stub;
-    std::function<void(hw::HwBuilder&)> between;
+    Corrupter between;
     hw::HwReport build_report;
     bool built = false;
-    std::chrono::steady_clock::time_point built_at;
+    std::chrono::steady_clock::time_point t0, built_at;
+    uint64_t scene_bytes, upload_bytes = 0;
     sc_core::sc_event start_traversal;
 
-    Top(const sc_core::sc_module_name& n, const hw::HwConfig& cfg, const scenes::Scene& scene,
-        const TraversalConfig* tc)
-        : sc_core::sc_module(n), builder("hw", cfg, static_cast<uint32_t>(scene.triangle_count())) {
+    Top(const sc_core::sc_module_name& n, const hw::HwConfig& c, const scenes::Scene& scene,
+        const std::vector<core::PrimRef>& prims, const TraversalConfig* tc, unsigned frames)
+        : sc_core::sc_module(n),
+          cfg(c),
+          map{c.dram.size_bytes},
+          builder("builder", c, static_cast<uint32_t>(prims.size())),
+          host("host", builder.config(), map, prims, frames, builder.clock()),
+          scene_bytes(uint64_t(prims.size()) * c.prim_record_bytes) {
+        const hw::HwConfig& e = builder.config();
+        for (unsigned ch = 0; ch < e.channels(); ++ch) {
+            channels.push_back(std::make_unique<mem::DramChannel>(("dram_" + std::to_string(ch)).c_str(), ch, e.dram));
+            router.initiator_socket.bind(channels.back()->target_socket);
+            router.map(map.channel(ch), e.dram.size_bytes, ch, channels.back()->name());
+        }
+        channels[e.tree_channel]->set_footprint_limit(host.tree_offset(0));
+        router.initiator_socket.bind(builder.reg_socket);
+        router.map(map.registers, 0x1000, e.channels(), "builder registers");
+        for (auto& m : builder.mem) m.bind(router.target_socket);
+        host.mem.socket.bind(router.target_socket);
+        host.irq_from(*builder.irq.operator->());
         if (tc) {
             stub = std::make_unique<TraversalStub>("traversal_stub", *tc, builder.clock(),
-                                                   static_cast<unsigned>(platform_initiators(cfg).size() - 1),
-                                                   builder.tree_base(), scene.vertices, scene.indices);
-            stub->mem.socket.bind(builder.channel(cfg.tree_channel).target_socket);
+                                                   static_cast<unsigned>(platform_initiators(e).size() - 1), 0,
+                                                   scene.vertices, scene.indices);
+            stub->mem.socket.bind(router.target_socket);
             stub->start_on(start_traversal);
         }
-        SC_HAS_PROCESS(Top);
-        SC_THREAD(watch);
+        host.on_frame_done = [this](unsigned frame, uint64_t tree) { frame_done(frame, tree); };
     }
-    void watch() {
-        sc_core::wait(builder.done_event());
-        build_report = hw::collect_report(builder);
+    void frame_done(unsigned frame, uint64_t tree) {
+        if (frame != 0) return;
+        const auto& f = host.frames().front();
+        build_report = hw::collect_report(builder, channels, platform_initiators(builder.config()), scene_bytes,
+                                          f.start_cycle);
+        if (channels[0]->stats().per_initiator.size() > 0)
+            for (const auto& ch : channels)
+                if (!ch->stats().per_initiator.empty()) upload_bytes += ch->stats().per_initiator[0].written;
         built = true;
         built_at = std::chrono::steady_clock::now();
-        if (between) between(builder);
-        start_traversal.notify(sc_core::SC_ZERO_TIME);
+        if (between) between(*channels[builder.config().tree_channel], host.tree_offset(0));
+        if (stub) {
+            stub->set_tree_address(tree);
+            start_traversal.notify(sc_core::SC_ZERO_TIME);
+        }
     }
 };
 
 }  // namespace
 
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
-                            mem::TransactionSink* transactions, sim::ActivitySink* activity,
-                            const std::function<void(hw::HwBuilder&)>& between) {
+                            mem::TransactionSink* transactions, sim::ActivitySink* activity, const Corrupter& between,
+                            unsigned frames) {
     const std::vector<core::PrimRef> prims = core::make_prim_refs(scene.vertices, scene.indices);
     if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
     const auto problems = cfg.problems(prims.size());
     if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
+    if (frames < 1) throw std::invalid_argument("frames must be >= 1");
     const auto t0 = std::chrono::steady_clock::now();
     sim::fresh_simcontext();
     PlatformResult out;
     {
-        Top top("platform", cfg, scene, traversal);
+        Top top("platform", cfg, scene, prims, traversal, frames);
         top.between = between;
-        top.builder.load_scene(prims);
+        // The trees (two buffers) must fit their channel beside the scene.
+        if (top.host.tree_offset(1) + mem::TreeLayout::bytes(prims.size()) > cfg.dram.size_bytes)
+            throw std::invalid_argument("hardware builder: the scene and two trees need more than dram.size_bytes");
         if (transactions)
-            for (const auto& ch : top.builder.channels()) ch->set_sink(transactions);
+            for (const auto& ch : top.channels) ch->set_sink(transactions);
         if (activity) top.builder.set_activity_sink(activity);
         try {
             sc_core::sc_start();
         } catch (const sc_core::sc_report& e) {
             throw std::runtime_error(std::string("simulation failed: ") + e.what());
         }
-        if (!top.built)
+        if (!top.built || !top.host.finished())
             throw std::runtime_error("hardware builder stopped unfinished at cycle " +
                                      std::to_string(top.builder.clock().now()) + ":" + top.builder.state());
         if (top.stub && !top.stub->finished()) throw std::runtime_error("traversal stub stopped unfinished");
-        out.build.bvh = top.builder.read_tree();
+        mem::DramChannel& tc = *top.channels[top.builder.config().tree_channel];
+        const uint64_t base = top.host.tree_offset(0);
+        out.build.bvh = mem::read_tree([&](uint64_t off, void* d, uint64_t n) { tc.backdoor_read(base + off, d, n); });
         out.build.report = top.build_report;
         out.build.report.primitives = static_cast<uint32_t>(prims.size());
-        // Host time of the build alone; the traversal's (and its brute force) apart.
         out.build.report.host_seconds = std::chrono::duration<double>(top.built_at - t0).count();
+        out.host_bytes_written = top.upload_bytes;
+        out.host_upload_cycles = top.host.frames().front().start_cycle;
+        for (const auto& f : top.host.frames()) out.frame_cycles.push_back(f.done_cycle - f.start_cycle);
         if (top.stub) {
             out.traversal = top.stub->report();
             out.traversal.host_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - top.built_at).count();

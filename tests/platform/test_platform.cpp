@@ -6,7 +6,7 @@
 #include "memory/tree_layout.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
-#include "upper/hw_builder.h"
+#include "memory/dram_channel.h"
 #include "vp/platform_top.h"
 
 #include <gtest/gtest.h>
@@ -73,14 +73,13 @@ TEST(Platform, CorruptedTreeInDramIsCaught) {
     const scenes::Scene s = scenes::load_scene("cloth");
     const auto tc = rays(16, 256, 1);
     // Shrink the root's second child's box to a point: the rays into it find nothing.
-    const auto corrupt = [](hw::HwBuilder& b) {
-        mem::DramChannel& ch = b.channel(b.config().tree_channel);
+    const auto corrupt = [](mem::DramChannel& ch, uint64_t tree) {
         uint8_t root[32];
-        ch.backdoor_read(b.tree_base() + mem::TreeLayout::kHeaderBytes, root, 32);
+        ch.backdoor_read(tree + mem::TreeLayout::kHeaderBytes, root, 32);
         uint32_t right;
         std::memcpy(&right, root + 28, 4);
         uint8_t node[32];
-        const uint64_t at = b.tree_base() + mem::TreeLayout::kHeaderBytes + uint64_t(right) * 32;
+        const uint64_t at = tree + mem::TreeLayout::kHeaderBytes + uint64_t(right) * 32;
         ch.backdoor_read(at, node, 32);
         std::memcpy(node + 12, node, 12);  // max = min
         ch.backdoor_write(at, node, 32);
@@ -101,4 +100,33 @@ TEST(Platform, TraversalTrafficIsNotCountedAsBuildTraffic) {
     EXPECT_EQ(with.build.report.cycles, without.build.report.cycles);
     EXPECT_FALSE(without.traversed);
     EXPECT_GT(with.traversal.end_cycle, with.build.report.cycles);
+}
+
+TEST(Platform, HostUploadsTheSceneOverTlm) {
+    const scenes::Scene s = scenes::load_scene("scan-100k");
+    const vp::PlatformResult r = vp::run_platform(s, hw::HwConfig{}, nullptr);
+    EXPECT_EQ(r.host_bytes_written, s.triangle_count() * 28u);
+    EXPECT_GT(r.host_upload_cycles, s.triangle_count() * 28u / (2 * 24u));  // two channels at one word per cycle
+    ASSERT_EQ(r.frame_cycles.size(), 1u);
+    EXPECT_EQ(r.frame_cycles[0], r.build.report.cycles);
+    // The host's initiator shows its writes, the builder's totals exclude them.
+    ASSERT_FALSE(r.build.report.initiators.empty());
+    EXPECT_EQ(r.build.report.initiators[0].name, "host");
+    EXPECT_EQ(r.build.report.initiators[0].bytes_written, r.host_bytes_written);
+    uint64_t builder = 0;
+    for (std::size_t i = 1; i + 1 < r.build.report.initiators.size(); ++i)
+        builder += r.build.report.initiators[i].bytes_read + r.build.report.initiators[i].bytes_written;
+    EXPECT_EQ(builder, r.build.report.bytes_read + r.build.report.bytes_written);
+}
+
+TEST(Platform, TraversalBesideTheNextBuildContendsForDram) {
+    const scenes::Scene s = scenes::load_scene("cloth");
+    const auto tc = rays(32, 4096, 64);
+    const vp::PlatformResult alone = vp::run_platform(s, hw::HwConfig{}, nullptr, nullptr, nullptr, {}, 2);
+    const vp::PlatformResult shared = vp::run_platform(s, hw::HwConfig{}, &tc, nullptr, nullptr, {}, 2);
+    ASSERT_EQ(alone.frame_cycles.size(), 2u);
+    ASSERT_EQ(shared.frame_cycles.size(), 2u);
+    EXPECT_EQ(alone.frame_cycles[0], shared.frame_cycles[0]);  // nothing else runs during frame 0
+    EXPECT_GT(shared.frame_cycles[1], alone.frame_cycles[1]);  // frame 1 shares the tree channel with the traversal
+    EXPECT_EQ(shared.traversal.mismatches, 0u) << shared.traversal.first_mismatch;
 }

@@ -1,0 +1,109 @@
+#include "vp/host_stub.h"
+
+#include "memory/prim_record.h"
+#include "memory/tree_layout.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace bvh::vp {
+
+HostStub::HostStub(const sc_core::sc_module_name& name, const hw::HwConfig& cfg, const MemoryMap& map,
+                   const std::vector<core::PrimRef>& prims, unsigned frames, const sim::ClockDomain& clk)
+    : sc_core::sc_module(name), mem("mem", 0), m_cfg(cfg), m_map(map), m_prims(prims), m_frame_count(frames), m_clk(clk) {
+    SC_HAS_PROCESS(HostStub);
+    SC_THREAD(run);
+}
+
+uint64_t HostStub::tree_offset(unsigned frame) const {
+    const std::size_t share = (m_prims.size() + m_cfg.ram_pairs - 1) / m_cfg.ram_pairs;
+    const uint64_t scene_end = (uint64_t(share) * m_cfg.prim_record_bytes + 63) / 64 * 64;
+    const uint64_t tree = (mem::TreeLayout::bytes(m_prims.size()) + 63) / 64 * 64;
+    return scene_end + (frame % 2) * tree;  // double-buffered trees above the scene region
+}
+
+uint64_t HostStub::tree_address(unsigned frame) const {
+    return m_map.channel(m_cfg.tree_channel) + tree_offset(frame);
+}
+
+void HostStub::write_reg(uint32_t reg, uint32_t v) {
+    m_offset = mem.write(m_map.registers + reg, &v, 4, m_offset);
+}
+
+uint32_t HostStub::read_reg(uint32_t reg) {
+    uint32_t v = 0;
+    m_offset = mem.read(m_map.registers + reg, &v, 4, m_offset);
+    return v;
+}
+
+void HostStub::upload() {
+    // Primitive records, contiguous shares per pair, into each pair's first RAM,
+    // in bursts as large as the channel takes; temporally decoupled writes.
+    const unsigned R = m_cfg.ram_pairs, rec = m_cfg.prim_record_bytes, per = m_cfg.prims_per_burst();
+    const std::size_t share = (m_prims.size() + R - 1) / R;
+    std::vector<uint8_t> burst(std::size_t(per) * rec);
+    for (unsigned r = 0; r < R; ++r) {
+        const std::size_t b = std::min(m_prims.size(), r * share), e = std::min(m_prims.size(), b + share);
+        for (std::size_t i = b; i < e; i += per) {
+            const std::size_t n = std::min<std::size_t>(per, e - i);
+            std::fill(burst.begin(), burst.end(), 0);
+            for (std::size_t k = 0; k < n; ++k) mem::encode_prim(m_prims[i + k], burst.data() + k * rec);
+            // Posted writes: the host streams, it does not wait for each one.
+            mem.write(m_map.channel(2 * r) + (i - b) * rec, burst.data(), static_cast<uint32_t>(n * rec), m_offset);
+            m_offset += m_clk.cycles((n * rec + m_cfg.dram.bytes_per_cycle - 1) / m_cfg.dram.bytes_per_cycle);
+            if (m_offset > m_clk.cycles(m_cfg.quantum_cycles)) {
+                sc_core::wait(m_offset);
+                m_offset = sc_core::SC_ZERO_TIME;
+            }
+        }
+    }
+}
+
+void HostStub::run() {
+    using C = hw::BuilderComponent;
+    const unsigned R = m_cfg.ram_pairs;
+    const std::size_t share = (m_prims.size() + R - 1) / R;
+    core::Aabb box;
+    for (const auto& p : m_prims) box.extend(p.box);  // the host knows its scene's bounds
+    for (unsigned f = 0; f < m_frame_count; ++f) {
+        upload();
+        for (unsigned r = 0; r < R; ++r) {
+            const std::size_t b = std::min(m_prims.size(), r * share), e = std::min(m_prims.size(), b + share);
+            const uint64_t scene = m_map.channel(2 * r), scratch = m_map.channel(2 * r + 1);
+            const uint32_t base = C::kRegPairs + r * C::kPairStride;
+            write_reg(base + C::kPairSceneLo, uint32_t(scene));
+            write_reg(base + C::kPairSceneHi, uint32_t(scene >> 32));
+            write_reg(base + C::kPairScratchLo, uint32_t(scratch));
+            write_reg(base + C::kPairScratchHi, uint32_t(scratch >> 32));
+            write_reg(base + C::kPairCount, uint32_t(e - b));
+        }
+        const float f6[6] = {box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z};
+        for (int k = 0; k < 6; ++k) {
+            uint32_t v;
+            std::memcpy(&v, &f6[k], 4);
+            write_reg(C::kRegRootBox + 4 * k, v);
+        }
+        const uint64_t out = tree_address(f);
+        write_reg(C::kRegOutLo, uint32_t(out));
+        write_reg(C::kRegOutHi, uint32_t(out >> 32));
+        sc_core::wait(m_offset);  // everything written before START
+        m_offset = sc_core::SC_ZERO_TIME;
+        Frame fr;
+        fr.start_cycle = m_clk.now();
+        fr.tree_address = out;
+        write_reg(C::kRegCtrl, 1);
+        sc_core::wait(m_offset);
+        m_offset = sc_core::SC_ZERO_TIME;
+        // The done interrupt.
+        while (!m_irq->read()) sc_core::wait(m_irq->value_changed_event());
+        fr.done_cycle = m_clk.now();
+        write_reg(C::kRegStatus, C::kStatusDone);  // acknowledge
+        sc_core::wait(m_offset);
+        m_offset = sc_core::SC_ZERO_TIME;
+        m_frames.push_back(fr);
+        if (on_frame_done) on_frame_done(f, out);
+    }
+    m_finished = true;
+}
+
+}  // namespace bvh::vp

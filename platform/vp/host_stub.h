@@ -1,0 +1,66 @@
+// The host of the virtual platform: writes the scene's primitive records into
+// DRAM over TLM (timed, in bursts, so its traffic is counted as the host's),
+// programs the builder's registers through the same memory map, writes START,
+// and waits for the done interrupt; `frames` times (a rebuild per frame, each
+// tree to its own output buffer, so a traversal of one frame's tree can run
+// while the next frame builds).
+#pragma once
+
+#include "core/prim_ref.h"
+#include "memory/mem_port.h"
+#include "sim/clock_domain.h"
+#include "upper/builder_component.h"
+
+#include <systemc>
+
+#include <functional>
+#include <vector>
+
+namespace bvh::vp {
+
+struct MemoryMap {
+    uint64_t channel_bytes = 0;                    // channel c is at [c * channel_bytes, (c + 1) * channel_bytes)
+    uint64_t registers = uint64_t(1) << 40;        // the builder's register block
+    uint64_t channel(unsigned c) const { return uint64_t(c) * channel_bytes; }
+};
+
+class HostStub : public sc_core::sc_module {
+public:
+    mem::MemPort mem;  // to the memory map (DRAM and registers)
+
+    struct Frame {
+        uint64_t start_cycle = 0, done_cycle = 0, tree_address = 0;
+    };
+
+    HostStub(const sc_core::sc_module_name& name, const hw::HwConfig& cfg, const MemoryMap& map,
+             const std::vector<core::PrimRef>& prims, unsigned frames, const sim::ClockDomain& clk);
+
+    // Where frame k's tree goes (two buffers, alternating) and how far the
+    // scene region reaches in each channel.
+    uint64_t tree_address(unsigned frame) const;
+    uint64_t tree_offset(unsigned frame) const;  // channel-local
+    // Called when frame k's tree is complete, before the next frame starts.
+    std::function<void(unsigned frame, uint64_t tree_address)> on_frame_done;
+
+    void irq_from(sc_core::sc_signal_in_if<bool>& irq) { m_irq = &irq; }
+    const std::vector<Frame>& frames() const { return m_frames; }
+    bool finished() const { return m_finished; }
+
+private:
+    void run();
+    void upload();
+    void write_reg(uint32_t reg, uint32_t v);
+    uint32_t read_reg(uint32_t reg);
+
+    const hw::HwConfig& m_cfg;
+    const MemoryMap m_map;
+    const std::vector<core::PrimRef>& m_prims;
+    const unsigned m_frame_count;
+    const sim::ClockDomain& m_clk;
+    sc_core::sc_signal_in_if<bool>* m_irq = nullptr;
+    sc_core::sc_time m_offset;
+    std::vector<Frame> m_frames;
+    bool m_finished = false;
+};
+
+}  // namespace bvh::vp

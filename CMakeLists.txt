@@ -18,13 +18,20 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# Warnings for the project's own targets only.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Warnings for the project's own targets only (exported empty of options, so a
+# consumer of the package does not inherit them).
 add_library(bvhsim_warnings INTERFACE)
-target_compile_options(bvhsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(bvhsim_warnings INTERFACE $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic>)
 
 add_subdirectory(models)
 add_subdirectory(scenes)
 add_subdirectory(platform)
+
+install(EXPORT bvhsimTargets NAMESPACE bvhsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bvhsim)
+install(FILES cmake/bvhsimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bvhsim)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -25,3 +25,9 @@ add_subdirectory(models)
 add_subdirectory(scenes)
 add_subdirectory(platform)
 add_subdirectory(bench)
+
+# The builder as a package: another CMake project finds, links and runs it.
+add_test(NAME external.find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/external/example_platform
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/external_work -P ${CMAKE_CURRENT_SOURCE_DIR}/external/check_package.cmake)
+set_tests_properties(external.find_package PROPERTIES TIMEOUT 600 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")

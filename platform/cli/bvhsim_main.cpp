@@ -27,6 +27,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <unistd.h>
 #include <iomanip>
 #include <iostream>
 
@@ -48,6 +49,7 @@ struct Options {
     vp::TraversalConfig& traversal = cfg.traversal;
     std::string scene = "default";
     bool no_sweep = false, list_scenes = false, no_traversal = false, print_config = false;
+    unsigned frames = 1;
     std::string json_path, tree_path, trace_dir, config_path;
 };
 
@@ -93,6 +95,8 @@ int run(const Options& o) {
     std::vector<hw::SubtreeReport> levels;
     std::vector<hw::HwReport> hw_levels;
     std::optional<vp::TraversalReport> traversal;
+    uint64_t host_upload_bytes = 0, host_upload_cycles = 0;
+    std::vector<uint64_t> frame_cycles;
     // The requested level first; with "both", detailed (the accuracy reference) after.
     std::vector<hw::Fidelity> runs;
     if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
@@ -123,8 +127,13 @@ int run(const Options& o) {
                 // The trace and the traversal are of the first (reported) level.
                 const bool first = hw_levels.empty();
                 trace::TraceWriter* t = first ? tracer.get() : nullptr;
-                vp::PlatformResult p =
-                    vp::run_platform(scene, cfg, first && o.cfg.traversal_enabled ? &o.traversal : nullptr, t, t);
+                vp::PlatformResult p = vp::run_platform(scene, cfg, first && o.cfg.traversal_enabled ? &o.traversal : nullptr,
+                                                        t, t, {}, first ? o.frames : 1, ::isatty(2) != 0);
+                if (first) {
+                    host_upload_bytes = p.host_bytes_written;
+                    host_upload_cycles = p.host_upload_cycles;
+                    frame_cycles = p.frame_cycles;
+                }
                 r = std::move(p.build);
                 if (p.traversed) traversal = p.traversal;
             } catch (const std::invalid_argument& e) {
@@ -206,6 +215,9 @@ int run(const Options& o) {
             if (!levels.empty()) j["hardware"] = report::subtree_json(levels);
             if (!hw_levels.empty()) j["hardware"] = report::hw_json(hw_levels);
             if (traversal) j["traversal"] = report::traversal_json(*traversal);
+            if (!hw_levels.empty())
+                j["host"] = {{"upload_bytes", host_upload_bytes}, {"upload_cycles", host_upload_cycles},
+                             {"frame_cycles", frame_cycles}};
             if (paper) j["paper_comparison"] = report::paper_comparison_json(*paper, paper_ms, paper_mb, rep.sah_percent_of_sweep());
             f.stream() << j.dump(2) << '\n';
             f.commit();
@@ -216,6 +228,16 @@ int run(const Options& o) {
     rep.print(std::cout);
     report::print_subtree(std::cout, levels);
     report::print_hw(std::cout, hw_levels);
+    if (!hw_levels.empty()) {
+        std::cout << "  host stub           uploaded " << std::fixed << std::setprecision(2) << host_upload_bytes / 1e6
+                  << " MB of primitive records over TLM in " << host_upload_cycles << " cycles before START";
+        if (frame_cycles.size() > 1) {
+            std::cout << "; frames (START to interrupt):";
+            for (uint64_t c : frame_cycles) std::cout << ' ' << c;
+            std::cout << " cycles";
+        }
+        std::cout << std::defaultfloat << '\n';
+    }
     if (traversal) report::print_traversal(std::cout, *traversal);
     if (paper) report::print_paper_comparison(std::cout, *paper, paper_ms, paper_mb, rep.sah_percent_of_sweep());
     return 0;
@@ -281,6 +303,10 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     tr->add_flag("--no-traversal", o.no_traversal, "build only");
+    tr->add_option("--frames", o.frames,
+                   "rebuild the scene this many times; the first tree is traversed while the second builds")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 1000u));
     app.add_option("--trace-window", o.trace_window, "bandwidth window in cycles")->capture_default_str()->check(CLI::PositiveNumber);
     try {
         app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include "vp/memory_router.h"
 
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 
@@ -64,6 +65,27 @@ struct Top : sc_core::sc_module {
             stub->start_on(start_traversal);
         }
         host.on_frame_done = [this](unsigned frame, uint64_t tree) { frame_done(frame, tree); };
+        SC_HAS_PROCESS(Top);
+        SC_THREAD(report_progress);
+    }
+    // A progress line on stderr for runs longer than a second (when asked):
+    // simulated cycle and the share of the tree written.
+    bool progress = false;
+    uint64_t total_prims = 0;
+    void report_progress() {
+        if (!progress) return;
+        bool shown = false;
+        while (!host.finished()) {
+            sc_core::wait(builder.clock().cycles(50000));
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (wall < 1.0) continue;
+            const uint64_t ids = builder.writer().stats().ids;
+            std::fprintf(stderr, "\rbvhsim: simulating, cycle %llu, %3.0f %% of the tree written ",
+                         static_cast<unsigned long long>(builder.clock().now()),
+                         total_prims ? 100.0 * double(ids % (total_prims + 1)) / double(total_prims) : 0.0);
+            shown = true;
+        }
+        if (shown) std::fprintf(stderr, "\r%60s\r", "");
     }
     void frame_done(unsigned frame, uint64_t tree) {
         if (frame != 0) return;
@@ -87,7 +109,7 @@ struct Top : sc_core::sc_module {
 
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
                             mem::TransactionSink* transactions, sim::ActivitySink* activity, const Corrupter& between,
-                            unsigned frames) {
+                            unsigned frames, bool progress) {
     const std::vector<core::PrimRef> prims = core::make_prim_refs(scene.vertices, scene.indices);
     if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
     const auto problems = cfg.problems(prims.size());
@@ -99,6 +121,9 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
     {
         Top top("platform", cfg, scene, prims, traversal, frames);
         top.between = between;
+        top.progress = progress;
+        top.total_prims = prims.size();
+        top.t0 = t0;
         // The trees (two buffers) must fit their channel beside the scene.
         if (top.host.tree_offset(1) + mem::TreeLayout::bytes(prims.size()) > cfg.dram.size_bytes)
             throw std::invalid_argument("hardware builder: the scene and two trees need more than dram.size_bytes");

@@ -1,0 +1,11 @@
+# A minimal virtual platform of someone else's that uses the installed bvhsim
+# package: its own memory (here one DRAM model per port), the builder
+# component, a host thread that programs the registers and waits for the
+# interrupt. Built by the test `external.find_package`.
+cmake_minimum_required(VERSION 3.16)
+project(example_platform CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(bvhsim REQUIRED)
+add_executable(example_platform main.cpp)
+target_link_libraries(example_platform PRIVATE bvhsim::models)

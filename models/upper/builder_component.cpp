@@ -61,6 +61,14 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
     const unsigned R = m_cfg.ram_pairs, S = m_cfg.subtree_builders, P = m_cfg.subtree.partitioning_units;
     const unsigned D = m_cfg.subtree.fifo_depth;
     const std::size_t share = (std::size_t(max_primitives) + R - 1) / R;
+    // A scene that fits one subtree builder is never split by the upper builder:
+    // its partitioning units only stream it (a DMA would do), so the binning
+    // units and the SAH calculator pair are left out.
+    const bool splits = max_primitives > m_cfg.threshold();
+    if (!splits)
+        m_left_out.push_back("the upper builder's " + std::to_string(3 * R) +
+                             " binning units and SAH calculator pair: the scene fits one subtree builder, so the upper "
+                             "builder only streams it");
     reg_socket.register_b_transport(this, &BuilderComponent::b_transport);
     irq.bind(m_irq);
 
@@ -71,11 +79,11 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
                                                                       share, ia, ia + 1));
         m_upper_pus.back()->mem_a.socket.bind(mem[2 * r]);
         m_upper_pus.back()->mem_b.socket.bind(mem[2 * r + 1]);
-        for (unsigned a = 0; a < 3; ++a)
+        for (unsigned a = 0; a < 3 && splits; ++a)
             m_upper_binning.push_back(std::make_unique<BinningUnit>(("upper_bin_" + s + "_" + "xyz"[a]).c_str(), r, a,
                                                                     m_unit_cfg, m_clk, 2 * share));
     }
-    for (unsigned side = 0; side < 2; ++side)
+    for (unsigned side = 0; side < 2 && splits; ++side)
         m_upper_sah.push_back(
             std::make_unique<SahCalculator>(side ? "upper_sah_right" : "upper_sah_left", 0, side == 1, m_unit_cfg, m_clk));
     m_upper = std::make_unique<UpperControl>("upper_control", m_cfg, m_clk);
@@ -104,9 +112,10 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
         pu.out_ids.bind(ids);
         m_writer->in_upper_ids[r].bind(ids);
         for (unsigned a = 0; a < 3; ++a) {
-            BinningUnit& b = *m_upper_binning[3 * r + a];
             auto& pf = fifo(m_prims_f, "upper_prims_" + s + "_" + "xyz"[a], D);
-            pu.out_prims[a].bind(pf);
+            pu.out_prims[a].bind(pf);  // unread when there are no binning units: nothing is ever sent
+            if (!splits) continue;
+            BinningUnit& b = *m_upper_binning[3 * r + a];
             b.in_prims.bind(pf);
             for (unsigned c = 0; c < 2; ++c) {
                 auto& bf = fifo(m_binned, "upper_binned_" + s + "_" + "xyz"[a] + std::to_string(c), D);
@@ -117,7 +126,7 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
     }
     for (unsigned c = 0; c < 2; ++c) {
         auto& sf = fifo(m_splits, "upper_split_" + std::to_string(c), 2);
-        m_upper_sah[c]->out_split.bind(sf);
+        if (splits) m_upper_sah[c]->out_split.bind(sf);
         m_upper->in_split[c].bind(sf);
     }
     auto& un = fifo(m_nodes, "upper_nodes", D);

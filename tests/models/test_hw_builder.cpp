@@ -233,8 +233,9 @@ TEST(HwElaboration, OnlyWhatTheSceneNeeds) {
     const auto small = prims_of("few-prims");
     const hw::HwReport r = hw::run_hw(small, config(4, 2, hw::Fidelity::transaction)).report;
     EXPECT_EQ(r.subtrees_per_builder.size(), 1u);  // one subtree, one builder
-    ASSERT_EQ(r.left_out.size(), 1u);
+    ASSERT_EQ(r.left_out.size(), 2u);
     EXPECT_NE(r.left_out[0].find("3 of 4 subtree builders"), std::string::npos) << r.left_out[0];
+    EXPECT_NE(r.left_out[1].find("6 binning units and SAH calculator pair"), std::string::npos) << r.left_out[1];
     const hw::HwReport big = hw::run_hw(cloth(), config(4, 2, hw::Fidelity::transaction)).report;
     EXPECT_EQ(big.subtrees_per_builder.size(), 4u);
     EXPECT_TRUE(big.left_out.empty());

@@ -18,9 +18,7 @@ std::string hex(uint64_t a) {
 }
 }  // namespace
 
-sc_core::sc_time MemPort::access(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes,
-                                 const sc_core::sc_time& offset) {
-    addr += m_base;
+void MemPort::prepare(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes) {
     m_gp.set_command(cmd);
     m_gp.set_address(addr);
     m_gp.set_data_ptr(static_cast<unsigned char*>(data));
@@ -29,6 +27,12 @@ sc_core::sc_time MemPort::access(tlm::tlm_command cmd, uint64_t addr, void* data
     m_gp.set_byte_enable_ptr(nullptr);
     m_gp.set_dmi_allowed(false);
     m_gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+}
+
+sc_core::sc_time MemPort::access(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes,
+                                 const sc_core::sc_time& offset) {
+    addr += m_base;
+    prepare(cmd, addr, data, bytes);
     sc_core::sc_time delay = offset;
     socket->b_transport(m_gp, delay);
     if (!m_gp.is_response_ok())
@@ -49,13 +53,7 @@ sc_core::sc_time MemPort::write(uint64_t addr, const void* data, uint32_t bytes,
 }
 
 void MemPort::debug(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes) {
-    addr += m_base;
-    m_gp.set_command(cmd);
-    m_gp.set_address(addr);
-    m_gp.set_data_ptr(static_cast<unsigned char*>(data));
-    m_gp.set_data_length(bytes);
-    m_gp.set_streaming_width(bytes);
-    m_gp.set_byte_enable_ptr(nullptr);
+    prepare(cmd, addr + m_base, data, bytes);
     if (socket->transport_dbg(m_gp) != bytes)
         SC_REPORT_ERROR("bvh/memory", (std::string(name()) + ": debug access outside the channel").c_str());
 }

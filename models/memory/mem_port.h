@@ -39,6 +39,7 @@ private:
     sc_core::sc_time access(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes,
                             const sc_core::sc_time& offset);
     void debug(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes);
+    void prepare(tlm::tlm_command cmd, uint64_t addr, void* data, uint32_t bytes);
 
     tlm::tlm_generic_payload m_gp;
     uint64_t m_read = 0, m_written = 0, m_base = 0;

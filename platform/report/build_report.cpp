@@ -1,5 +1,7 @@
 #include "report/build_report.h"
 
+#include "report/format.h"
+
 #include <iomanip>
 #include <ostream>
 
@@ -11,9 +13,7 @@ std::optional<double> BuildReport::sah_percent_of_sweep() const {
 }
 
 void BuildReport::print(std::ostream& out) const {
-    auto row = [&out](const char* label) -> std::ostream& {
-        return out << "  " << std::left << std::setw(20) << label << std::right;
-    };
+    auto row = [&out](const char* label) -> std::ostream& { return report::row(out, label); };
     out << "bvhsim: " << scene << '\n';
     row("triangles") << triangles << '\n';
     row("builder") << builder << " (bins " << params.bins << ", max leaf " << params.max_leaf

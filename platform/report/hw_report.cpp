@@ -1,14 +1,13 @@
 #include "report/hw_report.h"
 
+#include "report/format.h"
+
 #include <iomanip>
 #include <ostream>
 
 namespace bvh::report {
 
 namespace {
-std::ostream& row(std::ostream& out, const char* label) {
-    return out << "  " << std::left << std::setw(20) << label << std::right;
-}
 double mb(uint64_t b) { return double(b) / 1e6; }
 const hw::HwReport* detailed_of(const std::vector<hw::HwReport>& levels) {
     for (const auto& r : levels)

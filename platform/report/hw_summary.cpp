@@ -1,5 +1,7 @@
 #include "report/hw_summary.h"
 
+#include "report/format.h"
+
 #include <iomanip>
 #include <ostream>
 
@@ -10,9 +12,6 @@ const hw::SubtreeReport* find_level(const std::vector<hw::SubtreeReport>& levels
     for (const auto& r : levels)
         if (r.config.fidelity == f) return &r;
     return nullptr;
-}
-std::ostream& row(std::ostream& out, const char* label) {
-    return out << "  " << std::left << std::setw(20) << label << std::right;
 }
 }  // namespace
 

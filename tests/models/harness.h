@@ -2,6 +2,7 @@
 // it arrived, and a fixture that gives each test a fresh simulation context.
 #pragma once
 
+#include "memory/transaction_record.h"
 #include "sim/clock_domain.h"
 #include "sim/simcontext.h"
 
@@ -15,6 +16,12 @@ namespace bvh::test {
 class ScTest : public ::testing::Test {
 protected:
     ScTest() { sim::fresh_simcontext(); }
+};
+
+// Keeps every DRAM transaction a channel reports.
+struct Recorder : mem::TransactionSink {
+    std::vector<mem::TransactionRecord> all;
+    void record(const mem::TransactionRecord& r) override { all.push_back(r); }
 };
 
 template <class T>

@@ -8,17 +8,12 @@ using namespace bvh;
 
 namespace {
 
-struct Recorder : mem::TransactionSink {
-    std::vector<mem::TransactionRecord> all;
-    void record(const mem::TransactionRecord& r) override { all.push_back(r); }
-};
-
 // Two initiators on one channel; `script` runs in a thread with both ports.
 struct Bench : sc_core::sc_module {
     mem::DramTiming timing;
     std::unique_ptr<mem::DramChannel> dram;
     mem::MemPort a{"a", 1}, b{"b", 2};
-    Recorder rec;
+    test::Recorder rec;
     std::function<void(Bench&)> script;
     Bench(const sc_core::sc_module_name& n, mem::DramTiming t) : sc_core::sc_module(n), timing(t) {
         dram = std::make_unique<mem::DramChannel>("dram", 0, timing);

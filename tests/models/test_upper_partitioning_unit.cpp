@@ -10,11 +10,6 @@ using namespace bvh;
 
 namespace {
 
-struct Recorder : mem::TransactionSink {
-    std::vector<mem::TransactionRecord> all;
-    void record(const mem::TransactionRecord& r) override { all.push_back(r); }
-};
-
 // Pair 0's partitioning unit on its two channels, with sinks on every output.
 struct Bench : sc_core::sc_module {
     hw::HwConfig cfg;
@@ -29,7 +24,7 @@ struct Bench : sc_core::sc_module {
     test::FifoSink<hw::HandoffRun> handoff_sink{"handoff_sink", clk};
     sc_core::sc_fifo<hw::IdTok> ids{"ids", 64};
     test::FifoSink<hw::IdTok> id_sink{"id_sink", clk};
-    Recorder rec;
+    test::Recorder rec;
     std::vector<hw::UpperJob> todo;
     std::vector<hw::PuDone> finished;
 

@@ -76,6 +76,9 @@ struct Top : sc_core::sc_module {
         if (!progress) return;
         bool shown = false;
         while (!host.finished()) {
+            // Nothing else pending: the run is over or stuck, and this thread must
+            // not keep a stuck simulation alive (the caller reports it).
+            if (!sc_core::sc_pending_activity_at_future_time() && !sc_core::sc_pending_activity_at_current_time()) break;
             sc_core::wait(builder.clock().cycles(50000));
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             if (wall < 1.0) continue;

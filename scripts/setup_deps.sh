@@ -11,7 +11,6 @@ packages=(
   nlohmann-json3-dev                 # JSON reports, tree dumps, config files
   libcli11-dev                       # the bvhsim command line
   googletest libgtest-dev            # module and integration tests
-  libbenchmark-dev                   # benchmarks
   libembree-dev                      # software BVH baseline for the simulator-speed benchmark
   assimp-testmodels                  # real malformed glTF files used by the loader tests
   python3 python3-numpy python3-matplotlib  # scripts/: sweeps and plots

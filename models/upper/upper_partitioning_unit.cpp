@@ -136,7 +136,6 @@ void UpperPartitioningUnit::run() {
                     writes_done = std::max(writes_done, write_burst(dst, upper, ordered, at));
                     rbuf.clear();
                 };
-                uint32_t rbuf_top = hi;
                 end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t t) {
                     const bool left = job.split.goes_left(p, bins);
                     std::vector<uint8_t>& buf = left ? lbuf : rbuf;
@@ -157,14 +156,10 @@ void UpperPartitioningUnit::run() {
                         send(tok);
                     }
                     if (lbuf.size() == std::size_t(m_per_burst) * m_rec) flush_left(t + 1);
-                    if (rbuf.size() == std::size_t(m_per_burst) * m_rec) {
-                        flush_right(t + 1);
-                        rbuf_top = upper;
-                    }
+                    if (rbuf.size() == std::size_t(m_per_burst) * m_rec) flush_right(t + 1);
                 });
                 flush_left(end);
                 flush_right(end);
-                (void)rbuf_top;
                 if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
                 else
                     send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0},

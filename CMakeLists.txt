@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(bvhsim VERSION 0.1 LANGUAGES CXX)
+project(bvhsim VERSION 0.2 LANGUAGES CXX)
 
 # Debian's libsystemc 2.3.4 exports sc_api_version_2_3_4_cxx201703L only: every
 # translation unit that includes systemc must be compiled as C++17.
@@ -35,8 +35,8 @@ if(BVHSIM_SANITIZE)
 endif()
 option(BVHSIM_BENCHMARKS "build the benchmarks of tests/bench" ON)
 
-# Warnings for the project's own targets only (exported empty of options, so a
-# consumer of the package does not inherit them).
+# Warnings for the project's own targets only: linked as $<BUILD_INTERFACE:...>,
+# never exported, so a consumer of the package does not inherit them.
 add_library(bvhsim_warnings INTERFACE)
 target_compile_options(bvhsim_warnings INTERFACE $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic>)
 
@@ -45,7 +45,12 @@ add_subdirectory(scenes)
 add_subdirectory(platform)
 
 install(EXPORT bvhsimTargets NAMESPACE bvhsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bvhsim)
-install(FILES cmake/bvhsimConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bvhsim)
+# find_package(bvhsim 0.2): before 1.0 a minor version may change the API, so
+# only the same major.minor is compatible.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/bvhsimConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES cmake/bvhsimConfig.cmake ${PROJECT_BINARY_DIR}/bvhsimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bvhsim)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,3 +1,5 @@
+include(public_headers.cmake)
+
 # bvh_core: the plain-C++ algorithm that the hardware model is held to bit for bit.
 # It has no SystemC dependency on purpose.
 add_library(bvh_core STATIC
@@ -13,8 +15,9 @@ add_library(bvh_core STATIC
   core/tree_metrics.cpp
 )
 target_include_directories(bvh_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bvhsim>)
-target_link_libraries(bvh_core PUBLIC glm::glm PRIVATE bvhsim_warnings)
+                                           $<BUILD_INTERFACE:${BVHSIM_PUBLIC_INCLUDE_DIR}>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(bvh_core PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:bvhsim_warnings>)
 add_library(bvhsim::core ALIAS bvh_core)
 
 # bvh_cost: area and energy of an instantiation (paper §4.5-4.6), plain C++ too.
@@ -24,8 +27,9 @@ add_library(bvh_cost STATIC
   cost/energy_model.cpp
 )
 target_include_directories(bvh_cost PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bvhsim>)
-target_link_libraries(bvh_cost PRIVATE bvhsim_warnings)
+                                           $<BUILD_INTERFACE:${BVHSIM_PUBLIC_INCLUDE_DIR}>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(bvh_cost PRIVATE $<BUILD_INTERFACE:bvhsim_warnings>)
 add_library(bvhsim::cost ALIAS bvh_cost)
 
 # bvh_models: the SystemC modules of the hardware, held to bvh_core.
@@ -59,19 +63,23 @@ add_library(bvh_models STATIC
   upper/cost_counts.cpp
 )
 target_include_directories(bvh_models PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bvhsim>)
-target_link_libraries(bvh_models PUBLIC bvh_core bvh_cost PkgConfig::SystemC PRIVATE bvhsim_warnings)
+                                             $<BUILD_INTERFACE:${BVHSIM_PUBLIC_INCLUDE_DIR}>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(bvh_models PUBLIC bvh_core bvh_cost PkgConfig::SystemC PRIVATE $<BUILD_INTERFACE:bvhsim_warnings>)
 set_target_properties(bvh_core bvh_cost bvh_models PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(bvh_core PROPERTIES EXPORT_NAME core)
 set_target_properties(bvh_cost PROPERTIES EXPORT_NAME cost)
 set_target_properties(bvh_models PROPERTIES EXPORT_NAME models)
-set_target_properties(bvhsim_warnings PROPERTIES EXPORT_NAME warnings)
 add_library(bvhsim::models ALIAS bvh_models)
 
 # The builder as a package for other virtual platforms: find_package(bvhsim)
 # gives bvhsim::models (the SystemC units, BuilderComponent among them),
 # bvhsim::core and bvhsim::cost; add_subdirectory() gives the same names.
-install(TARGETS bvh_core bvh_cost bvh_models bvhsim_warnings EXPORT bvhsimTargets
+# The warnings target is linked only in the build tree, so the export set
+# carries no compile flags of this project's; the headers are the public ones
+# (public_headers.cmake).
+install(TARGETS bvh_core bvh_cost bvh_models EXPORT bvhsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bvhsim
-        FILES_MATCHING PATTERN "*.h")
+add_dependencies(bvh_core bvhsim_public_headers)
+add_dependencies(bvh_cost bvhsim_public_headers)
+add_dependencies(bvh_models bvhsim_public_headers)

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # The shared scenes (../shared/scenes beside the clone) for tests that use real
 # geometry; such tests skip when the folder is absent.
-set(BVHSIM_SHARED_SCENES "${CMAKE_SOURCE_DIR}/../shared/scenes" CACHE PATH "folder of the shared .glb scenes")
+set(BVHSIM_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes" CACHE PATH "folder of the shared .glb scenes")
 
 # bvhsim_add_test(name SOURCES ... LIBS ...): one binary, each TEST its own ctest.
 # SYSTEMC: the binary simulates; it gets support/sc_test_main.cpp instead of gtest_main.
@@ -31,8 +31,8 @@ add_subdirectory(scripts)
 
 # The builder as a package: another CMake project finds, links and runs it.
 add_test(NAME external.find_package
-  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/external/example_platform
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/external_work -P ${CMAKE_CURRENT_SOURCE_DIR}/external/check_package.cmake)
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/external/example_platform
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/external_work -DBVHSIM_SOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/external/check_package.cmake)
 set_tests_properties(external.find_package PROPERTIES TIMEOUT 600 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 
 # The README's C++ snippet: compiled, elaborated and run, and held equal to the README's block.
@@ -41,6 +41,6 @@ target_link_libraries(readme_snippet PRIVATE bvh_models)
 target_include_directories(readme_snippet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/external)
 add_test(NAME external.readme_snippet COMMAND readme_snippet)
 add_test(NAME external.readme_snippet_in_readme
-  COMMAND ${CMAKE_COMMAND} -DREADME=${CMAKE_SOURCE_DIR}/README.md -DSNIPPET=${CMAKE_CURRENT_SOURCE_DIR}/external/readme_snippet.h
+  COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DSNIPPET=${CMAKE_CURRENT_SOURCE_DIR}/external/readme_snippet.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/external/readme_snippet_check.cmake)
 set_tests_properties(external.readme_snippet PROPERTIES TIMEOUT 60 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")

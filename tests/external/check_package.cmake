@@ -1,6 +1,9 @@
 # Installs bvhsim from BUILD into a fresh prefix, runs the installed command,
-# builds the example platform against the installed package with
-# find_package(bvhsim), and runs it.
+# checks what the package holds (version file, public headers only, includes
+# as <bvhsim/...>, no warning flags exported), builds the example platform
+# against the installed package with find_package(bvhsim 0.2), and runs it;
+# then configures a project that adds bvhsim with add_subdirectory()
+# (BVHSIM_SOURCE) and checks its tests name bvhsim's folders.
 set(work "${WORK}")
 file(REMOVE_RECURSE "${work}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${work}/prefix" RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -12,6 +15,70 @@ execute_process(COMMAND "${work}/prefix/bin/bvhsim" --list-scenes RESULT_VARIABL
 if(NOT rc EQUAL 0 OR NOT out MATCHES "cloth")
   message(FATAL_ERROR "the installed bin/bvhsim does not run (${rc}):\n${out}${err}")
 endif()
+set(prefix "${work}/prefix")
+set(package "${prefix}/lib/cmake/bvhsim")
+if(NOT EXISTS "${package}")
+  file(GLOB package "${prefix}/lib*/cmake/bvhsim" "${prefix}/lib/*/cmake/bvhsim")
+endif()
+
+# The version file: 0.2 is compatible; before 1.0 another minor version is not.
+file(READ "${package}/bvhsimConfigVersion.cmake" version_file)
+foreach(pair "0.2=TRUE" "0.2.0=TRUE" "0.1=FALSE" "0.3=FALSE" "1.0=FALSE")
+  string(REPLACE "=" ";" pair "${pair}")
+  list(GET pair 0 PACKAGE_FIND_VERSION)
+  list(GET pair 1 expected)
+  string(REPLACE "." ";" parts "${PACKAGE_FIND_VERSION}")
+  list(GET parts 0 PACKAGE_FIND_VERSION_MAJOR)
+  list(GET parts 1 PACKAGE_FIND_VERSION_MINOR)
+  set(PACKAGE_VERSION_COMPATIBLE "")
+  include("${package}/bvhsimConfigVersion.cmake")
+  if((expected AND NOT PACKAGE_VERSION_COMPATIBLE) OR (NOT expected AND PACKAGE_VERSION_COMPATIBLE))
+    message(FATAL_ERROR "bvhsim ${PACKAGE_VERSION}: find_package(bvhsim ${PACKAGE_FIND_VERSION}) "
+                        "compatible = '${PACKAGE_VERSION_COMPATIBLE}', expected ${expected}")
+  endif()
+endforeach()
+
+# Headers: under include/bvhsim/ only, the harness and runners not among
+# them, and every include of one another written <bvhsim/...> and installed.
+if(NOT EXISTS "${prefix}/include/bvhsim/upper/builder_component.h")
+  message(FATAL_ERROR "no include/bvhsim/upper/builder_component.h in the package")
+endif()
+file(GLOB stray RELATIVE "${prefix}/include" "${prefix}/include/*")
+if(NOT stray STREQUAL "bvhsim")
+  message(FATAL_ERROR "include/ holds more than bvhsim/: ${stray}")
+endif()
+foreach(private upper/hw_builder.h upper/hw_run.h upper/cost_counts.h subtree/subtree_run.h sim/simcontext.h)
+  if(EXISTS "${prefix}/include/bvhsim/${private}")
+    message(FATAL_ERROR "the package installs ${private}, which is not a public header")
+  endif()
+endforeach()
+file(GLOB_RECURSE headers RELATIVE "${prefix}/include" "${prefix}/include/*")
+foreach(header IN LISTS headers)
+  if(NOT header MATCHES "\\.h$")
+    message(FATAL_ERROR "the package installs include/${header}, which is not a header")
+  endif()
+  file(READ "${prefix}/include/${header}" text)
+  string(REGEX MATCHALL "#include [\"<][^\">]+[\">]" includes "${text}")
+  foreach(include IN LISTS includes)
+    if(include MATCHES "^#include <(bvhsim/[^>]+)>$")
+      if(NOT EXISTS "${prefix}/include/${CMAKE_MATCH_1}")
+        message(FATAL_ERROR "include/${header}: ${include}: not installed")
+      endif()
+    elseif(include MATCHES "^#include \"")
+      message(FATAL_ERROR "include/${header}: ${include}: a quoted include needs include/bvhsim on the path")
+    endif()
+  endforeach()
+endforeach()
+
+# The exported targets carry no compile options of this project's.
+file(GLOB target_files "${package}/bvhsimTargets*.cmake")
+foreach(target_file IN LISTS target_files)
+  file(READ "${target_file}" text)
+  if(text MATCHES "INTERFACE_COMPILE_OPTIONS|-Wall|-Wextra|warnings")
+    message(FATAL_ERROR "${target_file} exports compile options or a warnings target")
+  endif()
+endforeach()
+
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE}" -B "${work}/build" -DCMAKE_PREFIX_PATH=${work}/prefix
                         -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -25,5 +92,30 @@ execute_process(COMMAND "${work}/build/example_platform" RESULT_VARIABLE rc OUTP
 if(NOT rc EQUAL 0 OR NOT out MATCHES "tree of [1-9][0-9]* nodes")
   message(FATAL_ERROR "the example platform failed (${rc}):\n${out}${err}")
 endif()
+set(example_out "${out}")
+
+# add_subdirectory(bvhsim): configured in a project whose folders are not
+# bvhsim's, so a path built from CMAKE_SOURCE_DIR or CMAKE_BINARY_DIR (the
+# outer project's) in bvhsim's tests or flags shows up as the outer folder.
+set(outer_source "${work}/outer_source")
+file(COPY "${BVHSIM_SOURCE}/tests/external/as_subdirectory/CMakeLists.txt" DESTINATION "${outer_source}")
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${outer_source}" -B "${work}/outer_build" -DBVHSIM_SOURCE=${BVHSIM_SOURCE}
+                        -DBVHSIM_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring a project with add_subdirectory(bvhsim) failed:\n${out}${err}")
+endif()
+file(GLOB_RECURSE generated "${work}/outer_build/bvhsim/*CTestTestfile.cmake" "${work}/outer_build/bvhsim/*flags.make")
+foreach(file IN LISTS generated)
+  file(READ "${file}" text)
+  string(FIND "${text}" "${outer_source}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "${file} names the outer project's folder ${outer_source}: a CMAKE_SOURCE_DIR for PROJECT_SOURCE_DIR?")
+  endif()
+endforeach()
+string(FIND "${generated}" "tests/CTestTestfile.cmake" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "add_subdirectory(bvhsim) configured no tests in ${work}/outer_build/bvhsim")
+endif()
+
 file(REMOVE_RECURSE "${work}")
-message(STATUS "${out}")
+message(STATUS "${example_out}")

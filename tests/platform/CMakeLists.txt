@@ -8,7 +8,7 @@ bvhsim_add_test(test_trace SYSTEMC
 bvhsim_add_test(test_config SYSTEMC
   SOURCES test_config.cpp
   LIBS bvh_report)
-target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bvhsim_add_test(test_platform SYSTEMC
   SOURCES test_platform.cpp
   LIBS bvh_report bvh_models bvh_scenes)
@@ -42,14 +42,14 @@ file(WRITE ${out}/unknown_key.json "{\"upper\": {\"ram_pairz\": 2}}")
 file(WRITE ${out}/bad_range.json "{\"subtree\": {\"threads\": 0}}")
 bvhsim_cli_test(print_config RC 0 REGEX "\"threads\": 8.*\"ram_pairs\": 2" ARGS --print-config)
 bvhsim_cli_test(config_override RC 0 REGEX "\"ram_pairs\": 4"
-  ARGS --config ${CMAKE_SOURCE_DIR}/platform/configs/standard.json --pairs 4 --print-config)
+  ARGS --config ${PROJECT_SOURCE_DIR}/platform/configs/standard.json --pairs 4 --print-config)
 bvhsim_cli_test(config_unknown_key RC nonzero REGEX "unknown_key.json: upper.ram_pairz: unknown key"
   ARGS --config ${out}/unknown_key.json)
 bvhsim_cli_test(config_bad_range RC nonzero REGEX "threads = 0" ARGS --config ${out}/bad_range.json)
 # §4.6.3's scaled-down instantiation ships as a configuration; every run reports its cost.
 bvhsim_cli_test(config_scaled_down RC 0
   REGEX "R 1 RAM pairs .*S 1 subtree builders .* 250 MHz.*area .65 nm. +[0-9.]+ mm2: 1 x 31.88 per subtree builder.*energy per build +[0-9.]+ mJ.*power +[0-9.]+ W average.*its DRAM energy [0-9.]+ mJ"
-  ARGS --config ${CMAKE_SOURCE_DIR}/platform/configs/scaled_down.json --fidelity transaction --no-sweep)
+  ARGS --config ${PROJECT_SOURCE_DIR}/platform/configs/scaled_down.json --fidelity transaction --no-sweep)
 # The largest instantiation the model allows: 32 channels and the registers of 16 pairs on the map.
 bvhsim_cli_test(sixteen_pairs_and_builders RC 0 REGEX "R 16 RAM pairs \\(32 channels\\), S 16 subtree builders"
   ARGS random-soup --pairs 16 --builders 16 --handoff 512 --fidelity transaction --no-sweep --no-traversal)
@@ -140,9 +140,9 @@ bvhsim_cli_test(scene_directory RC nonzero REGEX "scene_dir: is a directory" ARG
 bvhsim_cli_test(scene_no_extension RC nonzero REGEX "scene_noext: not a glTF file" ARGS ${out}/scene_noext)
 bvhsim_cli_test(max_triangles_refused RC nonzero
   REGEX "default.glb: expands to 5020 triangles .*limit of 5019 \\(--max-triangles, scene.max_triangles\\)"
-  ARGS ${CMAKE_SOURCE_DIR}/scenes/data/default.glb --max-triangles 5019 --builder reference)
+  ARGS ${PROJECT_SOURCE_DIR}/scenes/data/default.glb --max-triangles 5019 --builder reference)
 bvhsim_cli_test(max_triangles_exact RC 0 REGEX "triangles +5020"
-  ARGS ${CMAKE_SOURCE_DIR}/scenes/data/default.glb --max-triangles 5020 --builder reference --no-sweep)
+  ARGS ${PROJECT_SOURCE_DIR}/scenes/data/default.glb --max-triangles 5020 --builder reference --no-sweep)
 bvhsim_cli_test(max_triangles_range RC nonzero REGEX "scene.max_triangles = 0 \\(--max-triangles\\): must be in \\[1, 2147483647\\]"
   ARGS --config ${out}/max_triangles_zero.json)
 

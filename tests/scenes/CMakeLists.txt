@@ -6,7 +6,7 @@ target_link_libraries(test_scenes PRIVATE bvh_scenes GTest::gtest GTest::gtest_m
 
 # Real scenes live in ../shared/scenes beside the repository (MANIFEST.tsv);
 # tests that need them skip when the folder is absent. tests/CMakeLists.txt
-# defines BVHSIM_SHARED_SCENES as ${CMAKE_SOURCE_DIR}/../shared/scenes; when
+# defines BVHSIM_SHARED_SCENES as ${PROJECT_SOURCE_DIR}/../shared/scenes; when
 # this folder is built from another project, the same place is found relative
 # to this file.
 if(DEFINED BVHSIM_SHARED_SCENES)

@@ -9,8 +9,10 @@ add_library(bvh_output STATIC
 target_include_directories(bvh_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvh_output PUBLIC bvh_core nlohmann_json::nlohmann_json PRIVATE bvhsim_warnings)
 
-# bvh_report: output writers shared by the command and the tests.
-add_library(bvh_report STATIC
+# bvh_platform: the virtual platform (platform top, memory router, host stub,
+# traversal stub), its configuration, reports, trace dumps and progress line,
+# shared by the command and the tests.
+add_library(bvh_platform STATIC
   report/build_report.cpp
   report/hw_summary.cpp
   report/hw_report.cpp
@@ -24,13 +26,13 @@ add_library(bvh_report STATIC
   vp/host_stub.cpp
   config/run_config.cpp
 )
-target_include_directories(bvh_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bvh_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the progress line's ticker
-target_link_libraries(bvh_report PUBLIC bvh_output bvh_core bvh_models bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(bvh_platform PUBLIC bvh_output bvh_core bvh_models bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
                                  PRIVATE bvhsim_warnings)
 
 add_executable(bvhsim cli/bvhsim_main.cpp)
-target_link_libraries(bvhsim PRIVATE bvh_report bvh_models bvh_scenes CLI11::CLI11 bvhsim_warnings)
+target_link_libraries(bvhsim PRIVATE bvh_platform bvh_models bvh_scenes CLI11::CLI11 bvhsim_warnings)
 
 # `cmake --install` puts the command beside the package.
 install(TARGETS bvhsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,14 +4,14 @@ bvhsim_add_test(test_report
   LIBS bvh_output)
 bvhsim_add_test(test_trace SYSTEMC
   SOURCES test_trace.cpp
-  LIBS bvh_report bvh_models bvh_scenes)
+  LIBS bvh_platform bvh_models bvh_scenes)
 bvhsim_add_test(test_config SYSTEMC
   SOURCES test_config.cpp
-  LIBS bvh_report)
+  LIBS bvh_platform)
 target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bvhsim_add_test(test_platform SYSTEMC
   SOURCES test_platform.cpp
-  LIBS bvh_report bvh_models bvh_scenes)
+  LIBS bvh_platform bvh_models bvh_scenes)
 
 # The command itself, through cli_check.cmake: exit code, message, files.
 # bvhsim_cli_test(name RC <0|nonzero> [REGEX re] [NOT_REGEX re] [FILE f] [NO_FILE f] ARGS ...)

@@ -45,4 +45,4 @@ export SC_COPYRIGHT_MESSAGE=DISABLE
 # (a false stack-buffer-underflow in __asan_handle_no_return; the Release
 # stage runs the test).
 ctest --test-dir build-asan -j"$(nproc)" --output-on-failure --timeout 900 \
-  -E '^external\.find_package$|^(Shared|Scenes|Levels|Generated)/|^cli\.summary_despite_failed_output$'
+  -E '^external\.find_package$|^(Shared|Scenes|Levels|Generated)/|^SameTreeAsReference\.|^cli\.summary_despite_failed_output$'

@@ -6,18 +6,27 @@ include(GoogleTest)
 set(BVHSIM_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes" CACHE PATH "folder of the shared .glb scenes")
 
 # bvhsim_add_test(name SOURCES ... LIBS ...): one binary, each TEST its own ctest.
-# SYSTEMC: the binary simulates; it gets support/sc_test_main.cpp instead of gtest_main.
+# SYSTEMC: the binary simulates; it gets support/sc_test_main.cpp instead of gtest_main, and
+# the report hook that fails a test on an unexpected SystemC warning or error.
 function(bvhsim_add_test name)
-  cmake_parse_arguments(T "SYSTEMC" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SYSTEMC" "DISCOVER_FILTER" "SOURCES;LIBS" ${ARGN})
   if(T_SYSTEMC)
-    add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support/sc_test_main.cpp)
+    add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support/sc_test_main.cpp
+                           ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support/sc_report_hook.cpp)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest bvhsim_warnings)
   else()
     add_executable(${name} ${T_SOURCES})
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main bvhsim_warnings)
   endif()
   target_compile_definitions(${name} PRIVATE BVHSIM_SHARED_SCENES="${BVHSIM_SHARED_SCENES}")
-  gtest_discover_tests(${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+  # DISCOVER_FILTER: a gtest filter of the tests that become ctests of their own
+  # (the others are run in groups by the folder's CMakeLists.txt).
+  if(NOT T_DISCOVER_FILTER)
+    set(T_DISCOVER_FILTER "*")
+  endif()
+  gtest_discover_tests(${name} TEST_FILTER "${T_DISCOVER_FILTER}"
+                       PROPERTIES TIMEOUT 120 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 endfunction()
 
 add_subdirectory(core)

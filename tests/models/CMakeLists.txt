@@ -1,11 +1,6 @@
-bvhsim_add_test(test_units SYSTEMC
-  SOURCES test_buffer_pair.cpp test_partitioning_unit.cpp test_binning_unit.cpp test_sah_calculator.cpp
-          test_tree_writer.cpp test_dram_channel.cpp test_ddr_controller.cpp test_upper_partitioning_unit.cpp
-          test_builder_registers.cpp test_scene_placement.cpp
-  LIBS bvh_models)
-bvhsim_add_test(test_subtree_builder SYSTEMC
-  SOURCES test_subtree_builder.cpp
-  LIBS bvh_models bvh_scenes)
-bvhsim_add_test(test_hw_builder SYSTEMC
-  SOURCES test_hw_builder.cpp
-  LIBS bvh_models bvh_scenes)
+# The model's tests, one folder per source folder of models/ (harness.h is the
+# SystemC benches and fixture they share). models/core is tested in tests/core.
+add_subdirectory(subtree)
+add_subdirectory(memory)
+add_subdirectory(upper)
+add_subdirectory(cost)

@@ -9,6 +9,7 @@
 #include "memory/transaction_record.h"
 #include "sim/clock_domain.h"
 #include "sim/simcontext.h"
+#include "sc_report_hook.h"
 
 #include <gtest/gtest.h>
 #include <systemc>

@@ -9,6 +9,10 @@ bvhsim_add_test(test_config SYSTEMC
   SOURCES test_config.cpp
   LIBS bvh_platform)
 target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The platform's units alone (vp/).
+bvhsim_add_test(test_vp SYSTEMC
+  SOURCES test_memory_router.cpp
+  LIBS bvh_platform)
 bvhsim_add_test(test_platform SYSTEMC
   SOURCES test_platform.cpp
   LIBS bvh_platform bvh_models bvh_scenes)

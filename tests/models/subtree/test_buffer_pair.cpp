@@ -1,4 +1,4 @@
-#include "harness.h"
+#include "../harness.h"
 #include "subtree/buffer_pair.h"
 
 using namespace bvh;
@@ -19,6 +19,7 @@ TEST_F(BufferPairTest, CountsEveryAccessPerPort) {
 
 TEST_F(BufferPairTest, AddressBeyondCapacityIsAnError) {
     hw::BufferPair b("buffers", 8);
+    test::expect_sc_reports("bvh/buffer_pair");
     const test::ScopedReportActions throw_errors(sc_core::SC_ERROR, sc_core::SC_THROW);
     EXPECT_THROW(b.read(0, 8), sc_core::sc_report);
     EXPECT_THROW(b.write_run(1, 5, 4), sc_core::sc_report);

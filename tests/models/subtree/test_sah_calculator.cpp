@@ -1,5 +1,5 @@
-#include "../core/test_util.h"
-#include "harness.h"
+#include "../../core/test_util.h"
+#include "../harness.h"
 #include "subtree/sah_calculator.h"
 
 using namespace bvh;

@@ -1,4 +1,4 @@
-#include "harness.h"
+#include "../harness.h"
 #include "memory/dram_channel.h"
 #include "memory/mem_port.h"
 
@@ -121,6 +121,7 @@ TEST_F(DramChannelTest, ErrorsNameTheUnitAndTheCause) {
     mem::DramTiming t = timing();
     t.size_bytes = 4096;
     Bench b("bench", t);
+    test::expect_sc_reports("bvh/memory");
     b.script = [&](Bench& x) {
         uint8_t d[24];
         x.a.read(4090, d, 24, sc_core::SC_ZERO_TIME);
@@ -138,6 +139,7 @@ TEST_F(DramChannelTest, ErrorsNameTheUnitAndTheCause) {
 
 TEST_F(DramChannelTest, LongerThanABurstIsRefused) {
     Bench b("bench", timing());
+    test::expect_sc_reports("bvh/memory");
     b.script = [&](Bench& x) {
         std::vector<uint8_t> d(17 * 24);
         x.a.read(0, d.data(), uint32_t(d.size()), sc_core::SC_ZERO_TIME);

@@ -1,6 +1,6 @@
 // The builder component's register interface, driven over TLM as a host would.
-#include "../core/test_util.h"
-#include "harness.h"
+#include "../../core/test_util.h"
+#include "../harness.h"
 #include "memory/dram_channel.h"
 #include "memory/mem_port.h"
 #include "memory/prim_record.h"
@@ -217,6 +217,7 @@ TEST_F(BuilderRegisterTest, ByteEnablesAndOtherLengthsGetTheirOwnErrors) {
 // pair than its share: START refuses them by pair (the pair's staging holds its share).
 TEST_F(BuilderRegisterTest, UnevenCountsOverAPairsShareAreRefusedAtStart) {
     Bench b("bench");
+    test::expect_sc_reports("bvh/builder");
     b.place_scene();
     b.script = [&](Bench& x) {
         x.wr(C::kRegPairs + C::kPairCount, 2000);                    // pair 0: over its 1504

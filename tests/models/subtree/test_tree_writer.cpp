@@ -1,4 +1,4 @@
-#include "harness.h"
+#include "../harness.h"
 #include "subtree/tree_writer.h"
 
 using namespace bvh;

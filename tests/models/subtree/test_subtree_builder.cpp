@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <tuple>
 
 using namespace bvh;
 
@@ -37,58 +39,60 @@ hw::SubtreeConfig config(unsigned P, unsigned T, unsigned B, hw::Fidelity f, std
     return c;
 }
 
-// Every (P, T, B) of the matrix at one fidelity level.
-void expect_reference_tree_everywhere(const std::vector<core::PrimRef>& prims, hw::Fidelity f) {
-    for (unsigned B : {4u, 16u, 32u}) {
-        core::BuildParams bp;
-        bp.bins = B;
-        const core::CanonicalTree ref = core::canonical_form(core::build_reference(prims, bp));
-        for (unsigned P : {1u, 2u, 4u, 8u})
-            for (unsigned T : {1u, 2u, 8u}) {
-                const hw::SubtreeResult r = hw::run_subtree(prims, config(P, T, B, f, prims.size()));
-                const core::ValidationReport v = core::validate(r.bvh, prims, bp);
-                ASSERT_TRUE(v.ok()) << v.errors.front();
-                ASSERT_EQ(core::first_difference(ref, core::canonical_form(r.bvh)), "")
-                    << "P=" << P << " T=" << T << " B=" << B << " " << hw::to_string(f);
-            }
-    }
+std::string shared(const std::string& file) { return std::string(BVHSIM_SHARED_SCENES) + "/" + file; }
+bool is_file(const std::string& scene) { return scene.size() > 4 && scene.substr(scene.size() - 4) == ".glb"; }
+
+// A scene's first primitives, loaded once per process (a process runs a
+// group of the matrix's cases: tests/models/subtree/CMakeLists.txt).
+const std::vector<core::PrimRef>& scene_prims(const std::string& scene) {
+    static std::map<std::string, std::vector<core::PrimRef>> loaded;
+    auto it = loaded.find(scene);
+    if (it == loaded.end())
+        it = loaded.emplace(scene, first_prims(is_file(scene) ? scenes::load_gltf(shared(scene)) : scenes::load_scene(scene)))
+                 .first;
+    return it->second;
 }
 
-struct Case {
-    std::string scene;  // a shared .glb file name or a built-in scene name
-    hw::Fidelity fidelity;
-};
-
-std::string shared(const std::string& file) { return std::string(BVHSIM_SHARED_SCENES) + "/" + file; }
-
-class SameTreeAsReference : public ::testing::TestWithParam<Case> {};
+// scene, level, P, T, B: every point of the matrix is a test of its
+// own, so one failure hides none of the others.
+using MatrixPoint = std::tuple<std::string, hw::Fidelity, unsigned, unsigned, unsigned>;
+class SameTreeAsReference : public ::testing::TestWithParam<MatrixPoint> {};
 
 }  // namespace
 
 TEST_P(SameTreeAsReference, ForEveryInstantiation) {
-    const Case& c = GetParam();
-    const bool file = c.scene.size() > 4 && c.scene.substr(c.scene.size() - 4) == ".glb";
-    if (file && !std::filesystem::exists(shared(c.scene))) GTEST_SKIP() << shared(c.scene) << " not found";
-    const scenes::Scene s = file ? scenes::load_gltf(shared(c.scene)) : scenes::load_scene(c.scene);
-    expect_reference_tree_everywhere(first_prims(s), c.fidelity);
+    const auto& [scene, f, P, T, B] = GetParam();
+    if (is_file(scene) && !std::filesystem::exists(shared(scene))) GTEST_SKIP() << shared(scene) << " not found";
+    const std::vector<core::PrimRef>& prims = scene_prims(scene);
+    core::BuildParams bp;
+    bp.bins = B;
+    const core::CanonicalTree ref = core::canonical_form(core::build_reference(prims, bp));
+    const hw::SubtreeResult r = hw::run_subtree(prims, config(P, T, B, f, prims.size()));
+    const core::ValidationReport v = core::validate(r.bvh, prims, bp);
+    ASSERT_TRUE(v.ok()) << v.errors.front();
+    EXPECT_EQ(core::first_difference(ref, core::canonical_form(r.bvh)), "");
 }
 
-std::vector<Case> cases() {
-    std::vector<Case> out;
-    for (const char* s : {"legocar_tinybvh.glb", "bigben_bvharticle.glb", "armadillo_bvharticle_30k.glb",
-                          "oa_minia_q3map.glb", "single", "few-prims", "degenerate-identical", "degenerate-plane",
-                          "degenerate-line", "huge-coords", "tiny-coords", "area-overflow", "teapot-stadium",
-                          "random-soup"})
-        for (hw::Fidelity f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) out.push_back({s, f});
-    return out;
-}
-
-INSTANTIATE_TEST_SUITE_P(Scenes, SameTreeAsReference, ::testing::ValuesIn(cases()), [](const auto& i) {
-    std::string n = i.param.scene.substr(0, i.param.scene.find('.')) + "_" + hw::to_string(i.param.fidelity);
+// scene_transaction_P1_T8_B16: the groups of CMakeLists.txt select on the suffix.
+std::string matrix_point_name(const ::testing::TestParamInfo<MatrixPoint>& i) {
+    const auto& [scene, f, P, T, B] = i.param;
+    std::string n = scene.substr(0, scene.find('.'));
     for (char& ch : n)
         if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-    return n;
-});
+    return n + "_" + hw::to_string(f) + "_P" + std::to_string(P) + "_T" + std::to_string(T) + "_B" + std::to_string(B);
+}
+
+// The values of P and T and the levels are also those of the groups in
+// tests/models/subtree/CMakeLists.txt: change both together.
+INSTANTIATE_TEST_SUITE_P(
+    Matrix, SameTreeAsReference,
+    ::testing::Combine(::testing::Values("legocar_tinybvh.glb", "bigben_bvharticle.glb", "armadillo_bvharticle_30k.glb",
+                                         "oa_minia_q3map.glb", "single", "few-prims", "degenerate-identical",
+                                         "degenerate-plane", "degenerate-line", "huge-coords", "tiny-coords",
+                                         "area-overflow", "teapot-stadium", "random-soup"),
+                       ::testing::Values(hw::Fidelity::transaction, hw::Fidelity::detailed), ::testing::Values(1u, 2u, 4u, 8u),
+                       ::testing::Values(1u, 2u, 8u), ::testing::Values(4u, 16u, 32u)),
+    matrix_point_name);
 
 // --- timing, as inequalities -------------------------------------------------
 

@@ -1,4 +1,4 @@
-#include "harness.h"
+#include "../harness.h"
 #include "subtree/partitioning_unit.h"
 
 using namespace bvh;

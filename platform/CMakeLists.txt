@@ -16,6 +16,7 @@ add_library(bvh_platform STATIC
   report/build_report.cpp
   report/hw_summary.cpp
   report/hw_report.cpp
+  report/fidelity_levels.cpp
   report/cost_report.cpp
   report/paper_comparison.cpp
   report/progress.cpp

@@ -2,6 +2,7 @@
 
 #include "cost/area_model.h"
 #include "report/cost_report.h"
+#include "report/fidelity_levels.h"
 #include "report/format.h"
 
 #include <iomanip>
@@ -11,14 +12,6 @@ namespace bvh::report {
 
 namespace {
 double mb(uint64_t b) { return double(b) / 1e6; }
-const hw::HwReport* detailed_of(const std::vector<hw::HwReport>& levels) {
-    for (const auto& r : levels)
-        if (r.config.subtree.fidelity == hw::Fidelity::detailed) return &r;
-    return nullptr;
-}
-double error_percent(const hw::HwReport& l, const hw::HwReport& d) {
-    return d.cycles ? 100.0 * (double(l.cycles) - double(d.cycles)) / double(d.cycles) : 0.0;
-}
 nlohmann::json ddr_json(const mem::DdrTiming& d) {
     return {{"cl", d.cl},       {"cwl", d.cwl},   {"trcd", d.trcd},   {"trp", d.trp},
             {"tras", d.tras},   {"trc", d.trc},   {"trrd", d.trrd},   {"tfaw", d.tfaw},
@@ -113,20 +106,12 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
     out << "buffer ports: reads " << 100.0 * r.buffer_read_activity << " %, writes " << 100.0 * r.buffer_write_activity
         << " %, busiest " << 100.0 * r.busiest_buffer_port_activity << " % (paper: every FP-core class and port within 20 %)\n";
     print_cost(out, r);
-    const hw::HwReport* d = detailed_of(levels);
-    for (const auto& l : levels) {
-        row(out, &l == &levels.front() ? "fidelity" : "") << std::left << std::setw(12)
-                                                           << to_string(l.config.subtree.fidelity) << std::right
-                                                           << l.cycles << " cycles, ";
-        if (d && &l != d) out << "error " << std::showpos << std::setprecision(3) << error_percent(l, *d) << std::noshowpos << " % vs detailed, ";
-        out << "host " << figure(l.host_seconds, 2) << " s\n";
-    }
+    print_fidelity_rows(out, levels);
     out << std::defaultfloat;
 }
 
 nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
     nlohmann::json out = nlohmann::json::array();
-    const hw::HwReport* d = detailed_of(levels);
     for (const auto& r : levels) {
         const hw::HwConfig& c = r.config;
         nlohmann::json j;
@@ -201,7 +186,7 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
         j["host_seconds"] = r.host_seconds;
         j["cost"] = cost_json(r);
         j["not_elaborated"] = r.left_out;
-        if (d && &r != d) j["error_percent_vs_detailed"] = error_percent(r, *d);
+        if (const auto e = error_vs_detailed(r, levels)) j["error_percent_vs_detailed"] = *e;
         out.push_back(std::move(j));
     }
     return out;

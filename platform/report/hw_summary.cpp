@@ -1,24 +1,12 @@
 #include "report/hw_summary.h"
 
+#include "report/fidelity_levels.h"
 #include "report/format.h"
 
 #include <iomanip>
 #include <ostream>
 
 namespace bvh::report {
-
-namespace {
-const hw::SubtreeReport* find_level(const std::vector<hw::SubtreeReport>& levels, hw::Fidelity f) {
-    for (const auto& r : levels)
-        if (r.config.fidelity == f) return &r;
-    return nullptr;
-}
-}  // namespace
-
-double fidelity_error_percent(const hw::SubtreeReport& level, const hw::SubtreeReport& detailed) {
-    if (!detailed.cycles) return 0.0;
-    return 100.0 * (double(level.cycles) - double(detailed.cycles)) / double(detailed.cycles);
-}
 
 void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& levels) {
     if (levels.empty()) return;
@@ -51,21 +39,12 @@ void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& leve
     row(out, "jobs") << r.jobs_partition << " partition, " << r.jobs_leaf << " leaf, " << r.jobs_setup
                      << " setup, " << r.jobs_rebin << " re-bin\n";
     row(out, "tree output") << r.nodes << " nodes (" << r.leaves << " leaves), " << r.tree_bytes << " bytes\n";
-    const hw::SubtreeReport* detailed = find_level(levels, hw::Fidelity::detailed);
-    for (const auto& l : levels) {
-        row(out, &l == &levels.front() ? "fidelity" : "") << std::left << std::setw(12) << to_string(l.config.fidelity)
-                                                           << std::right << l.cycles << " cycles, ";
-        if (detailed && &l != detailed)
-            out << "error " << std::showpos << std::setprecision(3) << fidelity_error_percent(l, *detailed)
-                << std::noshowpos << " % vs detailed, ";
-        out << "host " << figure(l.host_seconds, 2) << " s\n";
-    }
+    print_fidelity_rows(out, levels);
     out << std::defaultfloat;
 }
 
 nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels) {
     nlohmann::json out = nlohmann::json::array();
-    const hw::SubtreeReport* detailed = find_level(levels, hw::Fidelity::detailed);
     for (const auto& r : levels) {
         const hw::SubtreeConfig& c = r.config;
         nlohmann::json j;
@@ -108,7 +87,7 @@ nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels) {
         j["prim_visits"] = r.prim_visits;
         j["tree_bytes"] = r.tree_bytes;
         j["host_seconds"] = r.host_seconds;
-        if (detailed && &r != detailed) j["error_percent_vs_detailed"] = fidelity_error_percent(r, *detailed);
+        if (const auto e = error_vs_detailed(r, levels)) j["error_percent_vs_detailed"] = *e;
         out.push_back(std::move(j));
     }
     return out;

@@ -1,5 +1,6 @@
 // The hardware model's figures, for people and as JSON: one SubtreeReport per
-// fidelity level, and the error of each level against the detailed one.
+// fidelity level, and the error of each level against the detailed one
+// (report/fidelity_levels.h).
 #pragma once
 
 #include "subtree/subtree_run.h"
@@ -10,9 +11,6 @@
 #include <vector>
 
 namespace bvh::report {
-
-// Cycle error of `level` against `detailed`, in percent (signed).
-double fidelity_error_percent(const hw::SubtreeReport& level, const hw::SubtreeReport& detailed);
 
 // `levels` holds the runs in the order they were made; the first one is the
 // one whose figures are shown in full.

@@ -13,6 +13,10 @@ target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOUR
 bvhsim_add_test(test_vp SYSTEMC
   SOURCES test_memory_router.cpp
   LIBS bvh_platform)
+# The report writers (report/): SYSTEMC for the sc_main bvh_platform's link needs.
+bvhsim_add_test(test_report_writers SYSTEMC
+  SOURCES test_report_writers.cpp
+  LIBS bvh_platform)
 bvhsim_add_test(test_platform SYSTEMC
   SOURCES test_platform.cpp
   LIBS bvh_platform bvh_models bvh_scenes)

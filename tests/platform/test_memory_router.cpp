@@ -59,28 +59,30 @@ struct Bench : sc_core::sc_module {
         uint64_t address_after;
         sc_core::sc_time delay;
     };
-    Result access(uint64_t addr, unsigned len) {
-        uint8_t data[64] = {};
-        tlm::tlm_generic_payload gp;
+    // A read of `len` (at most 64) bytes at `addr`.
+    void read_payload(tlm::tlm_generic_payload& gp, uint64_t addr, unsigned len) {
         gp.set_command(tlm::TLM_READ_COMMAND);
         gp.set_address(addr);
-        gp.set_data_ptr(data);
+        gp.set_data_ptr(m_data);
         gp.set_data_length(len);
         gp.set_streaming_width(len);
         gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    }
+    Result access(uint64_t addr, unsigned len) {
+        tlm::tlm_generic_payload gp;
+        read_payload(gp, addr, len);
         sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
         socket->b_transport(gp, delay);
         return {gp.get_response_status(), gp.get_address(), delay};
     }
     unsigned debug(uint64_t addr, unsigned len) {
-        uint8_t data[64] = {};
         tlm::tlm_generic_payload gp;
-        gp.set_command(tlm::TLM_READ_COMMAND);
-        gp.set_address(addr);
-        gp.set_data_ptr(data);
-        gp.set_data_length(len);
+        read_payload(gp, addr, len);
         return socket->transport_dbg(gp);
     }
+
+private:
+    uint8_t m_data[64] = {};
 };
 
 using MemoryRouterTest = test::ScTest;

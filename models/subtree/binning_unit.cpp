@@ -1,5 +1,7 @@
 #include "subtree/binning_unit.h"
 
+#include <algorithm>
+
 namespace bvh::hw {
 
 BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsigned axis,
@@ -12,38 +14,57 @@ BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsig
       m_clk(clk),
       m_bins(slots) {
     SC_HAS_PROCESS(BinningUnit);
-    SC_THREAD(run);
+    SC_METHOD(run);
+    sensitive << in_prims.data_written();
+    dont_initialize();
+}
+
+uint64_t BinningUnit::bin(const PrimTok& t) {
+    const unsigned bins = m_cfg.build.bins;
+    const int a = static_cast<int>(m_axis);
+    // Each primitive into the child it goes to: the left or the right mapping.
+    for (int side = 0; side < 2; ++side) {
+        const PrimRun& r = t.run[side];
+        const core::AxisMapping& m = t.job->map[side].axis[a];
+        for (uint32_t k = 0; k < r.count; ++k)
+            m_bins[r.slot + k] = static_cast<uint8_t>(m.bin(r.prims[k].centre_half()[a], bins));
+    }
+    // A run starts when it arrives or when the unit is through with the last one.
+    uint64_t end = std::max(m_clk.now(), m_busy_until);
+    if (const uint32_t n = t.count()) {
+        m_stats.prims += n;
+        m_stats.busy_cycles += n;
+        // One primitive per cycle; a run whose producer paced it (t.produced)
+        // has been binned as it was produced, so it ends then.
+        end = t.produced ? std::max(end, t.produced) : end + n;
+    }
+    m_busy_until = end;
+    return end + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
+}
+
+bool BinningUnit::forward() {
+    // To the thread's left and right calculators; the end of a job closes both.
+    const PrimTok& t = m_pending;
+    for (; m_pending_side < 2; ++m_pending_side) {
+        const PrimRun& r = t.run[m_pending_side];
+        if (!r.count && !t.last) continue;
+        sc_core::sc_fifo_out<BinnedTok>& out = out_binned[2 * t.thread + m_pending_side];
+        if (!out->nb_write(BinnedTok{static_cast<uint8_t>(m_axis), static_cast<uint8_t>(m_pu), t.last, r.count,
+                                     r.prims, m_bins.data() + r.slot, t.job, m_pending_ready})) {
+            // Full: wait until the calculator reads, as the thread's blocking write did.
+            sc_core::next_trigger(out->data_read_event());
+            return false;
+        }
+    }
+    return true;
 }
 
 void BinningUnit::run() {
-    const unsigned bins = m_cfg.build.bins;
-    const int a = static_cast<int>(m_axis);
-    for (;;) {
-        const PrimTok t = in_prims.read();
-        // Each primitive into the child it goes to: the left or the right mapping.
-        for (int side = 0; side < 2; ++side) {
-            const PrimRun& r = t.run[side];
-            const core::AxisMapping& m = t.job->map[side].axis[a];
-            for (uint32_t k = 0; k < r.count; ++k)
-                m_bins[r.slot + k] = static_cast<uint8_t>(m.bin(r.prims[k].centre_half()[a], bins));
-        }
-        if (const uint32_t n = t.count()) {
-            m_stats.prims += n;
-            m_stats.busy_cycles += n;
-            // One primitive per cycle from arrival; a run whose producer paced it
-            // (t.produced) has been binned as it was produced, so it ends then.
-            if (t.produced) m_clk.wait_until(t.produced);
-            else m_clk.wait_cycles(n);
-        }
-        const uint64_t ready = m_clk.now() + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
-        // To the thread's left and right calculators; the end of a job closes both.
-        for (int side = 0; side < 2; ++side) {
-            const PrimRun& r = t.run[side];
-            if (r.count || t.last)
-                out_binned[2 * t.thread + side]->write(BinnedTok{static_cast<uint8_t>(m_axis), static_cast<uint8_t>(m_pu),
-                                                                 t.last, r.count, r.prims, m_bins.data() + r.slot, t.job,
-                                                                 ready});
-        }
+    if (!forward()) return;
+    while (in_prims->nb_read(m_pending)) {
+        m_pending_ready = bin(m_pending);
+        m_pending_side = 0;
+        if (!forward()) return;
     }
 }
 

@@ -80,12 +80,31 @@ TEST_F(BinningUnitTest, OnePerCycleThroughAPipeline) {
     Bench b("bench", 0);
     hw::ThreadJob job;
     job.map[0] = core::BinMapping::of_node(core::Aabb{{0, 0, 0}, {16, 1, 1}}, 16);
-    std::vector<core::PrimRef> prims(10, point(3, 0, 0));
+    std::vector<core::PrimRef> prims(16, point(3, 0, 0));
+    // Two runs arriving together: the second waits for the first to be through.
     b.todo.push_back(hw::PrimTok{0, false, {{prims.data(), 10, 0}, {}}, &job});
+    b.todo.push_back(hw::PrimTok{0, false, {{prims.data() + 10, 6, 10}, {}}, &job});
+    sc_core::sc_start();
+    ASSERT_EQ(b.sinks[0]->got.size(), 2u);
+    // Ten cycles of work; the last bin leaves after the buffer and binning latencies.
+    const unsigned latency = b.cfg.buffer_latency_cycles + b.cfg.binning_latency_cycles;
+    EXPECT_EQ(b.sinks[0]->got[0].token.ready, 10u + latency);
+    EXPECT_EQ(b.sinks[0]->got[1].token.ready, 16u + latency);
+    // The tokens leave as they arrive: the calculator times from `ready` alone.
+    EXPECT_EQ(b.sinks[0]->got[1].cycle, 0u);
+    EXPECT_EQ(b.unit->stats().busy_cycles, 16u);
+}
+
+TEST_F(BinningUnitTest, PacedRunEndsWhenProduced) {
+    Bench b("bench", 0);
+    hw::ThreadJob job;
+    job.map[0] = core::BinMapping::of_node(core::Aabb{{0, 0, 0}, {16, 1, 1}}, 16);
+    std::vector<core::PrimRef> prims(4, point(3, 0, 0));
+    hw::PrimTok t{0, true, {{prims.data(), 4, 0}, {}}, &job};
+    t.produced = 30;  // its producer sent the last primitive at cycle 30
+    b.todo.push_back(t);
     sc_core::sc_start();
     ASSERT_EQ(b.sinks[0]->got.size(), 1u);
-    // Ten cycles of work; the last bin leaves after the buffer and binning latencies.
-    EXPECT_EQ(b.sinks[0]->got[0].cycle, 10u);
-    EXPECT_EQ(b.sinks[0]->got[0].token.ready, 10u + b.cfg.buffer_latency_cycles + b.cfg.binning_latency_cycles);
-    EXPECT_EQ(b.unit->stats().busy_cycles, 10u);
+    EXPECT_EQ(b.sinks[0]->got[0].token.ready, 30u + b.cfg.buffer_latency_cycles + b.cfg.binning_latency_cycles);
+    EXPECT_EQ(b.unit->stats().busy_cycles, 4u);
 }

@@ -4,6 +4,10 @@
 // units (2), three SAH evaluators sweep the B-1 boundaries (3), and the global
 // minimum is the split, with the children's AABBs and counts. Calculators come in
 // left/right pairs, one pair per thread (§3.2.2-3.2.3).
+//
+// Simulated as an SC_METHOD statically sensitive to its inputs (no dynamic
+// or-list per wait): it accumulates what has arrived, and once every binning
+// unit has closed the node it sleeps until the result is due and writes it.
 #pragma once
 
 #include "core/bins.h"
@@ -35,6 +39,10 @@ public:
 
 private:
     void run();
+    void start_node();
+    bool accumulate();  // reads every input; true when all of them closed the node
+    void evaluate();    // the split of the node accumulated, into m_out at m_due
+
 
     const unsigned m_thread;
     const bool m_right;
@@ -42,6 +50,11 @@ private:
     const sim::ClockDomain& m_clk;
     core::BinSet m_acc;
     std::vector<uint64_t> m_block_free;  // cycle at which each accumulator is free
+    unsigned m_closed = 0;               // inputs that closed the current node
+    const ThreadJob* m_job = nullptr;
+    bool m_evaluated = false;  // m_out holds the node's result, due at m_due
+    SplitTok m_out;
+    uint64_t m_due = 0;
     Stats m_stats;
 };
 

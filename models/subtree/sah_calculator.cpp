@@ -1,6 +1,7 @@
 #include "subtree/sah_calculator.h"
 
 #include <algorithm>
+#include <string>
 
 namespace bvh::hw {
 
@@ -13,9 +14,13 @@ SahCalculator::SahCalculator(const sc_core::sc_module_name& name, unsigned threa
       m_cfg(cfg),
       m_clk(clk),
       m_block_free(3 * cfg.partitioning_units, 0) {
+    for (unsigned i = 0; i < in_binned.size(); ++i) {
+        m_inputs.push_back(std::make_unique<Input>(*this, i));
+        in_binned[i].bind(*m_inputs.back());
+    }
     SC_HAS_PROCESS(SahCalculator);
     SC_METHOD(run);
-    for (auto& in : in_binned) sensitive << in.data_written();
+    sensitive << m_result_due;
     dont_initialize();
     start_node();
 }
@@ -27,28 +32,29 @@ void SahCalculator::start_node() {
     m_evaluated = false;
 }
 
-bool SahCalculator::accumulate() {
-    const unsigned inputs = static_cast<unsigned>(in_binned.size());
-    for (unsigned i = 0; i < inputs; ++i) {
-        BinnedTok t;
-        while (in_binned[i]->nb_read(t)) {
-            m_job = t.job;
-            for (uint32_t k = 0; k < t.count; ++k) {
-                m_acc.add_axis(t.axis, t.prims[k], t.bins[k]);
-                if (t.axis == 0) m_acc.add_summary(t.prims[k]);
-            }
-            if (t.axis == 0) m_stats.prims += t.count;
-            // An accumulator takes one primitive per cycle; the run has been
-            // streaming in while it was binned, so it ends one cycle after
-            // its last bin leaves the binning pipeline.
-            if (t.count) m_block_free[i] = std::max(m_block_free[i], t.ready) + 1;
-            if (t.last) {
-                ++m_closed;
-                m_block_free[i] = std::max(m_block_free[i], t.ready);
-            }
-        }
+void SahCalculator::take(unsigned i, const BinnedTok& t) {
+    if (m_evaluated)
+        SC_REPORT_ERROR("bvh/sah_calculator",
+                        (std::string(name()) + ": a token of the next node before the last result left").c_str());
+    m_job = t.job;
+    for (uint32_t k = 0; k < t.count; ++k) {
+        m_acc.add_axis(t.axis, t.prims[k], t.bins[k]);
+        if (t.axis == 0) m_acc.add_summary(t.prims[k]);
     }
-    return m_closed >= inputs;
+    if (t.axis == 0) m_stats.prims += t.count;
+    // An accumulator takes one primitive per cycle; the run has been
+    // streaming in while it was binned, so it ends one cycle after
+    // its last bin leaves the binning pipeline.
+    if (t.count) m_block_free[i] = std::max(m_block_free[i], t.ready) + 1;
+    if (!t.last) return;
+    ++m_closed;
+    m_block_free[i] = std::max(m_block_free[i], t.ready);
+    if (m_closed < in_binned.size()) return;
+    evaluate();
+    const uint64_t now = m_clk.now();
+    // As a calculator woken by the token would: at once (a delta later), or when due.
+    if (m_due > now) m_result_due.notify(m_clk.cycles(m_due - now));
+    else m_result_due.notify(sc_core::SC_ZERO_TIME);
 }
 
 void SahCalculator::evaluate() {
@@ -71,23 +77,17 @@ void SahCalculator::evaluate() {
 }
 
 void SahCalculator::run() {
-    for (;;) {
-        if (!m_evaluated) {
-            if (!accumulate()) return;  // woken again by the next token
-            evaluate();
-        }
-        const uint64_t now = m_clk.now();
-        if (m_due > now) {
-            sc_core::next_trigger(m_clk.cycles(m_due - now));
-            return;
-        }
-        if (!out_split->nb_write(m_out)) {
-            sc_core::next_trigger(out_split->data_read_event());
-            return;
-        }
-        // Tokens of the next node may have arrived while the result was due.
-        start_node();
+    if (!m_evaluated) return;
+    const uint64_t now = m_clk.now();
+    if (m_due > now) {
+        sc_core::next_trigger(m_clk.cycles(m_due - now));
+        return;
     }
+    if (!out_split->nb_write(m_out)) {
+        sc_core::next_trigger(out_split->data_read_event());
+        return;
+    }
+    start_node();
 }
 
 }  // namespace bvh::hw

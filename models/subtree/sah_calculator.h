@@ -5,9 +5,13 @@
 // minimum is the split, with the children's AABBs and counts. Calculators come in
 // left/right pairs, one pair per thread (§3.2.2-3.2.3).
 //
-// Simulated as an SC_METHOD statically sensitive to its inputs (no dynamic
-// or-list per wait): it accumulates what has arrived, and once every binning
-// unit has closed the node it sleeps until the result is due and writes it.
+// Simulated as an SC_METHOD: the binning units write their tokens straight into
+// the accumulators through the inputs' exports (a FIFO interface that is never
+// full: the accumulators take a run as it streams in, and a thread has one job
+// in flight, so the next node's tokens come only after the result has left).
+// Once every binning unit has closed the node the result is computed, and the
+// method wakes when it is due (the last bin's ready cycle + dump + evaluation)
+// to write it. No FIFO channel and no process switch per token.
 #pragma once
 
 #include "core/bins.h"
@@ -17,14 +21,15 @@
 
 #include <systemc>
 
+#include <memory>
 #include <vector>
 
 namespace bvh::hw {
 
 class SahCalculator : public sc_core::sc_module {
 public:
-    // One channel from each binning unit: index 3 * partitioning unit + axis.
-    sc_core::sc_vector<sc_core::sc_fifo_in<BinnedTok>> in_binned;
+    // One input from each binning unit: index 3 * partitioning unit + axis.
+    sc_core::sc_vector<sc_core::sc_export<sc_core::sc_fifo_out_if<BinnedTok>>> in_binned;
     sc_core::sc_fifo_out<SplitTok> out_split{"out_split"};
 
     struct Stats {
@@ -38,10 +43,27 @@ public:
     const Stats& stats() const { return m_stats; }
 
 private:
+    // The FIFO interface an input offers its binning unit.
+    class Input : public sc_core::sc_fifo_out_if<BinnedTok> {
+    public:
+        Input(SahCalculator& calc, unsigned index) : m_calc(calc), m_index(index) {}
+        bool nb_write(const BinnedTok& t) override {
+            m_calc.take(m_index, t);
+            return true;
+        }
+        void write(const BinnedTok& t) override { m_calc.take(m_index, t); }
+        int num_free() const override { return 1; }  // never full
+        const sc_core::sc_event& data_read_event() const override { return m_calc.m_never; }
+
+    private:
+        SahCalculator& m_calc;
+        const unsigned m_index;
+    };
+
     void run();
     void start_node();
-    bool accumulate();  // reads every input; true when all of them closed the node
-    void evaluate();    // the split of the node accumulated, into m_out at m_due
+    void take(unsigned input, const BinnedTok& t);  // accumulates one token
+    void evaluate();  // the split of the node accumulated, into m_out at m_due
 
 
     const unsigned m_thread;
@@ -50,6 +72,8 @@ private:
     const sim::ClockDomain& m_clk;
     core::BinSet m_acc;
     std::vector<uint64_t> m_block_free;  // cycle at which each accumulator is free
+    std::vector<std::unique_ptr<Input>> m_inputs;
+    sc_core::sc_event m_result_due, m_never;
     unsigned m_closed = 0;               // inputs that closed the current node
     const ThreadJob* m_job = nullptr;
     bool m_evaluated = false;  // m_out holds the node's result, due at m_due

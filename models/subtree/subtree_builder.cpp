@@ -58,9 +58,7 @@ SubtreeBuilder::SubtreeBuilder(const sc_core::sc_module_name& name, const Subtre
             m_pus[p]->out_prims[a].bind(*m_prims.back());
             b.in_prims.bind(*m_prims.back());
             for (unsigned c = 0; c < 2 * T; ++c) {
-                m_binned.push_back(fifo<BinnedTok>("binned_" + s + "_" + "xyz"[a] + "_" + std::to_string(c), D));
-                b.out_binned[c].bind(*m_binned.back());
-                m_sah[c]->in_binned[3 * p + a].bind(*m_binned.back());
+                b.out_binned[c].bind(m_sah[c]->in_binned[3 * p + a]);  // straight into the accumulators
             }
         }
     }

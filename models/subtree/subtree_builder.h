@@ -56,7 +56,6 @@ private:
     Fifos<PuJob> m_jobs;
     Fifos<PuDone> m_dones;
     Fifos<PrimTok> m_prims;      // 3 * pu + axis
-    Fifos<BinnedTok> m_binned;   // (3 * pu + axis) * 2T + calculator
     Fifos<SplitTok> m_splits;
 };
 

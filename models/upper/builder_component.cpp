@@ -118,9 +118,7 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
             BinningUnit& b = *m_upper_binning[3 * r + a];
             b.in_prims.bind(pf);
             for (unsigned c = 0; c < 2; ++c) {
-                auto& bf = fifo(m_binned, "upper_binned_" + s + "_" + "xyz"[a] + std::to_string(c), D);
-                b.out_binned[c].bind(bf);
-                m_upper_sah[c]->in_binned[3 * r + a].bind(bf);
+                b.out_binned[c].bind(m_upper_sah[c]->in_binned[3 * r + a]);  // straight into the accumulators
             }
         }
     }

@@ -140,7 +140,6 @@ private:
     Fifos<UpperJob> m_jobs;
     Fifos<PuDone> m_dones;
     Fifos<PrimTok> m_prims_f;
-    Fifos<BinnedTok> m_binned;
     Fifos<SplitTok> m_splits;
     Fifos<HandoffRun> m_handoff;
     Fifos<IdTok> m_ids;

@@ -11,7 +11,6 @@ struct Bench : sc_core::sc_module {
     hw::SubtreeConfig cfg;
     sim::ClockDomain clk{2.0};
     std::unique_ptr<hw::SahCalculator> calc;
-    std::vector<std::unique_ptr<sc_core::sc_fifo<hw::BinnedTok>>> ins;
     sc_core::sc_fifo<hw::SplitTok> out{"out", 4};
     test::FifoSink<hw::SplitTok> sink{"sink", clk};
     std::vector<std::pair<unsigned, hw::BinnedTok>> todo;  // (input, token)
@@ -20,17 +19,13 @@ struct Bench : sc_core::sc_module {
         cfg.partitioning_units = 2;
         cfg.threads = 1;
         calc = std::make_unique<hw::SahCalculator>("calc", 0, false, cfg, clk);
-        for (unsigned i = 0; i < 6; ++i) {
-            ins.push_back(std::make_unique<sc_core::sc_fifo<hw::BinnedTok>>(64));
-            calc->in_binned[i].bind(*ins.back());
-        }
         calc->out_split.bind(out);
         sink.in.bind(out);
         SC_HAS_PROCESS(Bench);
         SC_THREAD(drive);
     }
     void drive() {
-        for (const auto& [i, t] : todo) ins[i]->write(t);
+        for (const auto& [i, t] : todo) calc->in_binned[i]->write(t);
     }
 };
 

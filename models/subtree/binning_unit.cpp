@@ -13,10 +13,7 @@ BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsig
       m_cfg(cfg),
       m_clk(clk),
       m_bins(slots) {
-    SC_HAS_PROCESS(BinningUnit);
-    SC_METHOD(run);
-    sensitive << in_prims.data_written();
-    dont_initialize();
+    in_prims.bind(m_input);
 }
 
 uint64_t BinningUnit::bin(const PrimTok& t) {
@@ -42,29 +39,15 @@ uint64_t BinningUnit::bin(const PrimTok& t) {
     return end + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
 }
 
-bool BinningUnit::forward() {
+void BinningUnit::take(const PrimTok& t) {
+    const uint64_t ready = bin(t);
     // To the thread's left and right calculators; the end of a job closes both.
-    const PrimTok& t = m_pending;
-    for (; m_pending_side < 2; ++m_pending_side) {
-        const PrimRun& r = t.run[m_pending_side];
-        if (!r.count && !t.last) continue;
-        sc_core::sc_fifo_out<BinnedTok>& out = out_binned[2 * t.thread + m_pending_side];
-        if (!out->nb_write(BinnedTok{static_cast<uint8_t>(m_axis), static_cast<uint8_t>(m_pu), t.last, r.count,
-                                     r.prims, m_bins.data() + r.slot, t.job, m_pending_ready})) {
-            // Full: wait until the calculator reads, as the thread's blocking write did.
-            sc_core::next_trigger(out->data_read_event());
-            return false;
-        }
-    }
-    return true;
-}
-
-void BinningUnit::run() {
-    if (!forward()) return;
-    while (in_prims->nb_read(m_pending)) {
-        m_pending_ready = bin(m_pending);
-        m_pending_side = 0;
-        if (!forward()) return;
+    for (int side = 0; side < 2; ++side) {
+        const PrimRun& r = t.run[side];
+        if (r.count || t.last)
+            out_binned[2 * t.thread + side]->write(BinnedTok{static_cast<uint8_t>(m_axis), static_cast<uint8_t>(m_pu),
+                                                             t.last, r.count, r.prims, m_bins.data() + r.slot, t.job,
+                                                             ready});
     }
 }
 

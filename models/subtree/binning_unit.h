@@ -4,11 +4,13 @@
 // hands the bins to the SAH calculator pair of the primitive's thread. Pipelined:
 // one primitive per cycle, binning_latency_cycles deep.
 //
-// Simulated as an SC_METHOD with a busy-until register instead of a thread that
-// waits out each run: a run starts when it arrives or when the previous one is
-// through, and its token leaves at once carrying the cycle its last bin is
-// ready (BinnedTok::ready), which is all the SAH calculator times from. The
-// cycles are those of the waiting thread; the process switches are not.
+// Simulated without a process of its own: the partitioning unit writes each
+// run through the input's export (a FIFO interface), and the unit bins it in
+// the writer's process, books itself with a busy-until register (a run starts
+// when it arrives or when the previous one is through) and passes the bins on
+// at once with the cycle its last bin is ready (BinnedTok::ready), which is all
+// the SAH calculator times from. The cycles are those of a unit that waits out
+// each run; the FIFO channel and the process switches are not.
 #pragma once
 
 #include "sim/clock_domain.h"
@@ -23,7 +25,7 @@ namespace bvh::hw {
 
 class BinningUnit : public sc_core::sc_module {
 public:
-    sc_core::sc_fifo_in<PrimTok> in_prims{"in_prims"};
+    sc_core::sc_export<sc_core::sc_fifo_out_if<PrimTok>> in_prims{"in_prims"};
     // One channel to each SAH calculator: index 2 * thread + (0 left, 1 right).
     sc_core::sc_vector<sc_core::sc_fifo_out<BinnedTok>> out_binned;
 
@@ -38,10 +40,26 @@ public:
     const Stats& stats() const { return m_stats; }
 
 private:
-    void run();
+    // The FIFO interface the input offers its partitioning unit; never full
+    // (the unit keeps up with one primitive per cycle).
+    class Input : public sc_core::sc_fifo_out_if<PrimTok> {
+    public:
+        explicit Input(BinningUnit& unit) : m_unit(unit) {}
+        bool nb_write(const PrimTok& t) override {
+            m_unit.take(t);
+            return true;
+        }
+        void write(const PrimTok& t) override { m_unit.take(t); }
+        int num_free() const override { return 1; }
+        const sc_core::sc_event& data_read_event() const override { return m_unit.m_never; }
+
+    private:
+        BinningUnit& m_unit;
+    };
+
+    void take(const PrimTok& t);  // bins one run and passes it on
     // Bins one token into m_bins and books the unit; returns the ready cycle.
     uint64_t bin(const PrimTok& t);
-    bool forward();  // the pending outputs; false while an output FIFO is full
 
     const unsigned m_pu, m_axis;
     const SubtreeConfig& m_cfg;
@@ -50,10 +68,8 @@ private:
     // SAH calculator reads the run it was handed from here.
     std::vector<uint8_t> m_bins;
     uint64_t m_busy_until = 0;  // first cycle the unit can start another run
-    // The token being forwarded and its sides still to write (a full FIFO holds it).
-    PrimTok m_pending;
-    uint64_t m_pending_ready = 0;
-    int m_pending_side = 2;  // 2: nothing pending
+    Input m_input{*this};
+    sc_core::sc_event m_never;
     Stats m_stats;
 };
 

@@ -23,7 +23,7 @@ SubtreeBuilder::SubtreeBuilder(const sc_core::sc_module_name& name, const Subtre
       m_cfg(checked(cfg)),
       m_clk(cfg.clock_period_ns),
       m_load("load", static_cast<int>(cfg.fifo_depth)) {
-    const unsigned P = m_cfg.partitioning_units, T = m_cfg.threads, D = m_cfg.fifo_depth;
+    const unsigned P = m_cfg.partitioning_units, T = m_cfg.threads;
     in_load.bind(m_load);
     for (unsigned p = 0; p < P; ++p) {
         const std::string s = std::to_string(p);
@@ -54,9 +54,7 @@ SubtreeBuilder::SubtreeBuilder(const sc_core::sc_module_name& name, const Subtre
         m_pus[p]->out_ids.bind(out_ids[p]);
         for (unsigned a = 0; a < 3; ++a) {
             BinningUnit& b = *m_binning[3 * p + a];
-            m_prims.push_back(fifo<PrimTok>("prims_" + s + "_" + "xyz"[a], D));
-            m_pus[p]->out_prims[a].bind(*m_prims.back());
-            b.in_prims.bind(*m_prims.back());
+            m_pus[p]->out_prims[a].bind(b.in_prims);  // the unit bins in the writer's process
             for (unsigned c = 0; c < 2 * T; ++c) {
                 b.out_binned[c].bind(m_sah[c]->in_binned[3 * p + a]);  // straight into the accumulators
             }

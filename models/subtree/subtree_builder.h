@@ -55,7 +55,6 @@ private:
     std::unique_ptr<MainControl> m_control;
     Fifos<PuJob> m_jobs;
     Fifos<PuDone> m_dones;
-    Fifos<PrimTok> m_prims;      // 3 * pu + axis
     Fifos<SplitTok> m_splits;
 };
 

@@ -112,11 +112,13 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
         pu.out_ids.bind(ids);
         m_writer->in_upper_ids[r].bind(ids);
         for (unsigned a = 0; a < 3; ++a) {
-            auto& pf = fifo(m_prims_f, "upper_prims_" + s + "_" + "xyz"[a], D);
-            pu.out_prims[a].bind(pf);  // unread when there are no binning units: nothing is ever sent
-            if (!splits) continue;
+            if (!splits) {
+                // Unread when there are no binning units: nothing is ever sent.
+                pu.out_prims[a].bind(fifo(m_prims_f, "upper_prims_" + s + "_" + "xyz"[a], D));
+                continue;
+            }
             BinningUnit& b = *m_upper_binning[3 * r + a];
-            b.in_prims.bind(pf);
+            pu.out_prims[a].bind(b.in_prims);  // the unit bins in the writer's process
             for (unsigned c = 0; c < 2; ++c) {
                 b.out_binned[c].bind(m_upper_sah[c]->in_binned[3 * r + a]);  // straight into the accumulators
             }

@@ -9,7 +9,6 @@ struct Bench : sc_core::sc_module {
     hw::SubtreeConfig cfg;
     sim::ClockDomain clk{2.0};
     std::unique_ptr<hw::BinningUnit> unit;
-    sc_core::sc_fifo<hw::PrimTok> in{"in", 64};
     std::vector<std::unique_ptr<sc_core::sc_fifo<hw::BinnedTok>>> outs;
     std::vector<std::unique_ptr<test::FifoSink<hw::BinnedTok>>> sinks;  // left, right of thread 0
     std::vector<hw::PrimTok> todo;
@@ -19,7 +18,6 @@ struct Bench : sc_core::sc_module {
         cfg.build.bins = 16;
         cfg.buffer_capacity = 64;
         unit = std::make_unique<hw::BinningUnit>("bin", 0, axis, cfg, clk, 128);
-        unit->in_prims.bind(in);
         for (int c = 0; c < 2; ++c) {
             outs.push_back(std::make_unique<sc_core::sc_fifo<hw::BinnedTok>>(64));
             sinks.push_back(std::make_unique<test::FifoSink<hw::BinnedTok>>(c ? "right" : "left", clk));
@@ -30,7 +28,7 @@ struct Bench : sc_core::sc_module {
         SC_THREAD(drive);
     }
     void drive() {
-        for (const auto& t : todo) in.write(t);
+        for (const auto& t : todo) unit->in_prims->write(t);
     }
 };
 

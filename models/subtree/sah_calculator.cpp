@@ -37,11 +37,27 @@ void SahCalculator::take(unsigned i, const BinnedTok& t) {
         SC_REPORT_ERROR("bvh/sah_calculator",
                         (std::string(name()) + ": a token of the next node before the last result left").c_str());
     m_job = t.job;
+    // The axis' accumulator, then (x unit only) the node registers, in loops of
+    // their own so that the registers stay in host registers: min/max are exact,
+    // so the order of the unions does not matter.
+    core::Bin* bins = m_acc.bin[t.axis].data();
     for (uint32_t k = 0; k < t.count; ++k) {
-        m_acc.add_axis(t.axis, t.prims[k], t.bins[k]);
-        if (t.axis == 0) m_acc.add_summary(t.prims[k]);
+        core::Bin& b = bins[t.bins[k]];
+        b.box.extend(t.prims[k].box);
+        ++b.count;
     }
-    if (t.axis == 0) m_stats.prims += t.count;
+    if (t.axis == 0) {
+        core::Aabb centres = m_acc.centre_bounds, box = m_acc.box;
+        for (uint32_t k = 0; k < t.count; ++k) {
+            const glm::vec3 c = t.prims[k].centre_half();
+            centres.extend(core::Aabb{c, c});
+            box.extend(t.prims[k].box);
+        }
+        m_acc.centre_bounds = centres;
+        m_acc.box = box;
+        m_acc.count += t.count;
+        m_stats.prims += t.count;
+    }
     // An accumulator takes one primitive per cycle; the run has been
     // streaming in while it was binned, so it ends one cycle after
     // its last bin leaves the binning pipeline.

@@ -20,11 +20,15 @@ uint64_t BinningUnit::bin(const PrimTok& t) {
     const unsigned bins = m_cfg.build.bins;
     const int a = static_cast<int>(m_axis);
     // Each primitive into the child it goes to: the left or the right mapping.
+    // The centre on this axis alone: component a of PrimRef::centre_half(), the same arithmetic.
     for (int side = 0; side < 2; ++side) {
         const PrimRun& r = t.run[side];
-        const core::AxisMapping& m = t.job->map[side].axis[a];
-        for (uint32_t k = 0; k < r.count; ++k)
-            m_bins[r.slot + k] = static_cast<uint8_t>(m.bin(r.prims[k].centre_half()[a], bins));
+        const core::AxisMapping m = t.job->map[side].axis[a];
+        uint8_t* out = m_bins.data() + r.slot;
+        for (uint32_t k = 0; k < r.count; ++k) {
+            const core::Aabb& b = r.prims[k].box;
+            out[k] = static_cast<uint8_t>(m.bin(b.lo[a] * 0.25f + b.hi[a] * 0.25f, bins));
+        }
     }
     // A run starts when it arrives or when the unit is through with the last one.
     uint64_t end = std::max(m_clk.now(), m_busy_until);

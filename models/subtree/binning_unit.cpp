@@ -1,5 +1,7 @@
 #include "subtree/binning_unit.h"
 
+#include <algorithm>
+
 namespace bvh::hw {
 
 BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsigned axis,
@@ -11,39 +13,45 @@ BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsig
       m_cfg(cfg),
       m_clk(clk),
       m_bins(slots) {
-    SC_HAS_PROCESS(BinningUnit);
-    SC_THREAD(run);
+    in_prims.bind(m_input);
 }
 
-void BinningUnit::run() {
+uint64_t BinningUnit::bin(const PrimTok& t) {
     const unsigned bins = m_cfg.build.bins;
     const int a = static_cast<int>(m_axis);
-    for (;;) {
-        const PrimTok t = in_prims.read();
-        // Each primitive into the child it goes to: the left or the right mapping.
-        for (int side = 0; side < 2; ++side) {
-            const PrimRun& r = t.run[side];
-            const core::AxisMapping& m = t.job->map[side].axis[a];
-            for (uint32_t k = 0; k < r.count; ++k)
-                m_bins[r.slot + k] = static_cast<uint8_t>(m.bin(r.prims[k].centre_half()[a], bins));
+    // Each primitive into the child it goes to: the left or the right mapping.
+    // The centre on this axis alone: component a of PrimRef::centre_half(), the same arithmetic.
+    for (int side = 0; side < 2; ++side) {
+        const PrimRun& r = t.run[side];
+        const core::AxisMapping m = t.job->map[side].axis[a];
+        uint8_t* out = m_bins.data() + r.slot;
+        for (uint32_t k = 0; k < r.count; ++k) {
+            const core::Aabb& b = r.prims[k].box;
+            out[k] = static_cast<uint8_t>(m.bin(b.lo[a] * 0.25f + b.hi[a] * 0.25f, bins));
         }
-        if (const uint32_t n = t.count()) {
-            m_stats.prims += n;
-            m_stats.busy_cycles += n;
-            // One primitive per cycle from arrival; a run whose producer paced it
-            // (t.produced) has been binned as it was produced, so it ends then.
-            if (t.produced) m_clk.wait_until(t.produced);
-            else m_clk.wait_cycles(n);
-        }
-        const uint64_t ready = m_clk.now() + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
-        // To the thread's left and right calculators; the end of a job closes both.
-        for (int side = 0; side < 2; ++side) {
-            const PrimRun& r = t.run[side];
-            if (r.count || t.last)
-                out_binned[2 * t.thread + side]->write(BinnedTok{static_cast<uint8_t>(m_axis), static_cast<uint8_t>(m_pu),
-                                                                 t.last, r.count, r.prims, m_bins.data() + r.slot, t.job,
-                                                                 ready});
-        }
+    }
+    // A run starts when it arrives or when the unit is through with the last one.
+    uint64_t end = std::max(m_clk.now(), m_busy_until);
+    if (const uint32_t n = t.count()) {
+        m_stats.prims += n;
+        m_stats.busy_cycles += n;
+        // One primitive per cycle; a run whose producer paced it (t.produced)
+        // has been binned as it was produced, so it ends then.
+        end = t.produced ? std::max(end, t.produced) : end + n;
+    }
+    m_busy_until = end;
+    return end + m_cfg.buffer_latency_cycles + m_cfg.binning_latency_cycles;
+}
+
+void BinningUnit::take(const PrimTok& t) {
+    const uint64_t ready = bin(t);
+    // To the thread's left and right calculators; the end of a job closes both.
+    for (int side = 0; side < 2; ++side) {
+        const PrimRun& r = t.run[side];
+        if (r.count || t.last)
+            out_binned[2 * t.thread + side]->write(BinnedTok{static_cast<uint8_t>(m_axis), static_cast<uint8_t>(m_pu),
+                                                             t.last, r.count, r.prims, m_bins.data() + r.slot, t.job,
+                                                             ready});
     }
 }
 

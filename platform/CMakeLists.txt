@@ -1,7 +1,8 @@
-# bvh_output: output files and the tree's JSON, without SystemC, so a test of
+# bvh_output: output files, the tree's JSON and child processes, without SystemC, so a test of
 # them needs no sc_main (a library that links libsystemc does: without one the
 # link holds only while --as-needed drops the library, not in a sanitizer build).
 add_library(bvh_output STATIC
+  cli/child_process.cpp
   report/atomic_file.cpp
   report/temp_registry.cpp
   report/tree_json.cpp
@@ -14,6 +15,7 @@ add_library(bvh_report STATIC
   report/build_report.cpp
   report/hw_summary.cpp
   report/hw_report.cpp
+  report/level_codec.cpp
   report/cost_report.cpp
   report/paper_comparison.cpp
   report/progress.cpp

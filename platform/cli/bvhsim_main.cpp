@@ -1,6 +1,7 @@
 // bvhsim: build a BVH for a scene and report it.
 // Exit codes: 0 success, 1 bad command line, 2 bad input (scene, parameters),
 // 3 a build that failed its own checks, 4 an output file that could not be written.
+#include "cli/child_process.h"
 #include "core/build_params.h"
 #include "config/run_config.h"
 #include "core/canonical_tree.h"
@@ -14,6 +15,7 @@
 #include "report/format.h"
 #include "report/hw_report.h"
 #include "report/hw_summary.h"
+#include "report/level_codec.h"
 #include "report/paper_comparison.h"
 #include "report/progress.h"
 #include "report/temp_registry.h"
@@ -104,6 +106,37 @@ std::unique_ptr<report::Progress> make_progress() {
     return std::make_unique<report::Progress>(stderr, forced == "1" ? 0.0 : 1.0);
 }
 
+hw::HwConfig level_config(const Options& o, hw::Fidelity f) {
+    hw::HwConfig cfg = o.whole;
+    cfg.subtree.fidelity = f;
+    return cfg;
+}
+
+// One level of the hardware model on the platform. The first (reported) level
+// has the trace, the traversal and every frame; its platform figures go to
+// `platform` (its build is moved into the outcome). Errors come back as the
+// exit code and message the command prints, so that a level run in a child
+// process (--fidelity both) fails as it would in the parent.
+report::LevelOutcome run_hw_level(const scenes::Scene& scene, const Options& o, hw::Fidelity f, bool first,
+                                  trace::TraceWriter* tracer, report::Progress* progress,
+                                  vp::PlatformResult* platform = nullptr) {
+    report::LevelOutcome out;
+    try {
+        vp::PlatformResult p = vp::run_platform(scene, level_config(o, f),
+                                                first && o.cfg.traversal_enabled ? &o.traversal : nullptr, tracer,
+                                                tracer, {}, first ? o.frames : 1, progress);
+        out.build = std::move(p.build);
+        if (platform) *platform = std::move(p);
+    } catch (const std::invalid_argument& e) {
+        out.exit_code = 2;
+        out.error = scene.name + ": " + e.what();
+    } catch (const std::exception& e) {
+        out.exit_code = 3;  // as main() reports an exception that escapes run()
+        out.error = e.what();
+    }
+    return out;
+}
+
 int run(const Options& o) {
     if (o.list_scenes) {
         for (const auto& s : scenes::builtin_scenes())
@@ -155,6 +188,7 @@ int run(const Options& o) {
     uint64_t host_upload_bytes = 0, host_upload_cycles = 0;
     std::vector<uint64_t> frame_cycles;
     std::vector<hw::InitiatorTraffic> platform_initiators;  // host and traversal stub, apart from the builder
+    vp::PlatformResult platform;                            // the first level's, but for its build
     // The requested level first; with "both", detailed (the accuracy reference) after.
     std::vector<hw::Fidelity> runs;
     if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
@@ -177,26 +211,40 @@ int run(const Options& o) {
         }
     }
     if (o.builder == "hw") {
-        for (hw::Fidelity f : runs) {
-            hw::HwConfig cfg = o.whole;
-            cfg.subtree.fidelity = f;
-            hw::HwResult r;
+        // With "both" the second level (detailed, the reference) runs in a child
+        // process beside the first, so the run takes the slower level's time.
+        std::unique_ptr<cli::ChildProcess> second;
+        if (runs.size() > 1) {
+            auto work = [&] { return report::encode_level(run_hw_level(scene, o, runs[1], false, nullptr, nullptr)); };
+            auto start = [&] { second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(runs[1]) + " level", work); };
             try {
-                // The trace and the traversal are of the first (reported) level.
-                const bool first = hw_levels.empty();
-                trace::TraceWriter* t = first ? tracer.get() : nullptr;
-                vp::PlatformResult p = vp::run_platform(scene, cfg, first && o.cfg.traversal_enabled ? &o.traversal : nullptr,
-                                                        t, t, {}, first ? o.frames : 1, progress.get());
-                if (first) {
-                    host_upload_bytes = p.host_bytes_written;
-                    host_upload_cycles = p.host_upload_cycles;
-                    frame_cycles = p.frame_cycles;
-                    platform_initiators = p.platform_initiators;
+                if (progress) progress->quiet(start);  // the child must not inherit a half-drawn line's lock
+                else start();
+            } catch (const std::exception& e) {
+                return fail(3, e.what());
+            }
+        }
+        for (hw::Fidelity f : runs) {
+            const bool first = hw_levels.empty();
+            report::LevelOutcome level;
+            if (first) {
+                level = run_hw_level(scene, o, f, true, tracer.get(), progress.get(), &platform);
+            } else {
+                phase(std::string("waiting for the ") + to_string(f) + " level");
+                try {
+                    level = report::decode_level(second->wait());
+                } catch (const std::exception& e) {
+                    return fail(3, e.what());
                 }
-                r = std::move(p.build);
-                if (p.traversed) traversal = p.traversal;
-            } catch (const std::invalid_argument& e) {
-                return fail(2, scene.name + ": " + e.what());
+            }
+            if (level.exit_code != 0) return fail(level.exit_code, level.error);
+            hw::HwResult& r = level.build;
+            if (first) {
+                host_upload_bytes = platform.host_bytes_written;
+                host_upload_cycles = platform.host_upload_cycles;
+                frame_cycles = platform.frame_cycles;
+                platform_initiators = platform.platform_initiators;
+                if (platform.traversed) traversal = platform.traversal;
             }
             if (hw_levels.empty()) {
                 bvh = std::move(r.bvh);

@@ -29,6 +29,13 @@ public:
     // Clears the line, so other stderr output (a warning) starts on a clean line.
     void clear();
     void stop();  // ends the ticker and clears the line; nothing is drawn after
+    // Runs `f` while the line is not being drawn: a fork() inside `f` gives a
+    // child that inherits no lock the ticker held in the middle of a write.
+    template <class F>
+    void quiet(F&& f) {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        f();
+    }
 
 private:
     void tick();

@@ -1,6 +1,6 @@
 # bvh_output only: this binary has no sc_main, so nothing in it may link SystemC.
 bvhsim_add_test(test_report
-  SOURCES test_tree_json.cpp test_atomic_file.cpp test_format.cpp
+  SOURCES test_tree_json.cpp test_atomic_file.cpp test_format.cpp test_child_process.cpp
   LIBS bvh_output)
 bvhsim_add_test(test_trace SYSTEMC
   SOURCES test_trace.cpp
@@ -10,7 +10,7 @@ bvhsim_add_test(test_config SYSTEMC
   LIBS bvh_report)
 target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 bvhsim_add_test(test_platform SYSTEMC
-  SOURCES test_platform.cpp
+  SOURCES test_platform.cpp test_level_codec.cpp
   LIBS bvh_report bvh_models bvh_scenes)
 
 # The command itself, through cli_check.cmake: exit code, message, files.
@@ -168,3 +168,10 @@ set_tests_properties(cli.progress_phases PROPERTIES ENVIRONMENT "SC_COPYRIGHT_ME
 add_test(NAME cli.signal_removes_temporaries
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signal_cleanup.sh $<TARGET_FILE:bvhsim> ${out}/signal)
 set_tests_properties(cli.signal_removes_temporaries PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# --fidelity both runs its levels in two processes: the same figures as one at
+# a time, and a level's process that dies is named (issue 10, item 3).
+foreach(mode same killed)
+  add_test(NAME cli.both_levels_${mode}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_both_levels.sh $<TARGET_FILE:bvhsim> ${out}/both_${mode} ${mode})
+  set_tests_properties(cli.both_levels_${mode} PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+endforeach()

@@ -72,7 +72,41 @@ bool ends_with_ci(const std::string& s, const std::string& suffix) {
                       });
 }
 
+constexpr const char* kSizedScan = "scan:";
+
+// "scan:N": N as digits with an optional k (x 1000) or M (x 1e6); the scene's
+// exact count (12 n^2 near N) is held to the triangle limit before anything is made.
+Scene sized_scan(const std::string& name, const LoadOptions& options) {
+    const std::string size = name.substr(std::string(kSizedScan).size());
+    std::size_t digits = 0;
+    while (digits < size.size() && std::isdigit(static_cast<unsigned char>(size[digits]))) ++digits;
+    const std::string suffix = size.substr(digits);
+    const uint64_t unit = suffix.empty() ? 1 : suffix == "k" ? 1000 : suffix == "M" ? 1000000 : 0;
+    // 10 digits hold any count up to the limit's range (2^31 - 1) without overflow below.
+    if (digits == 0 || digits > 10 || unit == 0)
+        throw SceneError("scene '" + printable(name) + "': N of scan:N must be a whole number of triangles, "
+                         "optionally with k or M (scan:100000, scan:100k, scan:10M)");
+    const uint64_t target = std::stoull(size.substr(0, digits)) * unit;
+    if (target < 12 || target > options.max_triangles)
+        throw SceneError("scene '" + printable(name) + "': " + std::to_string(target) +
+                         " triangles, must be in [12, " + std::to_string(options.max_triangles) + "] (the limit is " +
+                         options.max_triangles_name + ")");
+    const uint64_t count = scan_triangles(std::size_t(target));
+    if (count > options.max_triangles)
+        throw SceneError("scene '" + printable(name) + "': makes " + std::to_string(count) +
+                         " triangles (12 n^2 nearest " + std::to_string(target) + "), above the limit of " +
+                         std::to_string(options.max_triangles) + " (" + options.max_triangles_name + ")");
+    return named(make_scan(kSeed, std::size_t(target)), name.c_str());
+}
+
 }  // namespace
+
+const std::vector<std::pair<std::string, std::string>>& sized_scene_forms() {
+    static const std::vector<std::pair<std::string, std::string>> forms = {
+        {"scan:N", "procedural closed scan-like surface of about N triangles (12 n^2 nearest N; scan:10M; "
+                   "held to --max-triangles)"}};
+    return forms;
+}
 
 const std::vector<BuiltinScene>& builtin_scenes() {
     static const std::vector<BuiltinScene> registry = make_registry();
@@ -86,6 +120,7 @@ Scene load_scene(const std::string& name_or_path, std::vector<std::string>* warn
     for (const auto& b : builtin_scenes()) {
         if (b.name == name_or_path) return b.make();
     }
+    if (name_or_path.rfind(kSizedScan, 0) == 0) return sized_scan(name_or_path, options);
     // Not a built-in name: a path that exists, or looks like one, goes to the
     // loader, which names what it is ("is a directory", "not a glTF file",
     // "file not found"); the format is detected from the content.
@@ -96,6 +131,7 @@ Scene load_scene(const std::string& name_or_path, std::vector<std::string>* warn
     }
     std::string names;
     for (const auto& b : builtin_scenes()) names += (names.empty() ? "" : ", ") + b.name;
+    for (const auto& form : sized_scene_forms()) names += ", " + form.first;
     throw SceneError("unknown scene '" + printable(name_or_path) +
                      "': no such file, and not a built-in scene (`bvhsim --list-scenes`): " + names);
 }

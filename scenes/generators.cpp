@@ -482,6 +482,11 @@ Scene make_room(uint64_t seed, std::size_t target_triangles) {
     return s;
 }
 
+std::size_t scan_triangles(std::size_t target_triangles) {
+    const std::size_t n = std::size_t(scan_resolution(target_triangles));
+    return 12 * n * n;
+}
+
 Scene make_scan(uint64_t seed, std::size_t target_triangles) {
     SplitMix64 rng(seed);
     const dvec3 scale(1.0, rng.uniform(1.2, 1.6), rng.uniform(0.7, 1.0));

@@ -59,6 +59,8 @@ Scene make_room(uint64_t seed, std::size_t target_triangles = 280000);
 // random sine waves over the sphere and a little per-vertex "scanner noise",
 // stretched into an ellipsoid. Any size from 12 triangles to millions.
 Scene make_scan(uint64_t seed, std::size_t target_triangles);
+// The triangles make_scan(seed, target_triangles) makes: 12 n^2.
+std::size_t scan_triangles(std::size_t target_triangles);
 
 // "Teapot in a stadium": a dense displaced sphere of radius ~1 at the origin
 // (about teapot_triangles) standing on the field of a stadium bowl of radius

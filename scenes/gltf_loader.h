@@ -73,14 +73,14 @@ constexpr std::size_t kMaxJsonDepth = 128;
 
 // Most triangles a file may expand to. Assumption (the paper states no scene
 // limit): what the standard instantiation's DRAM holds (R = 2 pairs, §4;
-// 1 GiB per channel, dram_timing.h; 28-byte records, prim_record.h). The tree
-// channel, the fullest, holds its pair's half of the scene (14 bytes per
+// 1.5 GiB per channel, dram_timing.h; 24-byte records, prim_record.h). The
+// tree channel, the fullest, holds its pair's half of the scene (12 bytes per
 // triangle) and the platform's two double-buffered trees (2 x (32 x 2 + 4) =
-// 136 bytes per triangle): 150 bytes per triangle, 2^30 / 150 = 7,158,278,
-// rounded down. A larger instantiation
+// 136 bytes per triangle): 148 bytes per triangle, 1.5 x 2^30 / 148 =
+// 10,882,025, rounded down. A larger instantiation
 // raises it (bvhsim --max-triangles, config scene.max_triangles); the hardware
 // builder still checks the exact need of its instantiation.
-constexpr uint64_t kDefaultMaxTriangles = 7'000'000;
+constexpr uint64_t kDefaultMaxTriangles = 10'800'000;
 
 struct LoadOptions {
     // A file that would expand to more triangles (after instancing) or more

@@ -62,7 +62,12 @@ struct DramTiming {
     unsigned burst_words = 16;
     // Simple model: dead cycles on the data bus when it changes direction. Assumption: 4 (tWTR-like).
     unsigned turnaround_cycles = 4;
-    uint64_t size_bytes = uint64_t(1) << 30;  // address space of the channel (1 GiB)
+    // Address space of the channel. Assumption (the paper gives no DRAM size):
+    // what the channel of the DDR model holds, six x16 devices of 2 Gb
+    // (ddr_controller.h): 12 Gb = 1.5 GiB. It holds a 10M-triangle scene with
+    // two trees (scenes/gltf_loader.h); the store is sparse, so the size costs
+    // no host memory.
+    uint64_t size_bytes = uint64_t(3) << 29;
     DdrTiming ddr;
 
     std::vector<std::string> problems() const;

@@ -141,6 +141,8 @@ int run(const Options& o) {
     if (o.list_scenes) {
         for (const auto& s : scenes::builtin_scenes())
             std::cout << std::left << std::setw(24) << s.name << s.description << '\n';
+        for (const auto& [form, description] : scenes::sized_scene_forms())
+            std::cout << std::left << std::setw(24) << form << description << '\n';
         return 0;
     }
     const auto problems = o.builder == "hw"        ? o.whole.problems(0)

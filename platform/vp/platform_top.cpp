@@ -180,8 +180,11 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         top.total_prims = prims.size();
         top.t0 = t0;
         // The trees (two buffers) must fit their channel beside the scene.
-        if (top.host.tree_offset(1) + mem::TreeLayout::bytes(prims.size()) > cfg.dram.size_bytes)
-            throw std::invalid_argument("hardware builder: the scene and two trees need more than dram.size_bytes");
+        const uint64_t two_trees = top.host.tree_offset(1) + mem::TreeLayout::bytes(prims.size());
+        if (two_trees > cfg.dram.size_bytes)
+            throw std::invalid_argument("hardware builder: the scene and two trees need " + std::to_string(two_trees) +
+                                        " bytes in the tree channel; dram.size_bytes is " +
+                                        std::to_string(cfg.dram.size_bytes));
         if (transactions)
             for (const auto& ch : top.channels) ch->set_sink(transactions);
         if (activity) top.builder.set_activity_sink(activity);

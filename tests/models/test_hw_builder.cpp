@@ -399,3 +399,37 @@ TEST(HwCostCounts, FollowTheWorkDone) {
         }
     }
 }
+
+// --- limits at 10M triangles (issue 10, item 4) -------------------------------------
+
+TEST(HwLimits, TenMillionTrianglesFitTheStandardInstantiation) {
+    const hw::HwConfig c;
+    EXPECT_EQ(c.dram.size_bytes, uint64_t(3) << 29);  // 1.5 GiB: six x16 devices of 2 Gb
+    EXPECT_TRUE(c.problems(10002828).empty()) << c.problems(10002828).front();  // scan:10M
+    EXPECT_TRUE(c.problems(scenes::kDefaultMaxTriangles).empty());              // the default file limit
+}
+
+TEST(HwLimits, ChannelSizeBoundaryIsExact) {
+    const uint64_t prims = 10002828;
+    hw::HwConfig c;
+    const uint64_t need = c.placement(prims).max_count() * c.prim_record_bytes;
+    const uint64_t tree_need = (need + 63) / 64 * 64 + mem::TreeLayout::bytes(prims);
+    c.dram.size_bytes = std::max(need, tree_need);
+    EXPECT_TRUE(c.problems(prims).empty());
+    c.dram.size_bytes -= 1;
+    ASSERT_EQ(c.problems(prims).size(), 1u);
+    EXPECT_NE(c.problems(prims).front().find("needs " + std::to_string(tree_need) + " bytes in a channel"),
+              std::string::npos)
+        << c.problems(prims).front();
+}
+
+TEST(HwLimits, SidebandIdsHoldTwoToThe24Primitives) {
+    hw::HwConfig c;
+    c.dram.size_bytes = uint64_t(4) << 30;  // room for the scene: only the ID limit is tested
+    EXPECT_TRUE(c.problems(uint64_t(1) << 24).empty());  // IDs 0 .. 2^24 - 1
+    const auto over = c.problems((uint64_t(1) << 24) + 1);
+    ASSERT_EQ(over.size(), 1u);
+    EXPECT_NE(over.front().find("below 2^24 (16777216)"), std::string::npos) << over.front();
+    c.prim_record_bytes = 28;  // the ID inline: 32 bits
+    EXPECT_TRUE(c.problems((uint64_t(1) << 24) + 1).empty());
+}

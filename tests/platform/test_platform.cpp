@@ -185,3 +185,30 @@ TEST(Platform, TraversalBesideTheNextBuildContendsForDram) {
     EXPECT_GT(shared.frame_cycles[1], alone.frame_cycles[1]);  // frame 1 shares the tree channel with the traversal
     EXPECT_EQ(shared.traversal.mismatches, 0u) << shared.traversal.first_mismatch;
 }
+
+// The platform's two double-buffered trees beside the scene in the tree
+// channel: a channel of exactly what they need builds, one byte less is
+// refused with the need named (issue 10, item 4).
+TEST(Platform, TwoTreesFitTheTreeChannelToTheByte) {
+    const scenes::Scene scene = scenes::load_scene("random-soup");
+    hw::HwConfig cfg;
+    cfg.subtree.fidelity = hw::Fidelity::transaction;
+    cfg.dram.size_bytes = 1 << 20;  // holds the scene and one tree, not two
+    std::string msg;
+    try {
+        vp::run_platform(scene, cfg, nullptr);
+    } catch (const std::invalid_argument& e) {
+        msg = e.what();
+    }
+    const std::string key = "the scene and two trees need ";
+    ASSERT_NE(msg.find(key), std::string::npos) << msg;
+    const uint64_t need = std::stoull(msg.substr(msg.find(key) + key.size()));
+    EXPECT_NE(msg.find("dram.size_bytes is 1048576"), std::string::npos) << msg;
+    cfg.dram.size_bytes = need - 1;
+    EXPECT_THROW(vp::run_platform(scene, cfg, nullptr), std::invalid_argument);
+    cfg.dram.size_bytes = need;
+    const vp::PlatformResult r = vp::run_platform(scene, cfg, nullptr);
+    EXPECT_EQ(core::canonical_form(r.build.bvh),
+              core::canonical_form(core::build_reference(core::make_prim_refs(scene.vertices, scene.indices),
+                                                         core::BuildParams{})));
+}

@@ -1247,6 +1247,33 @@ TEST(Builtin, NamesAreUniqueAndLookupWorks) {
                     {"file not found"});
 }
 
+// scan:N (issue 10, item 4): 12 n^2 triangles, n = round(sqrt(N / 12)); the
+// exact count is held to the triangle limit, and a malformed N is named.
+TEST(Builtin, SizedScanHasItsCountAndIsHeldToTheLimit) {
+    using bvh::scenes::load_scene;
+    const Scene s = load_scene("scan:1200");
+    EXPECT_EQ(s.name, "scan:1200");
+    EXPECT_EQ(s.triangle_count(), 1200u);  // n = 10
+    EXPECT_EQ(load_scene("scan:1k").triangle_count(), 972u);  // 1000 / 12 = 83.3, n = 9
+    EXPECT_EQ(bvh::scenes::scan_triangles(10000000), 10002828u);  // scan:10M: n = 913
+    // The same geometry as make_scan of that target.
+    const Scene direct = bvh::scenes::make_scan(1, 1200);
+    EXPECT_EQ(s.indices, direct.indices);
+    EXPECT_EQ(s.vertices, direct.vertices);
+    // At the limit and one below it; a target under the limit whose 12 n^2 is above it.
+    EXPECT_EQ(load_scene("scan:1200", nullptr, {1200, "--max-triangles"}).triangle_count(), 1200u);
+    expect_rejected([] { return load_scene("scan:1200", nullptr, {1199, "--max-triangles"}); }, "scan:1200",
+                    {"1200 triangles, must be in [12, 1199]", "--max-triangles"});
+    expect_rejected([] { return load_scene("scan:1150", nullptr, {1199, "--max-triangles"}); }, "scan:1150",
+                    {"makes 1200 triangles (12 n^2 nearest 1150), above the limit of 1199 (--max-triangles)"});
+    EXPECT_EQ(load_scene("scan:12").triangle_count(), 12u);
+    expect_rejected([] { return load_scene("scan:11"); }, "scan:11", {"must be in [12, "});
+    for (const char* bad : {"scan:", "scan:abc", "scan:10G", "scan:-5", "scan:1.5M", "scan:99999999999", "scan:10 "})
+        expect_rejected([bad] { return load_scene(bad); }, bad, {"N of scan:N must be a whole number"});
+    ASSERT_EQ(bvh::scenes::sized_scene_forms().size(), 1u);
+    EXPECT_EQ(bvh::scenes::sized_scene_forms()[0].first, "scan:N");
+}
+
 class BuiltinEach : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BuiltinEach, LoadsValidAndDeterministic) {
@@ -1331,7 +1358,7 @@ TEST_F(Hostile, AccessorWithoutBufferViewAndHugeCountIsRefusedBeforeExpanding) {
     EXPECT_LT(text.size(), 460u);
     write_file(dir / "zeros.gltf", text);
     expect_rejected(dir / "zeros.gltf",
-                    {"expands to 1431655765 triangles", "more than the limit of 7000000", "max_triangles"});
+                    {"expands to 1431655765 triangles", "more than the limit of 10800000", "max_triangles"});
     // As a fan (tinygltf itself refuses index accessors without a bufferView).
     json fan = doc;
     fan["meshes"][0]["primitives"][0]["mode"] = 6;
@@ -1378,20 +1405,20 @@ TEST_F(Hostile, SparseAccessorWithHugeCountIsNotMaterialised) {
 
 TEST_F(Hostile, InstancingIsCountedBeforeExpanding) {
     // One mesh of 1000 triangles (3000 u8 indices over 3 vertices) instanced
-    // by 8000 nodes: 8 M triangles from a file of about 150 KB.
+    // by 11000 nodes: 11 M triangles (above the default limit) from a file of about 200 KB.
     GltfBuilder b;
     const int pos = b.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     std::vector<uint32_t> idx;
     for (int t = 0; t < 1000; ++t) idx.insert(idx.end(), {0, 1, 2});
     b.mesh(json::array({GltfBuilder::prim(pos, b.indices(idx, kU8))}));
     std::vector<int> roots;
-    for (int n = 0; n < 8000; ++n) roots.push_back(b.node({{"mesh", 0}}));
+    for (int n = 0; n < 11000; ++n) roots.push_back(b.node({{"mesh", 0}}));
     b.scene(roots);
     const fs::path p = b.write_glb(dir, "instanced.glb");
-    EXPECT_LT(fs::file_size(p), 200000u);
+    EXPECT_LT(fs::file_size(p), 250000u);
     // The message gives the total, which only the count (not the expansion,
     // which would stop at the limit) can know.
-    expect_rejected(p, {"expands to 8000000 triangles", "every mesh instance counted", "limit of 7000000"});
+    expect_rejected(p, {"expands to 11000000 triangles", "every mesh instance counted", "limit of 10800000"});
     // Nested instancing counts every path: 2 parents x 2 children x 3 triangles = 12.
     GltfBuilder n;
     const int p3 = n.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
@@ -1407,7 +1434,7 @@ TEST_F(Hostile, InstancingIsCountedBeforeExpanding) {
 }
 
 TEST_F(Hostile, EmptyPrimitiveInstancesAreCountedToo) {
-    // 1000 POINTS primitives instanced by 8000 nodes: no triangles, but 8 M
+    // 1000 POINTS primitives instanced by 11000 nodes: no triangles, but 11 M
     // primitive instances to walk. Refused by the same limit.
     GltfBuilder b = one_triangle();
     const int p = b.positions({{0, 0, 0}});
@@ -1415,9 +1442,9 @@ TEST_F(Hostile, EmptyPrimitiveInstancesAreCountedToo) {
     for (int k = 0; k < 1000; ++k) prims.push_back(GltfBuilder::prim(p, -1, 0));
     b.mesh(prims);
     std::vector<int> roots = {0};
-    for (int n = 0; n < 8000; ++n) roots.push_back(b.node({{"mesh", 1}}));
+    for (int n = 0; n < 11000; ++n) roots.push_back(b.node({{"mesh", 1}}));
     b.scene(roots);
-    expect_rejected(b.write_glb(dir, "points.glb"), {"has 8000001 primitive instances", "limit of 7000000"});
+    expect_rejected(b.write_glb(dir, "points.glb"), {"has 11000001 primitive instances", "limit of 10800000"});
 }
 
 TEST_F(Hostile, SymlinkOutOfTheSceneFolderIsRefused) {

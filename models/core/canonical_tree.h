@@ -28,4 +28,11 @@ CanonicalTree canonical_form(const Bvh& bvh);
 // Empty when equal; otherwise where the two first differ, for test messages.
 std::string first_difference(const CanonicalTree& a, const CanonicalTree& b);
 
+// first_difference(canonical_form(a), canonical_form(b)), the same message,
+// without making either canonical form: both trees are walked in pre-order
+// side by side. A canonical form costs about 70 bytes per node and one
+// allocation per leaf (900 MB for the pair at 10M triangles); this costs one
+// subtree size per node.
+std::string tree_difference(const Bvh& a, const Bvh& b);
+
 }  // namespace bvh::core

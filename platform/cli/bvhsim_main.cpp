@@ -197,9 +197,9 @@ int run(const Options& o) {
     if (o.fidelity != "transaction") runs.push_back(hw::Fidelity::detailed);
     // Every level must build the tree of the first (DESIGN.md invariant 1).
     auto same_tree = [&](const core::Bvh& other, hw::Fidelity f) -> std::string {
-        const core::CanonicalTree a = core::canonical_form(bvh), b = core::canonical_form(other);
-        if (a == b) return {};
-        return std::string("the ") + to_string(f) + " level built another tree: " + core::first_difference(a, b);
+        const std::string d = core::tree_difference(bvh, other);
+        if (d.empty()) return {};
+        return std::string("the ") + to_string(f) + " level built another tree: " + d;
     };
     std::unique_ptr<trace::TraceWriter> tracer;
     if (!o.trace_dir.empty()) {
@@ -296,9 +296,8 @@ int run(const Options& o) {
         // hardware's own counters are in its block.
         core::BuildStats reference_stats;
         const core::Bvh reference = core::build_reference(prims, o.hw.build, &reference_stats);
-        const core::CanonicalTree a = core::canonical_form(reference), b = core::canonical_form(bvh);
-        if (!(a == b)) return fail(3, "the " + o.builder + " builder's tree differs from the reference builder's: " +
-                                          core::first_difference(a, b));
+        if (const std::string d = core::tree_difference(reference, bvh); !d.empty())
+            return fail(3, "the " + o.builder + " builder's tree differs from the reference builder's: " + d);
         rep.stats = reference_stats;
     }
     if (traversal && traversal->mismatches)

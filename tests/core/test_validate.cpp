@@ -97,3 +97,36 @@ TEST(CanonicalTree, SeesABoxChange) {
     other.nodes.back().box.lo.y -= 1.0f;
     EXPECT_NE(first_difference(canonical_form(b.bvh), canonical_form(other)), "");
 }
+
+// tree_difference gives first_difference of the canonical forms, word for
+// word, without making them: for equal trees stored in another order, and for
+// a change of box, of leaf primitives and of shape.
+TEST(CanonicalTree, TreeDifferenceIsFirstDifferenceOfTheCanonicalForms) {
+    Built b;
+    auto both_say = [&](const Bvh& other) {
+        const std::string expected = first_difference(canonical_form(b.bvh), canonical_form(other));
+        EXPECT_EQ(tree_difference(b.bvh, other), expected);
+        EXPECT_EQ(tree_difference(other, b.bvh), first_difference(canonical_form(other), canonical_form(b.bvh)));
+        return expected;
+    };
+    EXPECT_EQ(both_say(b.bvh), "");
+    Bvh reordered = b.bvh;  // the leaf's ids in another order: the same tree
+    const BvhNode& leaf = reordered.nodes[first_leaf(reordered)];
+    std::reverse(reordered.prim_ids.begin() + leaf.first, reordered.prim_ids.begin() + leaf.first + leaf.count);
+    EXPECT_EQ(both_say(reordered), "");
+
+    Bvh box = b.bvh;
+    box.nodes.back().box.lo.y -= 1.0f;
+    EXPECT_NE(both_say(box).find("box"), std::string::npos);
+
+    Bvh prims = b.bvh;
+    const uint32_t l = first_leaf(prims);
+    prims.prim_ids[prims.nodes[l].first] = 100000;  // another primitive in that leaf
+    EXPECT_NE(both_say(prims).find("leaf prims"), std::string::npos);
+
+    // Another shape: leaves of at most 1 against 4 primitives.
+    BuildParams one = b.params;
+    one.max_leaf = 1;
+    const std::string shape = both_say(build_reference(b.prims, one));
+    EXPECT_NE(shape.find("children"), std::string::npos) << shape;
+}

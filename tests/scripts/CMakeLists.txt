@@ -9,3 +9,13 @@ foreach(case grid_matches_direct_runs interrupted_sweeps_complete_without_runnin
   set_tests_properties(scripts.sweep.${case} PROPERTIES TIMEOUT 300
     ENVIRONMENT "BVHSIM=$<TARGET_FILE:bvhsim>;SC_COPYRIGHT_MESSAGE=DISABLE")
 endforeach()
+
+# scripts/bench_speed.py --quick (issue 10, item 5): needs bench_embree (BVHSIM_BENCHMARKS).
+if(BVHSIM_BENCHMARKS)
+  foreach(case speed_table_holds_together scale_table_has_exact_counts_and_passed_checks)
+    add_test(NAME scripts.bench_speed.${case}
+      COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_speed.py -v BenchSpeed.test_${case})
+    set_tests_properties(scripts.bench_speed.${case} PROPERTIES TIMEOUT 300
+      ENVIRONMENT "BVHSIM_BUILD=${CMAKE_BINARY_DIR};SC_COPYRIGHT_MESSAGE=DISABLE")
+  endforeach()
+endif()

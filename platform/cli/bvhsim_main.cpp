@@ -191,7 +191,8 @@ int run(const Options& o) {
     std::vector<uint64_t> frame_cycles;
     std::vector<hw::InitiatorTraffic> platform_initiators;  // host and traversal stub, apart from the builder
     vp::PlatformResult platform;                            // the first level's, but for its build
-    // The requested level first; with "both", detailed (the accuracy reference) after.
+    // The requested level first; with "both", detailed (the accuracy reference)
+    // second, run at the same time in a child process (--builder hw).
     std::vector<hw::Fidelity> runs;
     if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
     if (o.fidelity != "transaction") runs.push_back(hw::Fidelity::detailed);
@@ -218,7 +219,9 @@ int run(const Options& o) {
         std::unique_ptr<cli::ChildProcess> second;
         if (runs.size() > 1) {
             auto work = [&] { return report::encode_level(run_hw_level(scene, o, runs[1], false, nullptr, nullptr)); };
-            auto start = [&] { second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(runs[1]) + " level", work); };
+            auto start = [&] {
+                second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(runs[1]) + " level", work);
+            };
             try {
                 if (progress) progress->quiet(start);  // the child must not inherit a half-drawn line's lock
                 else start();

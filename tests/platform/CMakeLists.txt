@@ -160,8 +160,9 @@ add_test(NAME cli.summary_despite_failed_output_setup COMMAND ${CMAKE_COMMAND} -
 set_tests_properties(cli.summary_despite_failed_output_setup PROPERTIES FIXTURES_SETUP no_trace_dir)
 set_tests_properties(cli.summary_despite_failed_output PROPERTIES FIXTURES_REQUIRED no_trace_dir)
 # The progress line, forced on through a pipe: every phase, and the level, in order.
+# The detailed level runs in a child process (--fidelity both): the line waits for it.
 bvhsim_cli_test(progress_phases RC 0
-  REGEX "loading scene.*upload .transaction level.*build .transaction level.: cycle [0-9]+ of the build.*traversal .transaction level.: [0-9]+ tree reads.*upload .detailed level.*build .detailed level.*sweep build.*writing outputs"
+  REGEX "loading scene.*upload .transaction level.*build .transaction level.: cycle [0-9]+ of the build.*traversal .transaction level.: [0-9]+ tree reads.*waiting for the detailed level.*sweep build.*writing outputs"
   ARGS --camera-rays 8 --random-rays 64)
 set_tests_properties(cli.progress_phases PROPERTIES ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE;BVHSIM_PROGRESS=1")
 # SIGTERM and SIGINT during a traced run leave no temporary file behind.

@@ -34,16 +34,17 @@ class BenchSpeed(unittest.TestCase):
 
     def test_speed_table_holds_together(self):
         rows = {r[0]: r for r in self.rows("| builder | host s |")}
-        embree = float(rows["Embree rtcBuildBVH, 1 thread"][1])
         tx, det = rows["hardware model, transaction level"], rows["hardware model, detailed level"]
         both = rows["default run: both levels at once"]
         self.assertEqual(both[5], f"{tx[5]}/{det[5]}")  # the same cycles at each level, run at once
         for label, target in (("transaction level", 3.0), ("detailed level", 20.0)):
             row = tx if label.startswith("transaction") else det
-            ratio = float(row[1]) / embree
-            self.assertAlmostEqual(float(row[2]), ratio, delta=0.051 + 0.01 * ratio)
             m = re.search(rf"{label} within {target:g}x of Embree: (yes|no) \(([0-9.]+)x\)", self.out)
             self.assertIsNotNone(m, self.out)
+            # The table's ratio is the target line's (both from the unrounded seconds; the
+            # printed seconds of a quick run are too short to recompute it from).
+            self.assertEqual(row[2], m.group(2))
+            self.assertGreater(float(row[1]), 0.0)
             self.assertEqual(m.group(1), "yes" if float(m.group(2)) <= target else "no")
         t, d = int(tx[5]), int(det[5])
         m = re.search(r"cycle error vs detailed: ([-+][0-9.]+) %", self.out)
@@ -54,7 +55,8 @@ class BenchSpeed(unittest.TestCase):
         self.assertEqual([(r[0], r[1]) for r in rows], [("scan:1200", "1200"), ("scan:12k", "12288")])
         for r in rows:
             secs, tris = float(r[2]), int(r[1])
-            self.assertAlmostEqual(float(r[6]), 1e9 * secs / tris, delta=0.01 * 1e9 * secs / tris + 1)
+            # host s is printed to 0.01 s: the ns per primitive agrees within that rounding.
+            self.assertAlmostEqual(float(r[6]), 1e9 * secs / tris, delta=1e9 * 0.0051 / tris + 1)
         self.assertRegex(self.out, r"host s grows as N\^-?[0-9.]+ \(least squares over the 2 points\)")
         self.assertRegex(self.out, r"scan:12k \(12288 triangles\) built in [0-9.]+ s \(limit 60 s: (yes|no)\)")
         self.assertIn("its tree checks: valid and equal to the reference builder's: yes (bvhsim exit 0)", self.out)

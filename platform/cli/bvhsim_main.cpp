@@ -1,6 +1,7 @@
 // bvhsim: build a BVH for a scene and report it.
 // Exit codes: 0 success, 1 bad command line, 2 bad input (scene, parameters),
 // 3 a build that failed its own checks, 4 an output file that could not be written.
+#include "cli/child_process.h"
 #include "core/build_params.h"
 #include "config/run_config.h"
 #include "core/canonical_tree.h"
@@ -14,6 +15,7 @@
 #include "report/format.h"
 #include "report/hw_report.h"
 #include "report/hw_summary.h"
+#include "report/level_codec.h"
 #include "report/paper_comparison.h"
 #include "report/progress.h"
 #include "report/temp_registry.h"
@@ -104,10 +106,43 @@ std::unique_ptr<report::Progress> make_progress() {
     return std::make_unique<report::Progress>(stderr, forced == "1" ? 0.0 : 1.0);
 }
 
+hw::HwConfig level_config(const Options& o, hw::Fidelity f) {
+    hw::HwConfig cfg = o.whole;
+    cfg.subtree.fidelity = f;
+    return cfg;
+}
+
+// One level of the hardware model on the platform. The first (reported) level
+// has the trace, the traversal and every frame; its platform figures go to
+// `platform` (its build is moved into the outcome). Errors come back as the
+// exit code and message the command prints, so that a level run in a child
+// process (--fidelity both) fails as it would in the parent.
+report::LevelOutcome run_hw_level(const scenes::Scene& scene, const Options& o, hw::Fidelity f, bool first,
+                                  trace::TraceWriter* tracer, report::Progress* progress,
+                                  vp::PlatformResult* platform = nullptr) {
+    report::LevelOutcome out;
+    try {
+        vp::PlatformResult p = vp::run_platform(scene, level_config(o, f),
+                                                first && o.cfg.traversal_enabled ? &o.traversal : nullptr, tracer,
+                                                tracer, {}, first ? o.frames : 1, progress);
+        out.build = std::move(p.build);
+        if (platform) *platform = std::move(p);
+    } catch (const std::invalid_argument& e) {
+        out.exit_code = 2;
+        out.error = scene.name + ": " + e.what();
+    } catch (const std::exception& e) {
+        out.exit_code = 3;  // as main() reports an exception that escapes run()
+        out.error = e.what();
+    }
+    return out;
+}
+
 int run(const Options& o) {
     if (o.list_scenes) {
         for (const auto& s : scenes::builtin_scenes())
             std::cout << std::left << std::setw(24) << s.name << s.description << '\n';
+        for (const auto& [form, description] : scenes::sized_scene_forms())
+            std::cout << std::left << std::setw(24) << form << description << '\n';
         return 0;
     }
     const auto problems = o.builder == "hw"        ? o.whole.problems(0)
@@ -155,15 +190,17 @@ int run(const Options& o) {
     uint64_t host_upload_bytes = 0, host_upload_cycles = 0;
     std::vector<uint64_t> frame_cycles;
     std::vector<hw::InitiatorTraffic> platform_initiators;  // host and traversal stub, apart from the builder
-    // The requested level first; with "both", detailed (the accuracy reference) after.
+    vp::PlatformResult platform;                            // the first level's, but for its build
+    // The requested level first; with "both", detailed (the accuracy reference)
+    // second, run at the same time in a child process (--builder hw).
     std::vector<hw::Fidelity> runs;
     if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
     if (o.fidelity != "transaction") runs.push_back(hw::Fidelity::detailed);
     // Every level must build the tree of the first (DESIGN.md invariant 1).
     auto same_tree = [&](const core::Bvh& other, hw::Fidelity f) -> std::string {
-        const core::CanonicalTree a = core::canonical_form(bvh), b = core::canonical_form(other);
-        if (a == b) return {};
-        return std::string("the ") + to_string(f) + " level built another tree: " + core::first_difference(a, b);
+        const std::string d = core::tree_difference(bvh, other);
+        if (d.empty()) return {};
+        return std::string("the ") + to_string(f) + " level built another tree: " + d;
     };
     std::unique_ptr<trace::TraceWriter> tracer;
     if (!o.trace_dir.empty()) {
@@ -177,26 +214,42 @@ int run(const Options& o) {
         }
     }
     if (o.builder == "hw") {
-        for (hw::Fidelity f : runs) {
-            hw::HwConfig cfg = o.whole;
-            cfg.subtree.fidelity = f;
-            hw::HwResult r;
+        // With "both" the second level (detailed, the reference) runs in a child
+        // process beside the first, so the run takes the slower level's time.
+        std::unique_ptr<cli::ChildProcess> second;
+        if (runs.size() > 1) {
+            auto work = [&] { return report::encode_level(run_hw_level(scene, o, runs[1], false, nullptr, nullptr)); };
+            auto start = [&] {
+                second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(runs[1]) + " level", work);
+            };
             try {
-                // The trace and the traversal are of the first (reported) level.
-                const bool first = hw_levels.empty();
-                trace::TraceWriter* t = first ? tracer.get() : nullptr;
-                vp::PlatformResult p = vp::run_platform(scene, cfg, first && o.cfg.traversal_enabled ? &o.traversal : nullptr,
-                                                        t, t, {}, first ? o.frames : 1, progress.get());
-                if (first) {
-                    host_upload_bytes = p.host_bytes_written;
-                    host_upload_cycles = p.host_upload_cycles;
-                    frame_cycles = p.frame_cycles;
-                    platform_initiators = p.platform_initiators;
+                if (progress) progress->quiet(start);  // the child must not inherit a half-drawn line's lock
+                else start();
+            } catch (const std::exception& e) {
+                return fail(3, e.what());
+            }
+        }
+        for (hw::Fidelity f : runs) {
+            const bool first = hw_levels.empty();
+            report::LevelOutcome level;
+            if (first) {
+                level = run_hw_level(scene, o, f, true, tracer.get(), progress.get(), &platform);
+            } else {
+                phase(std::string("waiting for the ") + to_string(f) + " level");
+                try {
+                    level = report::decode_level(second->wait());
+                } catch (const std::exception& e) {
+                    return fail(3, e.what());
                 }
-                r = std::move(p.build);
-                if (p.traversed) traversal = p.traversal;
-            } catch (const std::invalid_argument& e) {
-                return fail(2, scene.name + ": " + e.what());
+            }
+            if (level.exit_code != 0) return fail(level.exit_code, level.error);
+            hw::HwResult& r = level.build;
+            if (first) {
+                host_upload_bytes = platform.host_bytes_written;
+                host_upload_cycles = platform.host_upload_cycles;
+                frame_cycles = platform.frame_cycles;
+                platform_initiators = platform.platform_initiators;
+                if (platform.traversed) traversal = platform.traversal;
             }
             if (hw_levels.empty()) {
                 bvh = std::move(r.bvh);
@@ -246,9 +299,8 @@ int run(const Options& o) {
         // hardware's own counters are in its block.
         core::BuildStats reference_stats;
         const core::Bvh reference = core::build_reference(prims, o.hw.build, &reference_stats);
-        const core::CanonicalTree a = core::canonical_form(reference), b = core::canonical_form(bvh);
-        if (!(a == b)) return fail(3, "the " + o.builder + " builder's tree differs from the reference builder's: " +
-                                          core::first_difference(a, b));
+        if (const std::string d = core::tree_difference(reference, bvh); !d.empty())
+            return fail(3, "the " + o.builder + " builder's tree differs from the reference builder's: " + d);
         rep.stats = reference_stats;
     }
     if (traversal && traversal->mismatches)

@@ -1,6 +1,6 @@
 # bvh_output only: this binary has no sc_main, so nothing in it may link SystemC.
 bvhsim_add_test(test_report
-  SOURCES test_tree_json.cpp test_atomic_file.cpp test_format.cpp
+  SOURCES test_tree_json.cpp test_atomic_file.cpp test_format.cpp test_child_process.cpp
   LIBS bvh_output)
 bvhsim_add_test(test_trace SYSTEMC
   SOURCES test_trace.cpp
@@ -18,7 +18,7 @@ bvhsim_add_test(test_report_writers SYSTEMC
   SOURCES test_report_writers.cpp
   LIBS bvh_platform)
 bvhsim_add_test(test_platform SYSTEMC
-  SOURCES test_platform.cpp
+  SOURCES test_platform.cpp test_level_codec.cpp
   LIBS bvh_platform bvh_models bvh_scenes)
 
 # The command itself, through cli_check.cmake: exit code, message, files.
@@ -168,11 +168,19 @@ add_test(NAME cli.summary_despite_failed_output_setup COMMAND ${CMAKE_COMMAND} -
 set_tests_properties(cli.summary_despite_failed_output_setup PROPERTIES FIXTURES_SETUP no_trace_dir)
 set_tests_properties(cli.summary_despite_failed_output PROPERTIES FIXTURES_REQUIRED no_trace_dir)
 # The progress line, forced on through a pipe: every phase, and the level, in order.
+# The detailed level runs in a child process (--fidelity both): the line waits for it.
 bvhsim_cli_test(progress_phases RC 0
-  REGEX "loading scene.*upload .transaction level.*build .transaction level.: cycle [0-9]+ of the build.*traversal .transaction level.: [0-9]+ tree reads.*upload .detailed level.*build .detailed level.*sweep build.*writing outputs"
+  REGEX "loading scene.*upload .transaction level.*build .transaction level.: cycle [0-9]+ of the build.*traversal .transaction level.: [0-9]+ tree reads.*waiting for the detailed level.*sweep build.*writing outputs"
   ARGS --camera-rays 8 --random-rays 64)
 set_tests_properties(cli.progress_phases PROPERTIES ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE;BVHSIM_PROGRESS=1")
 # SIGTERM and SIGINT during a traced run leave no temporary file behind.
 add_test(NAME cli.signal_removes_temporaries
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signal_cleanup.sh $<TARGET_FILE:bvhsim> ${out}/signal)
 set_tests_properties(cli.signal_removes_temporaries PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# --fidelity both runs its levels in two processes: the same figures as one at
+# a time, and a level's process that dies is named (issue 10, item 3).
+foreach(mode same killed)
+  add_test(NAME cli.both_levels_${mode}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_both_levels.sh $<TARGET_FILE:bvhsim> ${out}/both_${mode} ${mode})
+  set_tests_properties(cli.both_levels_${mode} PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+endforeach()

@@ -1,5 +1,6 @@
 #include "scenes/gltf_loader.h"
 
+#include "scenes/gltf_model.h"
 #include "scenes/printable_text.h"
 
 // Debian's libtinygltf-dev ships the implementation in libtinygltf.so: include
@@ -42,9 +43,7 @@ constexpr uint32_t kChunkBin = 0x004E4942;      // "BIN\0"
 constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
 
 // Thrown inside the loader; load_gltf* prefixes the input name.
-struct Problem {
-    std::string what;
-};
+using Problem = gltf::Problem;
 [[noreturn]] void fail(const std::string& what) { throw Problem{what}; }
 
 // Every text from the file goes through printable(): one line, no escape sequences.
@@ -673,8 +672,9 @@ const char* mode_name(int mode) {
 
 class Assembler {
 public:
-    Assembler(const tinygltf::Model& m, Scene& out, std::vector<std::string>* warnings)
-        : m_(m), out_(out), warnings_(warnings) {}
+    Assembler(const tinygltf::Model& m, Scene& out, std::vector<std::string>* warnings,
+              std::vector<gltf::VertexOrigin>* origins = nullptr)
+        : m_(m), out_(out), warnings_(warnings), origins_(origins) {}
 
     void node(int n, const glm::dmat4& world) {
         const tinygltf::Node& node = m_.nodes[std::size_t(n)];
@@ -685,6 +685,7 @@ public:
         if (node.skin >= 0 && skinned_++ == 0) first_skinned_ = node_label(m_, n);
         const tinygltf::Mesh& mesh = m_.meshes[std::size_t(node.mesh)];
         for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
+            primitive_index_ = uint32_t(k);
             primitive(n, world, mesh.primitives[k],
                       node_label(m_, n) + " mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(k));
         }
@@ -852,6 +853,7 @@ private:
                 }
                 *slot = uint32_t(out_.vertices.size());
                 out_.vertices.push_back(f);
+                if (origins_) origins_->push_back({n, primitive_index_, v});
             }
             out_.indices.push_back(*slot);
         }
@@ -866,6 +868,8 @@ private:
     const tinygltf::Model& m_;
     Scene& out_;
     std::vector<std::string>* warnings_;
+    std::vector<gltf::VertexOrigin>* origins_;  // where each emitted vertex comes from (animation)
+    uint32_t primitive_index_ = 0;              // of the mesh primitive being emitted
     struct Skipped {
         std::string kind;   // "of mode POINTS (...)", "with no POSITION attribute"
         std::string first;  // where the first one is
@@ -1055,10 +1059,11 @@ void check_expansion(const tinygltf::Model& m, const std::vector<int>& roots, co
     }
 }
 
-void walk(const tinygltf::Model& m, Scene& out, std::vector<std::string>* warnings, const LoadOptions& options) {
+void walk(const tinygltf::Model& m, Scene& out, std::vector<std::string>* warnings, const LoadOptions& options,
+          std::vector<gltf::VertexOrigin>* origins = nullptr) {
     const std::vector<int> roots = scene_roots(m, warnings);
     check_expansion(m, roots, options);
-    Assembler assemble(m, out, warnings);
+    Assembler assemble(m, out, warnings, origins);
     traverse(m, roots, [&](int n, const glm::dmat4& world) { assemble.node(n, world); });
     assemble.summarise();
     if (out.indices.empty()) {
@@ -1077,7 +1082,7 @@ std::string trim(std::string s) {
 
 Scene load_impl(const unsigned char* data, std::size_t size, const std::string& name,
                 const std::optional<fs::path>& base_dir, std::vector<std::string>* warnings,
-                const LoadOptions& options) {
+                const LoadOptions& options, gltf::LoadedModel* keep = nullptr) {
     const RawInput in = split_input(data, size);
     const PreScan ps = prescan(in, base_dir);
 
@@ -1117,7 +1122,8 @@ Scene load_impl(const unsigned char* data, std::size_t size, const std::string& 
 
     Scene scene;
     scene.name = name;
-    walk(model, scene, warnings, options);
+    walk(model, scene, warnings, options, keep ? &keep->origins : nullptr);
+    if (keep) keep->model = std::make_shared<tinygltf::Model>(std::move(model));
     return scene;
 }
 
@@ -1149,5 +1155,55 @@ Scene load_gltf_from_memory(const void* data, std::size_t size, const std::strin
         throw SceneError(name + ": out of memory while loading");
     }
 }
+
+namespace gltf {
+
+LoadedModel load_model(const std::string& path, std::vector<std::string>* warnings, const LoadOptions& options) {
+    LoadedModel out;
+    try {
+        std::error_code ec;
+        if (!fs::exists(path, ec)) fail("file not found");
+        if (fs::is_directory(path, ec)) fail("is a directory, not a glTF file");
+        std::vector<unsigned char> bytes;
+        if (!read_file(path, bytes)) fail("cannot read the file");
+        const fs::path dir = fs::absolute(fs::path(path)).lexically_normal().parent_path();
+        out.scene = load_impl(bytes.data(), bytes.size(), fs::path(path).filename().string(), dir, warnings, options, &out);
+    } catch (const Problem& p) {
+        throw SceneError(path + ": " + p.what);
+    } catch (const std::bad_alloc&) {
+        throw SceneError(path + ": out of memory while loading");
+    }
+    return out;
+}
+
+LoadedModel load_model_from_memory(const void* data, std::size_t size, const std::string& name,
+                                   std::vector<std::string>* warnings, const LoadOptions& options) {
+    LoadedModel out;
+    try {
+        out.scene = load_impl(static_cast<const unsigned char*>(data), size, name, std::nullopt, warnings, options, &out);
+    } catch (const Problem& p) {
+        throw SceneError(name + ": " + p.what);
+    } catch (const std::bad_alloc&) {
+        throw SceneError(name + ": out of memory while loading");
+    }
+    return out;
+}
+
+std::vector<double> read_accessor(const tinygltf::Model& m, int index, int components, const std::string& what,
+                                  bool normalized) {
+    if (index < 0 || std::size_t(index) >= m.accessors.size()) fail(what + ": accessor " + std::to_string(index) + " does not exist");
+    const AccessorReader r(m, index, components, what, normalized);
+    std::vector<double> out;
+    out.reserve(r.count() * std::size_t(components));
+    for (std::size_t i = 0; i < r.count(); ++i)
+        for (int c = 0; c < components; ++c) out.push_back(r.get(i, c));
+    return out;
+}
+
+const char* component_type_name(int type) { return component_name(type); }
+
+std::string node_name(const tinygltf::Model& m, int node) { return node_label(m, node); }
+
+}  // namespace gltf
 
 }  // namespace bvh::scenes

@@ -23,3 +23,11 @@ target_compile_definitions(test_scenes PRIVATE
   BVHSIM_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
 
 gtest_discover_tests(test_scenes PROPERTIES TIMEOUT 60)
+
+# The animation evaluation (scenes/animation): small glTF files written by the
+# tests, and the shared animated scenes.
+add_executable(test_animation test_animation.cpp)
+target_link_libraries(test_animation PRIVATE bvh_scenes GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                                             bvhsim_warnings)
+target_compile_definitions(test_animation PRIVATE BVHSIM_SHARED_SCENES="${_shared_scenes}")
+gtest_discover_tests(test_animation PROPERTIES TIMEOUT 60)

@@ -11,6 +11,7 @@ add_library(bvh_core STATIC
   core/bvh_validate.cpp
   core/canonical_tree.cpp
   core/tree_metrics.cpp
+  core/refit.cpp
 )
 target_include_directories(bvh_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bvhsim>)

@@ -18,8 +18,8 @@ TraversalStub::TraversalStub(const sc_core::sc_module_name& name, const Traversa
       m_clk(clk),
       m_base(tree_base),
       m_max_read(std::max<uint32_t>(4, max_read_bytes / 4 * 4)),
-      m_vertices(vertices),
-      m_indices(indices) {
+      m_vertices(&vertices),
+      m_indices(&indices) {
     SC_HAS_PROCESS(TraversalStub);
     SC_THREAD(run);
 }
@@ -97,13 +97,14 @@ Hit TraversalStub::trace(const Ray& r) {
             if (uint64_t(a) + count > m_prims) continue;
             std::vector<uint32_t> ids(count);
             fetch(m_ids_offset + uint64_t(a) * 4, ids.data(), count * 4);
+            const std::vector<glm::vec3>& vs = *m_vertices;
+            const std::vector<uint32_t>& is = *m_indices;
             for (uint32_t id : ids) {
-                if (id >= m_indices.size() / 3) continue;
+                if (id >= is.size() / 3) continue;
                 ++m_report.triangles_tested;
                 double t;
-                if (intersect_triangle(r, glm::dvec3(m_vertices[m_indices[3 * id]]),
-                                       glm::dvec3(m_vertices[m_indices[3 * id + 1]]),
-                                       glm::dvec3(m_vertices[m_indices[3 * id + 2]]), best.t, t) &&
+                if (intersect_triangle(r, glm::dvec3(vs[is[3 * id]]), glm::dvec3(vs[is[3 * id + 1]]),
+                                       glm::dvec3(vs[is[3 * id + 2]]), best.t, t) &&
                     (t < best.t || (t == best.t && id < best.triangle)))
                     best = Hit{t, id};
             }
@@ -117,19 +118,50 @@ Hit TraversalStub::trace(const Ray& r) {
 
 Hit TraversalStub::brute_force(const Ray& r) const {
     Hit best;
-    const std::size_t n = m_indices.size() / 3;
+    const std::vector<glm::vec3>& vs = *m_vertices;
+    const std::vector<uint32_t>& is = *m_indices;
+    const std::size_t n = is.size() / 3;
     for (uint32_t id = 0; id < n; ++id) {
         double t;
-        if (intersect_triangle(r, glm::dvec3(m_vertices[m_indices[3 * id]]), glm::dvec3(m_vertices[m_indices[3 * id + 1]]),
-                               glm::dvec3(m_vertices[m_indices[3 * id + 2]]), best.t, t) &&
+        if (intersect_triangle(r, glm::dvec3(vs[is[3 * id]]), glm::dvec3(vs[is[3 * id + 1]]),
+                               glm::dvec3(vs[is[3 * id + 2]]), best.t, t) &&
             (t < best.t || (t == best.t && id < best.triangle)))
             best = Hit{t, id};
     }
     return best;
 }
 
+void TraversalStub::enqueue(uint64_t tree_address, const std::vector<glm::vec3>* vertices,
+                            const std::vector<uint32_t>* indices) {
+    m_queue.push_back({tree_address, vertices, indices});
+    m_queued.notify(sc_core::SC_ZERO_TIME);
+}
+
 void TraversalStub::run() {
-    if (m_start) sc_core::wait(*m_start);
+    if (m_expected == 0) {
+        if (m_start) sc_core::wait(*m_start);
+        trace_pass();
+        m_finished = true;
+        m_done.notify(sc_core::SC_ZERO_TIME);
+        return;
+    }
+    for (unsigned p = 0; p < m_expected; ++p) {
+        while (m_queue.empty()) sc_core::wait(m_queued);
+        const Pending next = m_queue.front();
+        m_queue.erase(m_queue.begin());
+        m_base = next.tree;
+        m_vertices = next.vertices;
+        m_indices = next.indices;
+        m_report = TraversalReport{};
+        m_nodes = m_prims = m_ids_offset = 0;
+        trace_pass();
+        m_passes.push_back(m_report);
+        if (p + 1 == m_expected) m_finished = true;
+        m_done.notify(sc_core::SC_ZERO_TIME);
+    }
+}
+
+void TraversalStub::trace_pass() {
     m_report.start_cycle = m_clk.now();
     uint32_t h[16];
     fetch(0, h, sizeof h);
@@ -142,7 +174,7 @@ void TraversalStub::run() {
     }
     // Rays from the true scene bounds (the host knows its scene), not the tree's.
     core::Aabb truth;
-    for (const auto& v : m_vertices) truth.extend(v);
+    for (const auto& v : *m_vertices) truth.extend(v);
     uint64_t k = 0;
     for_each_ray(truth, [&](const Ray& ray) {
         if (!m_nodes) return;
@@ -168,8 +200,6 @@ void TraversalStub::run() {
     sc_core::wait(m_offset);
     m_offset = sc_core::SC_ZERO_TIME;
     m_report.end_cycle = m_clk.now();
-    m_finished = true;
-    m_done.notify(sc_core::SC_ZERO_TIME);
 }
 
 }  // namespace bvh::vp

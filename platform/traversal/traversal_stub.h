@@ -52,10 +52,18 @@ public:
     void start_on(const sc_core::sc_event& e) { m_start = &e; }
     // Where the tree is, in the stub's memory map (set before the start event).
     void set_tree_address(uint64_t a) { m_base = a; }
-    const TraversalReport& report() const { return m_report; }
+    // The first pass's figures (a single pass: the whole traversal).
+    const TraversalReport& report() const { return m_passes.empty() ? m_report : m_passes.front(); }
     bool finished() const { return m_finished; }
-    // Fires when the last ray is traced (the tree buffer is free again).
+    // Fires when a pass's last ray is traced (its tree buffer is free again).
     const sc_core::sc_event& done_event() const { return m_done; }
+
+    // Several passes, one per frame (a tree and the geometry it was built
+    // from, which must live until the pass is done): queued, traced in order;
+    // finished() when `passes` are done. Without it, one pass on start_on().
+    void expect_passes(unsigned passes) { m_expected = passes; }
+    void enqueue(uint64_t tree_address, const std::vector<glm::vec3>* vertices, const std::vector<uint32_t>* indices);
+    const std::vector<TraversalReport>& passes() const { return m_passes; }
 
 private:
     void run();
@@ -69,9 +77,19 @@ private:
     const sim::ClockDomain& m_clk;
     uint64_t m_base;
     const uint32_t m_max_read;  // longest read the memory takes (a DRAM burst), bytes
-    const std::vector<glm::vec3>& m_vertices;
-    const std::vector<uint32_t>& m_indices;
+    void trace_pass();
+    const std::vector<glm::vec3>* m_vertices;
+    const std::vector<uint32_t>* m_indices;
     const sc_core::sc_event* m_start = nullptr;
+    struct Pending {
+        uint64_t tree;
+        const std::vector<glm::vec3>* vertices;
+        const std::vector<uint32_t>* indices;
+    };
+    std::vector<Pending> m_queue;  // passes waiting, oldest first
+    sc_core::sc_event m_queued;
+    unsigned m_expected = 0;       // 0: one pass on m_start
+    std::vector<TraversalReport> m_passes;
     sc_core::sc_time m_offset;  // local time ahead of simulation (temporal decoupling)
     uint32_t m_nodes = 0, m_prims = 0, m_ids_offset = 0;
     TraversalReport m_report;

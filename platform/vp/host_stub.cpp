@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace bvh::vp {
 
@@ -36,22 +38,22 @@ uint32_t HostStub::read_reg(uint32_t reg) {
     return v;
 }
 
-void HostStub::upload() {
+void HostStub::upload(const std::vector<core::PrimRef>& prims) {
     // Primitive records into each pair's first RAM as the placement divides
     // them (memory/scene_placement.h), in bursts as large as the channel takes;
     // temporally decoupled writes. A burst never spans two pairs or a gap: the
     // interleaved placement's blocks are one burst, the contiguous one's runs longer.
     const unsigned rec = m_cfg.prim_record_bytes, per = m_cfg.prims_per_burst();
-    const mem::ScenePlacement place = m_cfg.placement(m_prims.size());
+    const mem::ScenePlacement place = m_cfg.placement(prims.size());
     const unsigned band = mem::sideband_bytes(rec);
     std::vector<uint8_t> burst(std::size_t(per) * rec), side(std::size_t(per) * band);
-    for (std::size_t i = 0; i < m_prims.size();) {
+    for (std::size_t i = 0; i < prims.size();) {
         const unsigned r = place.pair_of(i);
         const uint64_t at = place.index_of(i);
         std::size_t n = 0;
-        while (n < per && i + n < m_prims.size() && place.pair_of(i + n) == r && place.index_of(i + n) == at + n) ++n;
+        while (n < per && i + n < prims.size() && place.pair_of(i + n) == r && place.index_of(i + n) == at + n) ++n;
         std::fill(burst.begin(), burst.end(), 0);
-        for (std::size_t k = 0; k < n; ++k) mem::encode_prim(m_prims[i + k], burst.data() + k * rec, rec, side.data() + k * band);
+        for (std::size_t k = 0; k < n; ++k) mem::encode_prim(prims[i + k], burst.data() + k * rec, rec, side.data() + k * band);
         // Posted writes: the host streams, it does not wait for each one.
         mem.write(m_map.channel(2 * r) + at * rec, burst.data(), static_cast<uint32_t>(n * rec), m_offset, band ? side.data() : nullptr);
         i += n;
@@ -67,10 +69,14 @@ void HostStub::run() {
     using C = hw::BuilderComponent;
     const unsigned R = m_cfg.ram_pairs;
     const mem::ScenePlacement place = m_cfg.placement(m_prims.size());
-    core::Aabb box;
-    for (const auto& p : m_prims) box.extend(p.box);  // the host knows its scene's bounds
     for (unsigned f = 0; f < m_frame_count; ++f) {
-        upload();
+        const std::vector<core::PrimRef>& prims = prims_for_frame ? prims_for_frame(f) : m_prims;
+        if (prims.size() != m_prims.size())
+            throw std::invalid_argument("frame " + std::to_string(f) + " has " + std::to_string(prims.size()) +
+                                        " primitives, frame 0 " + std::to_string(m_prims.size()));
+        core::Aabb box;
+        for (const auto& p : prims) box.extend(p.box);  // the host knows its scene's bounds
+        upload(prims);
         for (unsigned r = 0; r < R; ++r) {
             const uint64_t scene = m_map.channel(2 * r), scratch = m_map.channel(2 * r + 1);
             const uint32_t base = C::kRegPairs + r * C::kPairStride;

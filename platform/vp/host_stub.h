@@ -46,6 +46,9 @@ public:
     // Called in the host's thread before frame k's START, with its tree buffer;
     // it may wait (until that buffer's earlier tree is no longer read).
     std::function<void(unsigned frame)> before_start;
+    // Frame k's primitives (an animation: same count, new positions), asked
+    // for before its upload; unset, every frame uploads the constructor's.
+    std::function<const std::vector<core::PrimRef>&(unsigned frame)> prims_for_frame;
 
     void irq_from(sc_core::sc_signal_in_if<bool>& irq) { m_irq = &irq; }
     const std::vector<Frame>& frames() const { return m_frames; }
@@ -53,7 +56,7 @@ public:
 
 private:
     void run();
-    void upload();
+    void upload(const std::vector<core::PrimRef>& prims);
     void write_reg(uint32_t reg, uint32_t v);
     uint32_t read_reg(uint32_t reg);
 

@@ -8,6 +8,7 @@
 #include "vp/host_stub.h"
 #include "vp/memory_router.h"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -37,16 +38,33 @@ struct Top : sc_core::sc_module {
     std::chrono::steady_clock::time_point t0, built_at;
     uint64_t scene_bytes, upload_bytes = 0;
     std::vector<mem::DramCommandCounts> commands_at_start;  // when frame 0 started (the upload is not the build's)
-    sc_core::sc_event start_traversal;
+
+    // The geometry of the frames in flight: frame k's lives in slot k % 3 from
+    // its upload until its traversal ends, which is before frame k + 2's START,
+    // so before frame k + 3's upload reuses the slot.
+    struct Slot {
+        scenes::Scene scene;
+        std::vector<core::PrimRef> prims;
+    };
+    const FrameSource source;
+    std::array<Slot, 3> slots;
+    const scenes::Scene& scene0;
+    const std::vector<core::PrimRef>& prims0;
+    std::vector<FrameFigures> frames;
+    uint64_t builder_read = 0, builder_written = 0, host_written = 0;  // at the last interrupt
+    core::Bvh first_tree;
 
     Top(const sc_core::sc_module_name& n, const hw::HwConfig& c, const scenes::Scene& scene,
-        const std::vector<core::PrimRef>& prims, const TraversalConfig* tc, unsigned frames)
+        const std::vector<core::PrimRef>& prims, const TraversalConfig* tc, const FrameSource& src)
         : sc_core::sc_module(n),
           cfg(c),
           map{c.dram.size_bytes},
           builder("builder", c, static_cast<uint32_t>(prims.size())),
-          host("host", builder.config(), map, prims, frames, builder.clock()),
-          scene_bytes(uint64_t(prims.size()) * c.prim_record_bytes) {
+          host("host", builder.config(), map, prims, src.count, builder.clock()),
+          scene_bytes(uint64_t(prims.size()) * c.prim_record_bytes),
+          source(src),
+          scene0(scene),
+          prims0(prims) {
         const hw::HwConfig& e = builder.config();
         for (unsigned ch = 0; ch < e.channels(); ++ch) {
             channels.push_back(std::make_unique<mem::DramChannel>(("dram_" + std::to_string(ch)).c_str(), ch, e.dram));
@@ -65,17 +83,24 @@ struct Top : sc_core::sc_module {
                                                    scene.vertices, scene.indices,
                                                    e.dram.burst_words * e.dram.bytes_per_cycle);
             stub->mem.socket.bind(router.target_socket);
-            stub->start_on(start_traversal);
+            stub->expect_passes(src.count);  // every frame's tree
         }
+        if (source.scene)
+            host.prims_for_frame = [this](unsigned frame) -> const std::vector<core::PrimRef>& {
+                Slot& s = slots[frame % 3];
+                s.scene = frame == 0 ? scene0 : source.scene(frame);
+                s.prims = core::make_prim_refs(s.scene.vertices, s.scene.indices);
+                return s.prims;
+            };
         host.on_frame_start = [this](unsigned frame) {
             if (frame != 0) return;
             for (const auto& ch : channels) commands_at_start.push_back(ch->commands_now());
         };
         host.on_frame_done = [this](unsigned frame, uint64_t tree) { frame_done(frame, tree); };
         // Two tree buffers: frame k's build overwrites frame k-2's tree, so it
-        // waits until the traversal of that tree (frame 0's) is over.
+        // waits until the traversal of that tree is over.
         host.before_start = [this](unsigned frame) {
-            if (stub && frame >= 2 && frame % 2 == 0 && !stub->finished()) sc_core::wait(stub->done_event());
+            while (stub && frame >= 2 && stub->passes().size() < frame - 1) sc_core::wait(stub->done_event());
         };
         SC_HAS_PROCESS(Top);
         SC_THREAD(report_progress);
@@ -116,21 +141,52 @@ struct Top : sc_core::sc_module {
             progress->detail(d);
         }
     }
+    // The geometry frame k was built from.
+    const Slot* slot(unsigned frame) const { return source.scene ? &slots[frame % 3] : nullptr; }
+
     void frame_done(unsigned frame, uint64_t tree) {
-        if (frame != 0) return;
-        const auto& f = host.frames().front();
-        build_report = hw::collect_report(builder, channels, platform_initiators(builder.config()), scene_bytes,
-                                          f.start_cycle, &commands_at_start);
-        if (channels[0]->stats().per_initiator.size() > 0)
-            for (const auto& ch : channels)
-                if (!ch->stats().per_initiator.empty()) upload_bytes += ch->stats().per_initiator[0].written;
-        built = true;
-        built_at = std::chrono::steady_clock::now();
-        if (between) between(*channels[builder.config().tree_channel], host.tree_offset(0));
+        // This frame's traffic: the counters since the last interrupt.
+        FrameFigures fig;
+        fig.start_cycle = host.frames().back().start_cycle;
+        fig.done_cycle = host.frames().back().done_cycle;
+        uint64_t rd = 0, wr = 0, up = 0;
+        const std::size_t last_builder = 2 * builder.config().ram_pairs + 1;
+        for (const auto& ch : channels) {
+            const auto& pi = ch->stats().per_initiator;
+            if (!pi.empty()) up += pi[0].written;
+            for (std::size_t i = 1; i < pi.size() && i <= last_builder; ++i) {
+                rd += pi[i].read;
+                wr += pi[i].written;
+            }
+        }
+        fig.bytes_read = rd - builder_read;
+        fig.bytes_written = wr - builder_written;
+        fig.upload_bytes = up - host_written;
+        builder_read = rd;
+        builder_written = wr;
+        host_written = up;
+        frames.push_back(fig);
+        const hw::HwConfig& e = builder.config();
+        if (frame == 0 || source.on_tree) {
+            mem::DramChannel& tc = *channels[e.tree_channel];
+            const uint64_t base = host.tree_offset(frame);
+            core::Bvh bvh = mem::read_tree([&](uint64_t off, void* d, uint64_t n) { tc.backdoor_read(base + off, d, n); });
+            if (source.on_tree) source.on_tree(frame, bvh, slot(frame) ? slot(frame)->prims : prims0);
+            if (frame == 0) first_tree = std::move(bvh);
+        }
+        if (frame == 0) {
+            const auto& f = host.frames().front();
+            build_report = hw::collect_report(builder, channels, platform_initiators(e), scene_bytes, f.start_cycle,
+                                              &commands_at_start);
+            upload_bytes = up;
+            built = true;
+            built_at = std::chrono::steady_clock::now();
+            if (between) between(*channels[e.tree_channel], host.tree_offset(0));
+        }
         if (stub) {
             if (progress && frame_count == 1) progress->phase("traversal", level);
-            stub->set_tree_address(tree);
-            start_traversal.notify(sc_core::SC_ZERO_TIME);
+            const scenes::Scene& g = slot(frame) ? slot(frame)->scene : scene0;
+            stub->enqueue(tree, &g.vertices, &g.indices);
         }
     }
 };
@@ -149,7 +205,8 @@ void trace_host_and_traversal(sim::ActivitySink& activity, const std::vector<Hos
         activity.instant("host", "interrupt " + frame, frames[k].done_cycle);
         upload_from = frames[k].done_cycle;
     }
-    if (stub) activity.span("traversal_stub", "trace rays", stub->report().start_cycle, stub->report().end_cycle);
+    if (stub)
+        for (const TraversalReport& p : stub->passes()) activity.span("traversal_stub", "trace rays", p.start_cycle, p.end_cycle);
 }
 
 }  // namespace
@@ -157,6 +214,15 @@ void trace_host_and_traversal(sim::ActivitySink& activity, const std::vector<Hos
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
                             mem::TransactionSink* transactions, sim::ActivitySink* activity, const Corrupter& between,
                             unsigned frames, report::Progress* progress) {
+    FrameSource source;
+    source.count = frames;
+    return run_platform(scene, cfg, traversal, transactions, activity, between, source, progress);
+}
+
+PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
+                            mem::TransactionSink* transactions, sim::ActivitySink* activity, const Corrupter& between,
+                            const FrameSource& source, report::Progress* progress) {
+    const unsigned frames = source.count;
     const std::vector<core::PrimRef> prims = core::make_prim_refs(scene.vertices, scene.indices);
     if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
     const auto problems = cfg.problems(prims.size());
@@ -171,7 +237,7 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
     sim::fresh_simcontext();
     PlatformResult out;
     {
-        Top top("platform", cfg, scene, prims, traversal, frames);
+        Top top("platform", cfg, scene, prims, traversal, source);
         top.between = between;
         top.progress = progress;
         top.level = to_string(cfg.subtree.fidelity);
@@ -195,15 +261,17 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
                                      std::to_string(top.builder.clock().now()) + ":" + top.builder.state());
         if (top.stub && !top.stub->finished()) throw std::runtime_error("traversal stub stopped unfinished");
         if (activity) trace_host_and_traversal(*activity, top.host.frames(), top.stub.get());
-        mem::DramChannel& tc = *top.channels[top.builder.config().tree_channel];
-        const uint64_t base = top.host.tree_offset(0);
-        out.build.bvh = mem::read_tree([&](uint64_t off, void* d, uint64_t n) { tc.backdoor_read(base + off, d, n); });
+        out.build.bvh = std::move(top.first_tree);  // read at frame 0's interrupt: frame 2 reuses its buffer
         out.build.report = top.build_report;
         out.build.report.primitives = static_cast<uint32_t>(prims.size());
         out.build.report.host_seconds = std::chrono::duration<double>(top.built_at - t0).count();
         out.host_bytes_written = top.upload_bytes;
         out.host_upload_cycles = top.host.frames().front().start_cycle;
         for (const auto& f : top.host.frames()) out.frame_cycles.push_back(f.done_cycle - f.start_cycle);
+        out.frames = top.frames;
+        if (top.stub)
+            for (std::size_t k = 0; k < out.frames.size() && k < top.stub->passes().size(); ++k)
+                out.frames[k].traversal = top.stub->passes()[k];
         // The platform's other initiators, apart from the builder's: the host's
         // first upload (as host_bytes_written) and the whole traversal.
         const std::vector<std::string> names = platform_initiators(top.builder.config());

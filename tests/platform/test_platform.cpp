@@ -137,8 +137,10 @@ TEST(Platform, TraversalStubTrafficIsListedApartAndComplete) {
 }
 
 // Frame k builds into the buffer of frame k-2, whose tree the traversal stub
-// may still be reading: the host waits for it, so every frame count traces the
-// same hits and every ray agrees with brute force.
+// may still be reading: the host waits for it, so every frame's tree (each
+// traced beside the next frame's build, the last after it) gives the hits of
+// a single frame, every ray agrees with brute force, and every tree read back
+// is the reference tree.
 TEST(Platform, LaterFramesDoNotOverwriteTheTreeBeingTraversed) {
     const std::string lego = std::string(BVHSIM_SHARED_SCENES) + "/legocar_tinybvh.glb";
     const scenes::Scene s = fs::exists(lego) ? scenes::load_gltf(lego) : scenes::load_scene("default");
@@ -146,14 +148,78 @@ TEST(Platform, LaterFramesDoNotOverwriteTheTreeBeingTraversed) {
     const auto tc = rays(32, 1024, 1);
     const vp::PlatformResult one = vp::run_platform(s, cfg, &tc, nullptr, nullptr, {}, 1);
     ASSERT_EQ(one.traversal.mismatches, 0u) << one.traversal.first_mismatch;
+    const auto prims = core::make_prim_refs(s.vertices, s.indices);
+    const core::CanonicalTree want = core::canonical_form(core::build_reference(prims, cfg.subtree.build));
     for (unsigned frames : {3u, 5u}) {
-        const vp::PlatformResult r = vp::run_platform(s, cfg, &tc, nullptr, nullptr, {}, frames);
+        vp::FrameSource source;
+        source.count = frames;
+        unsigned trees = 0;
+        source.on_tree = [&](unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>&) {
+            EXPECT_EQ(frame, trees++);
+            EXPECT_TRUE(core::canonical_form(tree) == want) << "frame " << frame;
+        };
+        const vp::PlatformResult r = vp::run_platform(s, cfg, &tc, nullptr, nullptr, {}, source);
+        EXPECT_EQ(trees, frames);
         ASSERT_EQ(r.frame_cycles.size(), frames);
-        EXPECT_EQ(r.traversal.checked, r.traversal.rays) << frames << " frames";
-        EXPECT_EQ(r.traversal.mismatches, 0u) << frames << " frames: " << r.traversal.first_mismatch;
-        EXPECT_EQ(r.traversal.hits, one.traversal.hits) << frames << " frames";
-        EXPECT_EQ(r.traversal.nodes_visited, one.traversal.nodes_visited) << frames << " frames";
+        ASSERT_EQ(r.frames.size(), frames);
+        for (unsigned k = 0; k < frames; ++k) {
+            const vp::TraversalReport& t = r.frames[k].traversal;
+            const std::string at = std::to_string(frames) + " frames, frame " + std::to_string(k);
+            EXPECT_EQ(t.checked, t.rays) << at;
+            EXPECT_EQ(t.mismatches, 0u) << at << ": " << t.first_mismatch;
+            EXPECT_EQ(t.hits, one.traversal.hits) << at;
+            EXPECT_EQ(t.nodes_visited, one.traversal.nodes_visited) << at;
+            EXPECT_GT(r.frames[k].bytes_written, 0u) << at;  // each frame writes its tree
+            EXPECT_EQ(r.frames[k].bytes_read, r.frames[0].bytes_read) << at;
+            EXPECT_EQ(r.frames[k].upload_bytes, r.host_bytes_written) << at;
+            // Traced once the tree is there, beside the next frame's build, and
+            // done before the frame two on overwrites it.
+            EXPECT_GE(t.start_cycle, r.frames[k].done_cycle) << at;
+            if (k + 1 < frames) {
+                EXPECT_LT(t.start_cycle, r.frames[k + 1].done_cycle) << at;
+            }
+            if (k + 2 < frames) {
+                EXPECT_LE(t.end_cycle, r.frames[k + 2].start_cycle) << at;
+            }
+        }
+        EXPECT_EQ(r.traversal.hits, one.traversal.hits);
     }
+}
+
+// An animation on the platform: each frame uploads its own primitives, the
+// tree of every frame is that frame's reference tree, and the traversal of
+// each frame's tree (with that frame's triangles) agrees with brute force.
+TEST(Platform, AnimatedFramesBuildEachFramesReferenceTree) {
+    scenes::Scene s = scenes::load_scene("default");
+    const auto moved = [&s](unsigned frame) {
+        scenes::Scene f = s;
+        // A shear that grows with the frame: the trees differ frame to frame.
+        for (auto& v : f.vertices) v.x += 0.3f * float(frame) * v.y;
+        return f;
+    };
+    hw::HwConfig cfg;
+    const auto tc = rays(16, 256, 1);
+    vp::FrameSource source;
+    source.count = 4;
+    source.scene = moved;
+    std::vector<core::CanonicalTree> trees;
+    source.on_tree = [&](unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>& prims) {
+        const scenes::Scene f = moved(frame);
+        const auto want = core::make_prim_refs(f.vertices, f.indices);
+        ASSERT_EQ(prims.size(), want.size());
+        EXPECT_TRUE(prims.front().box == want.front().box) << "frame " << frame << " was built from other primitives";
+        EXPECT_TRUE(core::canonical_form(tree) == core::canonical_form(core::build_reference(want, cfg.subtree.build)))
+            << "frame " << frame;
+        trees.push_back(core::canonical_form(tree));
+    };
+    const vp::PlatformResult r = vp::run_platform(s, cfg, &tc, nullptr, nullptr, {}, source);
+    ASSERT_EQ(trees.size(), 4u);
+    EXPECT_FALSE(trees[0] == trees[3]);  // the geometry moved enough to change the tree
+    for (unsigned k = 0; k < 4; ++k) {
+        EXPECT_EQ(r.frames[k].traversal.mismatches, 0u) << "frame " << k << ": " << r.frames[k].traversal.first_mismatch;
+        EXPECT_EQ(r.frames[k].traversal.checked, r.frames[k].traversal.rays);
+    }
+    EXPECT_TRUE(core::canonical_form(r.build.bvh) == trees[0]);
 }
 
 // A leaf of 4096 identical triangles: its IDs (16 KiB) are read in bursts the

@@ -180,21 +180,24 @@ TEST(Trace, PlatformTraceMarksTheFramesAndTheTraversal) {
     const int64_t ps = 2000;  // per cycle at 500 MHz
     std::map<std::string, int64_t> instants;
     std::map<std::string, std::string> processes;
-    bool host_thread = false, rays = false;
+    bool host_thread = false;
+    std::size_t rays = 0;
     const nlohmann::json trace = read_json(d / "activity.json");
     for (const auto& e : trace["traceEvents"]) {
         if (e["ph"] == "i") instants[e["name"]] = picoseconds(e, "ts");
         if (e["ph"] == "M" && e["name"] == "process_name") processes[std::to_string(e["pid"].get<int>())] = e["args"]["name"];
         if (e["ph"] == "M" && e["name"] == "thread_name" && e["args"]["name"] == "host") host_thread = true;
-        if (e["ph"] == "X" && e["name"] == "trace rays") {
-            rays = true;
-            EXPECT_EQ(picoseconds(e, "ts"), int64_t(r.traversal.start_cycle) * ps);
-            EXPECT_EQ(picoseconds(e, "ts") + picoseconds(e, "dur"), int64_t(r.traversal.end_cycle) * ps);
+        if (e["ph"] == "X" && e["name"] == "trace rays") {  // one span per frame's tree, in order
+            ASSERT_LT(rays, r.frames.size());
+            const vp::TraversalReport& t = r.frames[rays++].traversal;
+            EXPECT_EQ(picoseconds(e, "ts"), int64_t(t.start_cycle) * ps);
+            EXPECT_EQ(picoseconds(e, "ts") + picoseconds(e, "dur"), int64_t(t.end_cycle) * ps);
         }
     }
     EXPECT_EQ(processes.size(), 2u);
     EXPECT_TRUE(host_thread);
-    EXPECT_TRUE(rays);
+    EXPECT_EQ(rays, 2u);
+    EXPECT_EQ(r.frames[0].traversal.start_cycle, r.traversal.start_cycle);
     ASSERT_EQ(instants.size(), 4u);
     EXPECT_EQ(instants["START frame 1"], int64_t(r.host_upload_cycles) * ps);
     for (int k = 1; k <= 2; ++k) {

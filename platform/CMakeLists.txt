@@ -19,6 +19,7 @@ add_library(bvh_report STATIC
   report/progress.cpp
   trace/trace_writer.cpp
   traversal/traversal_stub.cpp
+  traversal/software_traversal.cpp
   vp/platform_top.cpp
   vp/memory_router.cpp
   vp/host_stub.cpp
@@ -29,7 +30,7 @@ find_package(Threads REQUIRED)  # the progress line's ticker
 target_link_libraries(bvh_report PUBLIC bvh_output bvh_core bvh_models bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
                                  PRIVATE bvhsim_warnings)
 
-add_executable(bvhsim cli/bvhsim_main.cpp)
+add_executable(bvhsim cli/bvhsim_main.cpp cli/frame_log.cpp)
 target_link_libraries(bvhsim PRIVATE bvh_report bvh_models bvh_scenes CLI11::CLI11 bvhsim_warnings)
 
 # `cmake --install` puts the command beside the package.

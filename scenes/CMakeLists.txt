@@ -1,7 +1,7 @@
 # bvh_scenes: glTF loading (tinygltf), procedural generators, built-in scenes.
 add_library(bvh_scenes STATIC gltf_loader.cpp printable_text.cpp generators.cpp builtin_scenes.cpp
   animation/animation_sampler.cpp animation/animation_clip.cpp animation/node_transforms.cpp
-  animation/skinning.cpp animation/morphing.cpp animation/animated_scene.cpp)
+  animation/skinning.cpp animation/morphing.cpp animation/animated_scene.cpp animation/animated_builtins.cpp)
 
 # The default scene (scenes/data/default.glb, written by
 # scripts/make_default_scene.py) is compiled in as a byte array.

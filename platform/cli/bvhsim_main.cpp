@@ -1,6 +1,7 @@
 // bvhsim: build a BVH for a scene and report it.
 // Exit codes: 0 success, 1 bad command line, 2 bad input (scene, parameters),
 // 3 a build that failed its own checks, 4 an output file that could not be written.
+#include "cli/frame_log.h"
 #include "core/build_params.h"
 #include "config/run_config.h"
 #include "core/canonical_tree.h"
@@ -18,6 +19,7 @@
 #include "report/progress.h"
 #include "report/temp_registry.h"
 #include "report/tree_json.h"
+#include "scenes/animation/animated_builtins.h"
 #include "scenes/builtin_scenes.h"
 #include "subtree/subtree_run.h"
 #include "trace/trace_writer.h"
@@ -30,7 +32,10 @@
 #include <systemc>  // declares sc_main with C linkage
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <unistd.h>
 #include <iomanip>
 #include <iostream>
@@ -54,6 +59,9 @@ struct Options {
     std::string scene = "default";
     bool no_sweep = false, list_scenes = false, no_traversal = false, print_config = false;
     unsigned frames = 1;
+    std::string animation;  // --animation NAME|INDEX
+    double fps = 30.0;
+    bool all_frames = false;
     std::string json_path, tree_path, trace_dir, config_path;
 };
 
@@ -73,6 +81,9 @@ int fail(int code, const std::string& msg) {
 }
 
 constexpr unsigned kMaxFrames = 1000;
+// --all-frames takes the clip's own count; each frame keeps a record of about
+// 200 bytes, so the bound only refuses absurd clips (an hour at 30 fps).
+constexpr std::size_t kMaxAnimationFrames = 108000;
 
 // An option given on the command line that the run would ignore: refused, so
 // that nobody reads figures for a configuration that did not run.
@@ -92,6 +103,10 @@ std::string conflicts(const CLI::App& app, const Options& o) {
             if (given(name))
                 return std::string(name) + " has no effect without the traversal (--no-traversal or traversal.enabled false)";
     if (given("--trace-window") && o.trace_dir.empty()) return "--trace-window has no effect without --trace";
+    if (given("--animation") && !hw) return "--animation needs --builder hw (it has no effect with --builder " + o.builder + ")";
+    for (const char* name : {"--fps", "--all-frames"})
+        if (given(name) && o.animation.empty()) return std::string(name) + " needs --animation";
+    if (given("--all-frames") && given("--frames")) return "--all-frames and --frames exclude each other";
     return {};
 }
 
@@ -134,8 +149,23 @@ int run(const Options& o) {
     phase("loading scene");
     scenes::Scene scene;
     std::vector<std::string> warnings;
+    std::optional<scenes::AnimatedScene> animation;
+    unsigned frame_count = o.frames;
     try {
-        scene = scenes::load_scene(o.scene, &warnings, {o.cfg.max_triangles, "--max-triangles, scene.max_triangles"});
+        const scenes::LoadOptions load{o.cfg.max_triangles, "--max-triangles, scene.max_triangles"};
+        if (o.animation.empty()) {
+            scene = scenes::load_scene(o.scene, &warnings, load);
+        } else {
+            animation = scenes::load_animated_scene(o.scene, o.animation, &warnings, load);
+            scene = animation->at(0.0);
+            if (o.all_frames) {
+                const std::size_t n = animation->frames_to_end(o.fps);
+                if (n > kMaxAnimationFrames)
+                    return fail(2, "--all-frames: " + std::to_string(n) + " frames at " + std::to_string(o.fps) +
+                                       " fps, more than " + std::to_string(kMaxAnimationFrames));
+                frame_count = static_cast<unsigned>(n);
+            }
+        }
     } catch (const scenes::SceneError& e) {
         return fail(2, e.what());
     }
@@ -155,6 +185,9 @@ int run(const Options& o) {
     uint64_t host_upload_bytes = 0, host_upload_cycles = 0;
     std::vector<uint64_t> frame_cycles;
     std::vector<hw::InitiatorTraffic> platform_initiators;  // host and traversal stub, apart from the builder
+    // Each frame's tree against the reference, refit beside it, the per-frame report.
+    cli::FrameLog frame_log(o.hw.build, o.cfg.traversal_enabled ? &o.traversal : nullptr,
+                            animation ? &*animation : nullptr, o.fps, frame_count);
     // The requested level first; with "both", detailed (the accuracy reference) after.
     std::vector<hw::Fidelity> runs;
     if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
@@ -185,9 +218,12 @@ int run(const Options& o) {
                 // The trace and the traversal are of the first (reported) level.
                 const bool first = hw_levels.empty();
                 trace::TraceWriter* t = first ? tracer.get() : nullptr;
+                vp::FrameSource frames;  // the later levels build frame 0 only
+                if (first) frames = frame_log.source();
                 vp::PlatformResult p = vp::run_platform(scene, cfg, first && o.cfg.traversal_enabled ? &o.traversal : nullptr,
-                                                        t, t, {}, first ? o.frames : 1, progress.get());
+                                                        t, t, {}, frames, progress.get());
                 if (first) {
+                    frame_log.finish(p, cfg.subtree.clock_period_ns);
                     host_upload_bytes = p.host_bytes_written;
                     host_upload_cycles = p.host_upload_cycles;
                     frame_cycles = p.frame_cycles;
@@ -197,6 +233,8 @@ int run(const Options& o) {
                 if (p.traversed) traversal = p.traversal;
             } catch (const std::invalid_argument& e) {
                 return fail(2, scene.name + ": " + e.what());
+            } catch (const scenes::SceneError& e) {  // a later frame of the animation
+                return fail(2, e.what());
             }
             if (hw_levels.empty()) {
                 bvh = std::move(r.bvh);
@@ -251,6 +289,7 @@ int run(const Options& o) {
                                           core::first_difference(a, b));
         rep.stats = reference_stats;
     }
+    if (const std::string f = frame_log.failure(); o.builder == "hw" && !f.empty()) return fail(3, f);
     if (traversal && traversal->mismatches)
         return fail(3, "traversal stub: " + std::to_string(traversal->mismatches) + " of " +
                            std::to_string(traversal->checked) + " checked rays disagree with brute force; " +
@@ -289,6 +328,11 @@ int run(const Options& o) {
             f.commit();
         }
         if (tracer) tracer->finish();
+        if (tracer && frame_count > 1) {
+            report::AtomicFile f((std::filesystem::path(o.trace_dir) / "frames.csv").string());
+            frame_log.write_csv(f.stream());
+            f.commit();
+        }
         if (!o.json_path.empty()) {
             report::AtomicFile f(o.json_path);
             nlohmann::json j = rep.to_json();
@@ -300,6 +344,7 @@ int run(const Options& o) {
                     j["hardware"][0]["dram"]["platform_initiators"].push_back(
                         {{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
             }
+            if (!hw_levels.empty() && (frame_count > 1 || animation)) j["frames"] = frame_log.json();
             if (traversal) j["traversal"] = report::traversal_json(*traversal);
             if (traversal) j["traversal"]["energy_mj"] = report::traversal_cost_json(*traversal, o.whole);
             if (!hw_levels.empty())
@@ -322,13 +367,14 @@ int run(const Options& o) {
     if (!hw_levels.empty()) {
         std::cout << "  host stub           uploaded " << report::figure(host_upload_bytes / 1e6, 2)
                   << " MB of primitive records over TLM in " << host_upload_cycles << " cycles before START";
-        if (frame_cycles.size() > 1) {
+        if (frame_cycles.size() > 1 && frame_cycles.size() <= 16) {  // longer runs: the per-frame summary
             std::cout << "; frames (START to interrupt):";
             for (uint64_t c : frame_cycles) std::cout << ' ' << c;
             std::cout << " cycles";
         }
         std::cout << std::defaultfloat << '\n';
     }
+    if (!hw_levels.empty() && (frame_count > 1 || animation)) frame_log.print(std::cout);
     if (traversal) report::print_traversal(std::cout, *traversal);
     if (traversal) report::print_traversal_cost(std::cout, *traversal, o.whole);
     if (paper && not_standard.empty())
@@ -404,8 +450,13 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     tr->add_flag("--no-traversal", o.no_traversal, "build only");
     tr->add_option("--frames", o.frames,
-                   "rebuild the scene this many times; the first tree is traversed while the second builds")
+                   "rebuild the scene (or build the animation's first N frames) this many times; each tree is "
+                   "traversed while the next frame builds")
         ->capture_default_str();
+    tr->add_option("--animation", o.animation,
+                   "animate the scene: a glTF animation's name or index, or 'drape' for the built-in cloth");
+    tr->add_option("--fps", o.fps, "frames per second of the animation: frame k is at t = k / fps")->capture_default_str();
+    tr->add_flag("--all-frames", o.all_frames, "every frame of the animation's clip at --fps (floor(end * fps) + 1)");
     app.add_option("--trace-window", o.trace_window, "bandwidth window in cycles, with --trace")->capture_default_str();
     try {
         app.parse(argc, argv);
@@ -421,6 +472,8 @@ int main(int argc, char** argv) {
         // Each frame keeps its record; 1000 frames of a large scene is hours already.
         if (o.frames < 1 || o.frames > kMaxFrames)
             return fail(2, "--frames = " + std::to_string(o.frames) + ": must be in [1, " + std::to_string(kMaxFrames) + "]");
+        if (!(o.fps > 0.0) || !std::isfinite(o.fps))
+            return fail(2, "--fps = " + std::to_string(o.fps) + ": must be a number > 0");
     }
     if (o.print_config) {
         std::cout << config::to_json(o.cfg).dump(2) << '\n';

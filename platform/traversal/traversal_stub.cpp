@@ -41,7 +41,7 @@ void TraversalStub::fetch(uint64_t offset, void* data, uint32_t bytes) {
     }
 }
 
-void TraversalStub::for_each_ray(const core::Aabb& box, const std::function<void(const Ray&)>& visit) const {
+void for_each_traversal_ray(const TraversalConfig& cfg, const core::Aabb& box, const std::function<void(const Ray&)>& visit) {
     // Rays are made as they are traced, so their number costs time, not memory.
     const glm::dvec3 lo(box.lo), hi(box.hi), centre = (lo + hi) * 0.5;
     const glm::dvec3 ext = hi - lo;
@@ -54,20 +54,20 @@ void TraversalStub::for_each_ray(const core::Aabb& box, const std::function<void
     right /= std::max(1e-300, std::sqrt(right.x * right.x + right.z * right.z));
     const glm::dvec3 up(right.y * fwd.z - right.z * fwd.y, right.z * fwd.x - right.x * fwd.z,
                         right.x * fwd.y - right.y * fwd.x);
-    for (unsigned y = 0; y < m_cfg.height; ++y)
-        for (unsigned x = 0; x < m_cfg.width; ++x) {
-            const double u = (x + 0.5) / m_cfg.width * 2.0 - 1.0, v = (y + 0.5) / m_cfg.height * 2.0 - 1.0;
+    for (unsigned y = 0; y < cfg.height; ++y)
+        for (unsigned x = 0; x < cfg.width; ++x) {
+            const double u = (x + 0.5) / cfg.width * 2.0 - 1.0, v = (y + 0.5) / cfg.height * 2.0 - 1.0;
             visit(Ray::make(eye, fwd + right * (0.4 * u) + up * (0.4 * v)));
         }
     // Random rays between points of the box (splitmix64: the same rays everywhere).
-    uint64_t s = m_cfg.seed;
+    uint64_t s = cfg.seed;
     auto next = [&s] {
         uint64_t z = (s += 0x9E3779B97F4A7C15ull);
         z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
         z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
         return double((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
     };
-    for (unsigned i = 0; i < m_cfg.random_rays; ++i) {
+    for (unsigned i = 0; i < cfg.random_rays; ++i) {
         const glm::dvec3 a = lo + ext * glm::dvec3(next(), next(), next());
         const glm::dvec3 b = lo + ext * glm::dvec3(next(), next(), next());
         if (a == b) continue;
@@ -176,7 +176,7 @@ void TraversalStub::trace_pass() {
     core::Aabb truth;
     for (const auto& v : *m_vertices) truth.extend(v);
     uint64_t k = 0;
-    for_each_ray(truth, [&](const Ray& ray) {
+    for_each_traversal_ray(m_cfg, truth, [&](const Ray& ray) {
         if (!m_nodes) return;
         const Hit got = trace(ray);
         ++m_report.rays;

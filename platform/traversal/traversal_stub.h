@@ -38,6 +38,10 @@ struct TraversalReport {
     double host_seconds = 0.0;  // set by the platform
 };
 
+// The stub's rays for a scene box, in order: the camera's, then the random ones
+// (deterministic: the same rays for the same box and configuration).
+void for_each_traversal_ray(const TraversalConfig& cfg, const core::Aabb& scene, const std::function<void(const Ray&)>& visit);
+
 class TraversalStub : public sc_core::sc_module {
 public:
     mem::MemPort mem;  // to the channel that holds the tree
@@ -70,8 +74,6 @@ private:
     Hit trace(const Ray& r);  // through the tree in DRAM
     Hit brute_force(const Ray& r) const;
     void fetch(uint64_t offset, void* data, uint32_t bytes);
-    // The camera rays, then the random rays, in order.
-    void for_each_ray(const core::Aabb& scene, const std::function<void(const Ray&)>& visit) const;
 
     const TraversalConfig m_cfg;
     const sim::ClockDomain& m_clk;

@@ -171,7 +171,8 @@ struct Top : sc_core::sc_module {
             mem::DramChannel& tc = *channels[e.tree_channel];
             const uint64_t base = host.tree_offset(frame);
             core::Bvh bvh = mem::read_tree([&](uint64_t off, void* d, uint64_t n) { tc.backdoor_read(base + off, d, n); });
-            if (source.on_tree) source.on_tree(frame, bvh, slot(frame) ? slot(frame)->prims : prims0);
+            if (source.on_tree)
+                source.on_tree(frame, bvh, slot(frame) ? slot(frame)->prims : prims0, slot(frame) ? slot(frame)->scene : scene0);
             if (frame == 0) first_tree = std::move(bvh);
         }
         if (frame == 0) {

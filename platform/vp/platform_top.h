@@ -40,12 +40,14 @@ struct FrameFigures {
 // The frames a run builds: `count` of them, frame k's geometry from `scene`
 // (same triangles, moved vertices), or the run's scene every frame when unset.
 // `on_tree`, when set, gets each frame's tree as read back from DRAM at its
-// interrupt, with that frame's primitives (the caller checks it against the
+// interrupt, with that frame's primitives and geometry (the caller checks it against the
 // reference builder and keeps what it needs: trees are not kept).
 struct FrameSource {
     unsigned count = 1;
     std::function<scenes::Scene(unsigned frame)> scene;
-    std::function<void(unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>& prims)> on_tree;
+    std::function<void(unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>& prims,
+                       const scenes::Scene& geometry)>
+        on_tree;
 };
 
 struct PlatformResult {

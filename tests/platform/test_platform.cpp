@@ -154,7 +154,7 @@ TEST(Platform, LaterFramesDoNotOverwriteTheTreeBeingTraversed) {
         vp::FrameSource source;
         source.count = frames;
         unsigned trees = 0;
-        source.on_tree = [&](unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>&) {
+        source.on_tree = [&](unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>&, const scenes::Scene&) {
             EXPECT_EQ(frame, trees++);
             EXPECT_TRUE(core::canonical_form(tree) == want) << "frame " << frame;
         };
@@ -203,7 +203,9 @@ TEST(Platform, AnimatedFramesBuildEachFramesReferenceTree) {
     source.count = 4;
     source.scene = moved;
     std::vector<core::CanonicalTree> trees;
-    source.on_tree = [&](unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>& prims) {
+    source.on_tree = [&](unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>& prims,
+                         const scenes::Scene& geometry) {
+        EXPECT_EQ(geometry.vertices.front(), moved(frame).vertices.front()) << "frame " << frame;
         const scenes::Scene f = moved(frame);
         const auto want = core::make_prim_refs(f.vertices, f.indices);
         ASSERT_EQ(prims.size(), want.size());

@@ -136,8 +136,8 @@ void FrameLog::print(std::ostream& out) const {
     const FrameRecord& last = m_frames.back();
     out << "  rebuild vs refit    SAH rebuilt " << spread_text(sah, 2) << ", frame 0's tree refitted " << spread_text(refit, 2)
         << "; last frame " << report::figure(last.sah, 3) << " against " << report::figure(last.refit_sah, 3) << " ("
-        << std::showpos << report::figure(last.sah > 0 ? 100.0 * (last.refit_sah / last.sah - 1.0) : 0.0, 1)
-        << std::noshowpos << " %)\n";
+        << (last.refit_sah > last.sah ? "+" : "")
+        << report::figure(last.sah > 0 ? 100.0 * (last.refit_sah / last.sah - 1.0) : 0.0, 1) << " %)\n";
     if (m_traversal) {
         const Spread npr = spread_of(m_frames, [](const FrameRecord& f) { return f.nodes_per_ray; });
         const Spread rnpr = spread_of(m_frames, [](const FrameRecord& f) { return f.refit_nodes_per_ray; });

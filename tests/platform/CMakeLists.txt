@@ -168,3 +168,37 @@ set_tests_properties(cli.progress_phases PROPERTIES ENVIRONMENT "SC_COPYRIGHT_ME
 add_test(NAME cli.signal_removes_temporaries
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signal_cleanup.sh $<TARGET_FILE:bvhsim> ${out}/signal)
 set_tests_properties(cli.signal_removes_temporaries PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+
+# Animations (--animation, --fps, --all-frames) and --frames on a static scene:
+# every frame's tree is the reference's and every frame's traversal agrees with
+# brute force (exit 3 otherwise); the refusals by name.
+bvhsim_cli_test(static_frames_five RC 0
+  REGEX "frames +5 rebuilds of the same scene; every tree equal to the reference builder's for its frame.*640 rays checked against brute force over the frames, 0 mismatches"
+  ARGS default --frames 5 --fidelity transaction --no-sweep --camera-rays 8 --random-rays 64 --check-every 1)
+bvhsim_cli_test(animation_cloth_frames RC 0
+  REGEX "frames +3 at 30.00 fps of animation 'drape' .*every tree equal to the reference builder's.*rebuild vs refit +SAH rebuilt"
+  FILE_EXISTS ${out}/cloth_frames.json
+  ARGS cloth --animation drape --frames 3 --fidelity transaction --no-sweep --camera-rays 8 --random-rays 64 --json ${out}/cloth_frames.json)
+bvhsim_cli_test(animation_fps_positive RC 2 REGEX "--fps = 0.000000: must be a number > 0" ARGS cloth --animation 0 --fps 0)
+bvhsim_cli_test(animation_builtin_without RC 2 REGEX "built-in scene 'room' has no animations" ARGS room --animation 0)
+bvhsim_cli_test(animation_unknown RC 2 REGEX "cloth: no animation 'wave' \\(it has 1: 0 'drape'\\)" ARGS cloth --animation wave)
+bvhsim_cli_test(animation_fps_alone RC 1 REGEX "--fps needs --animation" ARGS default --fps 24)
+bvhsim_cli_test(animation_all_and_frames RC 1 REGEX "--all-frames and --frames exclude each other"
+  ARGS cloth --animation 0 --all-frames --frames 2)
+bvhsim_cli_test(animation_needs_hw RC 1 REGEX "--animation needs --builder hw" ARGS cloth --animation 0 --builder reference)
+if(EXISTS ${BVHSIM_SHARED_SCENES}/animated/Horse_morph.glb)
+  set(anim ${BVHSIM_SHARED_SCENES}/animated)
+  # The smallest shared animation, every frame of its clip at 30 fps; the others a few frames each.
+  bvhsim_cli_test(animation_horse_all_frames RC 0
+    REGEX "frames +46 at 30.00 fps of animation 'horse_A_' \\(t = 0 to 1.500 s.*every tree equal to the reference builder's"
+    ARGS ${anim}/Horse_morph.glb --animation 0 --all-frames --fidelity transaction --no-sweep --camera-rays 8 --random-rays 32)
+  foreach(scene BrainStem_skinned RobotExpressive_skin_morph Soldier_skinned Xbot_skinned)
+    bvhsim_cli_test(animation_${scene}_frames RC 0
+      REGEX "frames +3 at 10.00 fps of animation .*every tree equal to the reference builder's"
+      ARGS ${anim}/${scene}.glb --animation 0 --fps 10 --frames 3 --fidelity transaction --no-sweep --camera-rays 8 --random-rays 32)
+  endforeach()
+  bvhsim_cli_test(animation_file_without RC 2 REGEX "legocar_tinybvh.glb: has no animations"
+    ARGS ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb --animation 0)
+  bvhsim_cli_test(animation_file_unknown RC 2 REGEX "Horse_morph.glb: no animation 'Gallop' \\(the file has 1: 0 'horse_A_'\\)"
+    ARGS ${anim}/Horse_morph.glb --animation Gallop)
+endif()

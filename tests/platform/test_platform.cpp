@@ -7,6 +7,7 @@
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
 #include "memory/dram_channel.h"
+#include "traversal/software_traversal.h"
 #include "vp/platform_top.h"
 
 #include <gtest/gtest.h>
@@ -184,6 +185,19 @@ TEST(Platform, LaterFramesDoNotOverwriteTheTreeBeingTraversed) {
         }
         EXPECT_EQ(r.traversal.hits, one.traversal.hits);
     }
+}
+
+// The software walk (used for the refitted trees the platform never builds)
+// counts what the stub counts for the same tree in DRAM.
+TEST(Platform, SoftwareTraversalCountsWhatTheStubCounts) {
+    const scenes::Scene s = scenes::load_scene("default");
+    const auto tc = rays(16, 256, 1);
+    const vp::PlatformResult r = vp::run_platform(s, hw::HwConfig{}, &tc);
+    const vp::SoftwareTraversal sw = vp::trace_in_software(r.build.bvh, s.vertices, s.indices, tc);
+    EXPECT_EQ(sw.rays, r.traversal.rays);
+    EXPECT_EQ(sw.hits, r.traversal.hits);
+    EXPECT_EQ(sw.nodes_visited, r.traversal.nodes_visited);
+    EXPECT_EQ(sw.triangles_tested, r.traversal.triangles_tested);
 }
 
 // An animation on the platform: each frame uploads its own primitives, the

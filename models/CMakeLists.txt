@@ -13,6 +13,7 @@ add_library(bvh_core STATIC
   core/bvh_validate.cpp
   core/canonical_tree.cpp
   core/tree_metrics.cpp
+  core/refit.cpp
 )
 target_include_directories(bvh_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                            $<BUILD_INTERFACE:${BVHSIM_PUBLIC_INCLUDE_DIR}>

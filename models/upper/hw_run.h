@@ -78,6 +78,9 @@ struct HwReport {
     uint64_t nodes = 0, leaves = 0;
     std::vector<std::string> left_out;  // units not elaborated, and why
     double host_seconds = 0.0;
+    // START to interrupt of every frame of the run (--frames; the first is
+    // `cycles`), set by the platform's caller; empty when not set.
+    std::vector<uint64_t> frame_cycles;
     cost::ActivityCounts activity;  // what the cost model needs (upper/cost_counts.h)
 };
 

@@ -182,11 +182,15 @@ int run(const Options& o) {
             cfg.subtree.fidelity = f;
             hw::HwResult r;
             try {
-                // The trace and the traversal are of the first (reported) level.
+                // The trace and the traversal's report are of the first (reported)
+                // level. Every level builds every frame, so each frame's error is
+                // known; from the second frame on the builds overlap the traversal
+                // of an earlier tree, so then every level runs it too.
                 const bool first = hw_levels.empty();
                 trace::TraceWriter* t = first ? tracer.get() : nullptr;
-                vp::PlatformResult p = vp::run_platform(scene, cfg, first && o.cfg.traversal_enabled ? &o.traversal : nullptr,
-                                                        t, t, {}, first ? o.frames : 1, progress.get());
+                const bool traverse = o.cfg.traversal_enabled && (first || o.frames > 1);
+                vp::PlatformResult p = vp::run_platform(scene, cfg, traverse ? &o.traversal : nullptr, t, t, {},
+                                                        o.frames, progress.get());
                 if (first) {
                     host_upload_bytes = p.host_bytes_written;
                     host_upload_cycles = p.host_upload_cycles;
@@ -194,7 +198,8 @@ int run(const Options& o) {
                     platform_initiators = p.platform_initiators;
                 }
                 r = std::move(p.build);
-                if (p.traversed) traversal = p.traversal;
+                r.report.frame_cycles = p.frame_cycles;
+                if (first && p.traversed) traversal = p.traversal;
             } catch (const std::invalid_argument& e) {
                 return fail(2, scene.name + ": " + e.what());
             }

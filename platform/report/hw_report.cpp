@@ -16,8 +16,14 @@ const hw::HwReport* detailed_of(const std::vector<hw::HwReport>& levels) {
         if (r.config.subtree.fidelity == hw::Fidelity::detailed) return &r;
     return nullptr;
 }
-double error_percent(const hw::HwReport& l, const hw::HwReport& d) {
-    return d.cycles ? 100.0 * (double(l.cycles) - double(d.cycles)) / double(d.cycles) : 0.0;
+double error_percent(uint64_t level, uint64_t detailed) {
+    return detailed ? 100.0 * (double(level) - double(detailed)) / double(detailed) : 0.0;
+}
+double error_percent(const hw::HwReport& l, const hw::HwReport& d) { return error_percent(l.cycles, d.cycles); }
+double ms_of(const hw::HwReport& r, uint64_t cycles) { return double(cycles) * r.config.subtree.clock_period_ns * 1e-6; }
+// Every frame's cycles of a level; a report without them has its one build.
+std::vector<uint64_t> frames_of(const hw::HwReport& r) {
+    return r.frame_cycles.empty() ? std::vector<uint64_t>{r.cycles} : r.frame_cycles;
 }
 nlohmann::json ddr_json(const mem::DdrTiming& d) {
     return {{"cl", d.cl},       {"cwl", d.cwl},   {"trcd", d.trcd},   {"trp", d.trp},
@@ -121,6 +127,21 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
         if (d && &l != d) out << "error " << std::showpos << std::setprecision(3) << error_percent(l, *d) << std::noshowpos << " % vs detailed, ";
         out << "host " << figure(l.host_seconds, 2) << " s\n";
     }
+    // Every frame compared, not only the first (issue 9 item 6): a later frame
+    // overlaps the traversal of an earlier tree, so its error can differ.
+    if (d && frames_of(*d).size() > 1)
+        for (const auto& l : levels) {
+            if (&l == d) continue;
+            const std::vector<uint64_t> f = frames_of(l), fd = frames_of(*d);
+            for (std::size_t k = 0; k < f.size() && k < fd.size(); ++k) {
+                const int64_t diff = int64_t(f[k]) - int64_t(fd[k]);
+                row(out, k ? "" : "fidelity by frame")
+                    << "frame " << k + 1 << ": " << to_string(l.config.subtree.fidelity) << " " << f[k] << ", detailed "
+                    << fd[k] << " cycles; error " << std::showpos << diff << std::noshowpos << " cycles ("
+                    << (diff > 0 ? "+" : "") << figure(ms_of(l, f[k]) - ms_of(*d, fd[k]), 3) << " ms), "
+                    << std::showpos << std::setprecision(3) << error_percent(f[k], fd[k]) << std::noshowpos << " %\n";
+            }
+        }
     out << std::defaultfloat;
 }
 
@@ -202,6 +223,21 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
         j["cost"] = cost_json(r);
         j["not_elaborated"] = r.left_out;
         if (d && &r != d) j["error_percent_vs_detailed"] = error_percent(r, *d);
+        // Every frame (START to interrupt); beside the detailed level, each one's error.
+        const std::vector<uint64_t> f = frames_of(r);
+        j["frames"] = nlohmann::json::array();
+        for (std::size_t k = 0; k < f.size(); ++k) {
+            nlohmann::json fj{{"frame", k + 1}, {"cycles", f[k]}, {"milliseconds", ms_of(r, f[k])}};
+            if (d && &r != d && k < frames_of(*d).size()) {
+                const uint64_t fd = frames_of(*d)[k];
+                fj["detailed_cycles"] = fd;
+                fj["detailed_milliseconds"] = ms_of(*d, fd);
+                fj["error_cycles"] = int64_t(f[k]) - int64_t(fd);
+                fj["error_milliseconds"] = ms_of(r, f[k]) - ms_of(*d, fd);
+                fj["error_percent"] = error_percent(f[k], fd);
+            }
+            j["frames"].push_back(std::move(fj));
+        }
         out.push_back(std::move(j));
     }
     return out;

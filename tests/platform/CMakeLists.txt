@@ -116,6 +116,21 @@ function(bvhsim_json_test name scene)
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 endfunction()
 bvhsim_json_test(hw_tree_counts_degenerate degenerate-identical)
+# Every frame is built at both levels and compared (issue 9 item 6): the summary
+# lists each frame's error, the JSON each level's frames, the transaction level's
+# with the detailed level's cycles beside it.
+bvhsim_cli_test(fidelity_every_frame RC 0
+  REGEX "fidelity by frame +frame 1: transaction [0-9]+, detailed [0-9]+ cycles; error [-+]?[0-9]+ cycles \\([-+]?[0-9.]+ ms\\), [-+][0-9.]+ % +frame 2: .* +frame 3: transaction [0-9]+, detailed"
+  ARGS few-prims --frames 3 --no-sweep)
+add_test(NAME cli.fidelity_every_frame_json
+  COMMAND ${CMAKE_COMMAND}
+          "-DCMD_A=$<TARGET_FILE:bvhsim>|few-prims|--frames|3|--fidelity|transaction|--no-sweep|--json|${out}/frames_t.json"
+          "-DCMD_B=$<TARGET_FILE:bvhsim>|few-prims|--frames|3|--no-sweep|--json|${out}/frames_both.json"
+          -DA=${out}/frames_t.json -DB=${out}/frames_both.json
+          "-DKEYS=hardware.0.frames.1.cycles|hardware.0.frames.2.cycles"
+          "-DSAME_IN_B=hardware.0.frames.2.detailed_cycles=hardware.1.frames.2.cycles|hardware.0.frames.1.detailed_cycles=hardware.1.frames.1.cycles|hardware.0.frames.1.cycles=host.frame_cycles.1|hardware.0.frames.0.cycles=hardware.0.cycles"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/json_check.cmake)
+set_tests_properties(cli.fidelity_every_frame_json PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 bvhsim_cli_test(hw_oversize_leaf_shown RC 0 REGEX "degenerate +1 oversize leaves"
   ARGS degenerate-identical --fidelity transaction --no-sweep)
 if(EXISTS ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb)

@@ -31,9 +31,12 @@ void MainControl::load() {
     Node root;
     root.id = m_next_id++;
     uint64_t start = 0;
+    const uint64_t idle_since = m_clk.now();  // a paced run's load cannot start before the builder was free
     for (bool first = true;; first = false) {
         const LoadRun r = in_load.read();
-        if (first) start = m_load_start = m_clk.now();
+        if (first) start = m_clk.now();
+        if (r.first && r.first < start) start = std::max(idle_since, r.first);
+        m_load_start = start;
         m_finished = false;
         m_tag = r.subtree;
         const uint64_t n = r.end - r.begin;

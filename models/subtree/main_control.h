@@ -28,6 +28,10 @@ struct LoadRun {
     bool last = false;
     uint32_t subtree = 0;
     uint64_t produced = 0;  // cycle a paced sender sent the run's last primitive (0: not paced)
+    // Cycle it sent the run's first primitive (0: not paced): the primitives
+    // enter the port as they come, so a run's load starts then, not when the
+    // whole run is in (a transaction-level run arrives whole at its end).
+    uint64_t first = 0;
 };
 inline std::ostream& operator<<(std::ostream& o, const LoadRun& r) { return o << "LoadRun{" << r.end - r.begin << "}"; }
 

@@ -111,13 +111,21 @@ void PartitioningUnit::write_ids(const PuJob& j) {
     const uint32_t lo = job.lo[m_index], n = job.hi[m_index] - lo;
     m_stats.ids_written += n;
     const uint32_t per_token = m_cfg.fidelity == Fidelity::detailed ? 1 : IdTok::kIds;
+    const uint64_t from = m_clk.now();
     for (uint32_t i = 0; i < n; i += per_token) {
         IdTok t{job.node, std::min(per_token, n - i), {}, job.subtree};
         for (uint32_t k = 0; k < t.count; ++k) t.ids[k] = m_buf.read(job.side, lo + i + k).id;
         out_ids->write(t);
         if (m_cfg.fidelity == Fidelity::detailed) work(1);
     }
-    if (m_cfg.fidelity == Fidelity::transaction) work(n);
+    // Transaction level: the one-ID-per-cycle work overlaps the waits for a
+    // full output FIFO, as at the detailed level, so the unit is done n cycles
+    // after it began or when its last token got in, whichever is later; not
+    // both one after the other (a 4096-primitive leaf took 12 % too long).
+    if (m_cfg.fidelity == Fidelity::transaction) {
+        m_stats.busy_cycles += n;
+        m_clk.wait_until(from + n);
+    }
 }
 
 }  // namespace bvh::hw

@@ -18,9 +18,9 @@ void TreeWriter::run() {
     for (auto& in : in_ids) any |= in->data_written_event();
     bool ended = false;
     uint64_t expected_ids = 0, free_at = 0;
-    auto account = [&](uint64_t bytes) {
+    auto words = [](uint64_t bytes) { return (bytes + kBytesPerCycle - 1) / kBytesPerCycle; };
+    auto account = [&](uint64_t bytes, uint64_t cycles) {
         m_stats.bytes += bytes;
-        const uint64_t cycles = (bytes + kBytesPerCycle - 1) / kBytesPerCycle;
         m_stats.busy_cycles += cycles;
         free_at = std::max(free_at, m_clk.now()) + cycles;
     };
@@ -47,7 +47,7 @@ void TreeWriter::run() {
                 n.count = r.count;
             }
             ++m_stats.nodes;
-            account(kNodeBytes);
+            account(kNodeBytes, words(kNodeBytes));
         }
         for (auto& in : in_ids) {
             IdTok t;
@@ -57,9 +57,14 @@ void TreeWriter::run() {
                     m_nodes.resize(t.node + 1);
                     m_leaf_ids.resize(t.node + 1);
                 }
+                // A leaf's IDs are contiguous in the tree, so they pack into the
+                // writer's words (six to a word), whatever tokens they came in:
+                // a token pays only for the words it starts.
+                const uint64_t before = m_leaf_ids[t.node].size();
                 for (uint32_t k = 0; k < t.count; ++k) m_leaf_ids[t.node].push_back(t.ids[k]);
                 m_stats.ids += t.count;
-                account(uint64_t(t.count) * kIdBytes);
+                account(uint64_t(t.count) * kIdBytes,
+                        words((before + t.count) * kIdBytes) - words(before * kIdBytes));
             }
         }
         if (!got && (!ended || m_stats.ids < expected_ids)) sc_core::wait(any);

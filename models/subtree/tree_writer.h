@@ -23,7 +23,8 @@ public:
 
     // Assumptions: a node record is 32 bytes (six float32 bounds, two 32-bit
     // words: children or first/count); an ID is 4 bytes; the writer moves one
-    // 192-bit word (24 bytes) per cycle, a DRAM channel's width (§4).
+    // 192-bit word (24 bytes) per cycle, a DRAM channel's width (§4). A node
+    // record takes whole words (two); a leaf's IDs are packed six to a word.
     static constexpr unsigned kNodeBytes = 32, kIdBytes = 4, kBytesPerCycle = 24;
 
     struct Stats {

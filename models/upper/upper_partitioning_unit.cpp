@@ -195,16 +195,18 @@ void UpperPartitioningUnit::run() {
                 auto run = std::make_shared<std::vector<core::PrimRef>>();
                 run->reserve(hi - lo);
                 std::size_t sent = 0;
-                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t) {
+                uint64_t first = 0;  // cycle the current run's first primitive was streamed
+                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t t) {
+                    if (run->size() == sent) first = t;
                     run->push_back(p);
                     // Detailed level: a run per burst as it arrives; transaction level: one run.
                     if (m_detailed && (run->size() - sent == m_per_burst)) {
-                        out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, 0}});
+                        out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, 0, first}});
                         sent = run->size();
                     }
                 });
                 if (run->size() > sent)
-                    out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, end}});
+                    out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, end, first}});
                 out_handoff->write(HandoffRun{uj.builder, LoadRun{nullptr, 0, 0, true, job.node, end}});
                 break;
             }

@@ -52,8 +52,32 @@ TEST_F(TreeWriterTest, AssemblesNodesAndIdsFromEveryUnit) {
     EXPECT_EQ(std::vector<uint32_t>(bvh.prim_ids.begin() + bvh.nodes[1].first, bvh.prim_ids.begin() + bvh.nodes[1].first + 3),
               (std::vector<uint32_t>{0, 2, 3}));
     EXPECT_EQ(b.writer->stats().bytes, 3u * hw::TreeWriter::kNodeBytes + 4u * hw::TreeWriter::kIdBytes);
-    // 3 x 32 + 4 x 4 = 112 bytes at 24 bytes per cycle: each record rounds up to whole words.
-    EXPECT_EQ(b.writer->stats().busy_cycles, 3u * 2u + 3u * 1u);
+    // 24 bytes per cycle: a node record takes two words; a leaf's IDs pack into
+    // words, so leaf 1's three IDs (from two units) take one, leaf 2's one ID one.
+    EXPECT_EQ(b.writer->stats().busy_cycles, 3u * 2u + 1u + 1u);
+}
+
+// A leaf's IDs cost the words they fill, whether they come one per token (the
+// detailed level) or eight per token (the transaction level): 4096 IDs are
+// 683 words either way, not 4096 (issue 9 item 6: the levels disagreed by 49 %).
+TEST_F(TreeWriterTest, LeafIdsCostTheSameWhateverTheirTokens) {
+    uint64_t cycles[2] = {};
+    for (uint32_t per_token : {1u, hw::IdTok::kIds}) {
+        sim::fresh_simcontext();
+        Bench b("bench");
+        b.node_todo = {{0, core::Aabb{}, 0, 0, 4096}, {hw::NodeRec::kEnd, {}, 0, 0, 4096}};
+        for (uint32_t i = 0; i < 4096; i += per_token) {
+            hw::IdTok t{0, per_token, {}};
+            for (uint32_t k = 0; k < per_token; ++k) t.ids[k] = i + k;
+            b.id_todo.push_back({(i / per_token) % 2, t});
+        }
+        sc_core::sc_start();
+        ASSERT_TRUE(b.writer->done());
+        EXPECT_EQ(b.writer->take_tree().nodes[0].count, 4096u);
+        cycles[per_token != 1] = b.writer->stats().busy_cycles;
+    }
+    EXPECT_EQ(cycles[0], 2u + (4096u * 4 + 23) / 24);
+    EXPECT_EQ(cycles[1], cycles[0]);
 }
 
 TEST_F(TreeWriterTest, WaitsForMissingIds) {

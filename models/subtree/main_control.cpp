@@ -265,6 +265,14 @@ void MainControl::complete(unsigned t) {
         set_active(static_cast<unsigned>(free_slot - m_threads.begin()), true);
         ++m_stats.threads_spawned;
     } else {
+        if (th.stack.size() >= m_cfg.stack_depth) {
+            SC_REPORT_ERROR(kMsg, (std::string(name()) + ": thread " + std::to_string(t) +
+                                   "'s wide stack is full: node " + std::to_string(child[1].id) +
+                                   " does not fit its depth of " + std::to_string(m_cfg.stack_depth) +
+                                   " elements (subtree.stack_depth) at cycle " + std::to_string(m_clk.now()))
+                                      .c_str());
+            return;
+        }
         th.stack.push_back(child[1]);
         ++m_stats.stack_pushes;
         m_stats.max_stack_depth = std::max<unsigned>(m_stats.max_stack_depth, th.stack.size());

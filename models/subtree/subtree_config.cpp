@@ -23,6 +23,7 @@ std::vector<std::string> SubtreeConfig::problems() const {
         out.push_back("control_datapath_bits = " + std::to_string(control_datapath_bits) +
                       ": must be in [0, 4096] (0: a control that costs nothing)");
     if (fifo_depth < 1) out.push_back("fifo_depth must be >= 1");
+    if (stack_depth < 1) out.push_back("stack_depth must be >= 1");
     return out;
 }
 

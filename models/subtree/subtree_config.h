@@ -68,6 +68,16 @@ struct SubtreeConfig {
     SpawnPolicy spawn_policy = SpawnPolicy::until_t;
     // FIFO depths in tokens (not visible in timing at the transaction level).
     unsigned fifo_depth = 64;
+    // Elements each thread's wide stack holds (§3.2.1); a push beyond them stops
+    // the build with an error (DESIGN.md invariant 4). The paper gives no depth.
+    // Derived from its register budget: Table 3's 80 KB per partitioning unit
+    // are the thread contexts and stacks (cost/area_model.cpp's reading), 10 KB
+    // per thread per unit, so 40 KB = 327,680 bits per thread at P = 4; a stack
+    // element is 707 bits at the standard instantiation
+    // (ControlTiming::stack_element_bits: split, node and child AABBs, counts,
+    // four buffer ranges, side bit); one element's worth is the context itself:
+    // 327,680 / 707 - 1 = 462. The deepest built-in scene needs 35 (area-overflow).
+    unsigned stack_depth = 462;
 
     static constexpr unsigned kMaxUnits = 16;
 

@@ -150,7 +150,7 @@ SubtreeResult run_subtree(const std::vector<core::PrimRef>& prims, const Subtree
         try {
             sc_core::sc_start();
         } catch (const sc_core::sc_report& e) {
-            throw std::runtime_error(std::string("subtree builder simulation failed: ") + e.what());
+            throw std::runtime_error(std::string("subtree builder simulation failed: ") + e.get_msg_type() + ": " + e.get_msg());
         }
         if (!top.writer.done())
             throw std::runtime_error("subtree builder stopped unfinished at cycle " +

@@ -33,6 +33,7 @@ std::vector<std::string> HwConfig::problems(uint64_t prims) const {
                       std::to_string(channels()) + " channels");
     if (read_ahead_bursts < 1) out.push_back("read_ahead_bursts must be >= 1");
     if (write_buffer_bursts < 1) out.push_back("write_buffer_bursts must be >= 1");
+    if (stack_depth < 1) out.push_back("stack_depth must be >= 1");
     if (tree_writer_posted_writes < 1 || tree_writer_posted_writes > 1024)
         out.push_back("tree_writer_posted_writes = " + std::to_string(tree_writer_posted_writes) + ": must be in [1, 1024]");
     if (prims) {

@@ -48,6 +48,13 @@ struct HwConfig {
     // port; the paper says only that nodes and IDs are "collected from these
     // FIFOs and written out to RAM" (§3.2.1).
     unsigned tree_writer_posted_writes = 8;
+    // Nodes the upper builder's one stack holds (§3.2.4); a push beyond them
+    // stops the build with an error (DESIGN.md invariant 4). Assumption: the
+    // paper gives the upper builder no registers; its one thread gets the
+    // stack depth of a subtree-builder thread (SubtreeConfig::stack_depth, 462).
+    // It holds the right children pending above the hand-off level, so a scene
+    // needs about as many as the upper levels are deep.
+    unsigned stack_depth = 462;
 
     unsigned threshold() const { return handoff_threshold ? handoff_threshold : subtree.capacity(); }
     unsigned channels() const { return 2 * ram_pairs; }

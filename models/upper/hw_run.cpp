@@ -161,7 +161,7 @@ HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, me
         try {
             sc_core::sc_start();
         } catch (const sc_core::sc_report& e) {
-            throw std::runtime_error(std::string("hardware builder simulation failed: ") + e.what());
+            throw std::runtime_error(std::string("hardware builder simulation failed: ") + e.get_msg_type() + ": " + e.get_msg());
         }
         if (!builder.done())
             throw std::runtime_error("hardware builder stopped unfinished at cycle " +

@@ -185,6 +185,14 @@ void UpperControl::build() {
                 decide(child[1], m_result[1]);
                 out_node->write(NodeRec{cur.id, cur.box, child[0].id, child[1].id, 0, 0});
                 ++m_stats.inner_nodes;
+                if (m_stack.size() >= m_cfg.stack_depth) {
+                    SC_REPORT_ERROR("bvh/upper_control",
+                                    (std::string(name()) + ": the stack is full: node " + std::to_string(child[1].id) +
+                                     " does not fit its depth of " + std::to_string(m_cfg.stack_depth) +
+                                     " nodes (upper.stack_depth) at cycle " + std::to_string(m_clk.now()))
+                                        .c_str());
+                    return;
+                }
                 m_stack.push_back(child[1]);
                 m_stats.max_stack_depth = std::max<unsigned>(m_stats.max_stack_depth, m_stack.size());
                 cur = child[0];

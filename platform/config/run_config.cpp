@@ -135,6 +135,8 @@ const std::map<std::string, Field>& fields() {
         U("subtree.fifo_depth", nullptr, 1, 4096, hw.subtree.fifo_depth),
         // 0: a control that costs nothing; 4096 bits moves any record in one cycle.
         U("subtree.control_datapath_bits", nullptr, 0, 4096, hw.subtree.control_datapath_bits),
+        // A tree of at most 2^24 primitives (the side band's IDs) is at most that deep.
+        U("subtree.stack_depth", nullptr, 1, double(1u << 24), hw.subtree.stack_depth),
         {"subtree.spawn_policy", {nullptr, 0, 0, false,
                                   [](const RunConfig& c) { return json(hw::to_string(c.hw.subtree.spawn_policy)); },
                                   [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
@@ -163,6 +165,7 @@ const std::map<std::string, Field>& fields() {
         U("upper.tree_channel", nullptr, 0, 15, hw.tree_channel),
         // The tree writer's write buffer, in bursts.
         U("upper.tree_writer_posted_writes", nullptr, 1, 1024, hw.tree_writer_posted_writes),
+        U("upper.stack_depth", nullptr, 1, double(1u << 24), hw.stack_depth),
         {"dram.model", {nullptr, 0, 0, false, [](const RunConfig& c) { return json(mem::to_string(c.hw.dram.model)); },
                         [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
                             c.hw.dram.model = as_choice(v, k, fd, {"ddr", "simple"}) == std::string("simple")

@@ -188,7 +188,7 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         try {
             sc_core::sc_start();
         } catch (const sc_core::sc_report& e) {
-            throw std::runtime_error(std::string("simulation failed: ") + e.what());
+            throw std::runtime_error(std::string("simulation failed: ") + e.get_msg_type() + ": " + e.get_msg());
         }
         if (!top.built || !top.host.finished())
             throw std::runtime_error("hardware builder stopped unfinished at cycle " +

@@ -298,6 +298,21 @@ TEST(HwTiming, LevelsAgreeClosely) {
     EXPECT_EQ(t.bytes_written, d.bytes_written);
 }
 
+// The README's stated bound on the transaction level's error against the
+// detailed level, on small built-in scenes: one oversize leaf of 4096 identical
+// triangles (+21.9 % before the hand-off's load started with its first
+// primitive and a leaf's ID work overlapped its FIFO waits), and the default.
+TEST(HwTiming, TransactionLevelWithinTheStatedBoundOfDetailed) {
+    constexpr double kStatedBoundPercent = 2.0;  // README "Fidelity levels"
+    for (const char* scene : {"degenerate-identical", "default"}) {
+        const std::vector<core::PrimRef> prims = prims_of(scene);
+        const auto t = hw::run_hw(prims, config(2, 2, hw::Fidelity::transaction)).report;
+        const auto d = hw::run_hw(prims, config(2, 2, hw::Fidelity::detailed)).report;
+        const double error = 100.0 * (double(t.cycles) - double(d.cycles)) / double(d.cycles);
+        EXPECT_LE(std::fabs(error), kStatedBoundPercent) << scene << ": " << t.cycles << " vs " << d.cycles;
+    }
+}
+
 TEST(HwTiming, DeterministicRunAfterRun) {
     Windows a, b;
     const auto r1 = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::transaction), &a).report;
@@ -346,6 +361,19 @@ TEST(HwErrors, BadCountsNameTheParameter) {
     EXPECT_NE(error_of(cloth(), c).find("prim_record_bytes = 20"), std::string::npos);
     c.prim_record_bytes = 26;  // neither the side-band format nor room for a 32-bit ID
     EXPECT_NE(error_of(cloth(), c).find("prim_record_bytes = 26"), std::string::npos);
+}
+
+// The upper builder's stack has a depth too: a low hand-off threshold makes
+// the upper levels deep enough to need more than one element.
+TEST(HwErrors, AFullUpperStackStopsTheBuildByName) {
+    const auto prims = prims_of("random-soup");
+    hw::HwConfig c = config(2, 2, hw::Fidelity::transaction);
+    c.handoff_threshold = 256;
+    EXPECT_EQ(error_of(prims, c), "");  // the default depth holds it
+    c.stack_depth = 1;
+    const std::string e = error_of(prims, c);
+    EXPECT_NE(e.find("upper_control: the stack is full"), std::string::npos) << e;
+    EXPECT_NE(e.find("depth of 1 nodes (upper.stack_depth)"), std::string::npos) << e;
 }
 
 TEST(HwElaboration, OnlyWhatTheSceneNeeds) {

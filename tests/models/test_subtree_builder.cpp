@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 using namespace bvh;
@@ -171,6 +172,19 @@ TEST(SubtreeTiming, LevelsAgreeClosely) {
     EXPECT_EQ(t.tree_bytes, d.tree_bytes);
 }
 
+// One leaf of 4096 identical triangles: its IDs cost the writer the words they
+// fill at both levels (-49.4 % before, when the detailed level paid a word per ID).
+TEST(SubtreeTiming, LevelsAgreeOnAnOversizeLeaf) {
+    constexpr double kStatedBoundPercent = 2.0;  // README "Fidelity levels"
+    const scenes::Scene s = scenes::load_scene("degenerate-identical");
+    const auto prims = core::make_prim_refs(s.vertices, s.indices);
+    const auto t = hw::run_subtree(prims, config(4, 8, 16, hw::Fidelity::transaction, prims.size())).report;
+    const auto d = hw::run_subtree(prims, config(4, 8, 16, hw::Fidelity::detailed, prims.size())).report;
+    EXPECT_EQ(t.oversize_leaves, 1u);
+    EXPECT_LE(std::fabs(100.0 * (double(t.cycles) - double(d.cycles)) / double(d.cycles)), kStatedBoundPercent)
+        << t.cycles << " vs " << d.cycles;
+}
+
 // --- the main control's threads and stack ------------------------------------
 
 TEST(SubtreeControl, OneThreadUsesOnlyTheStack) {
@@ -179,6 +193,42 @@ TEST(SubtreeControl, OneThreadUsesOnlyTheStack) {
     EXPECT_EQ(r.max_active_threads, 1u);
     EXPECT_EQ(r.stack_pushes, r.inner_nodes);  // every right child waits on the stack
     EXPECT_GE(r.max_stack_depth, 11u);          // at least log2(8192 / 4)
+}
+
+// The wide stacks have the hardware's depth (DESIGN.md invariant 4: an
+// exhausted stack fails by name). One thread on 8192 primitives needs at least
+// 11 elements; a stack of 4 stops the build, naming the thread and the key.
+TEST(SubtreeControl, AFullStackStopsTheBuildByName) {
+    for (hw::Fidelity f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) {
+        hw::SubtreeConfig c = config(4, 1, 16, f, kCapacity);
+        c.stack_depth = 4;
+        std::string error;
+        try {
+            hw::run_subtree(timing_scene(), c);
+        } catch (const std::runtime_error& e) {
+            error = e.what();
+        }
+        EXPECT_NE(error.find("thread 0's wide stack is full"), std::string::npos) << error;
+        EXPECT_NE(error.find("depth of 4 elements (subtree.stack_depth)"), std::string::npos) << error;
+        EXPECT_EQ(error.find("In file"), std::string::npos) << error;  // no SystemC source lines
+    }
+}
+
+// The default depth holds the built-in scene with the deepest stacks (the
+// exponentially spread area-overflow, whole in one subtree builder), with one
+// thread too; a depth one short of what it used fails.
+TEST(SubtreeControl, TheDefaultStackHoldsTheDeepestBuiltinScene) {
+    const scenes::Scene s = scenes::load_scene("area-overflow");
+    const auto prims = core::make_prim_refs(s.vertices, s.indices);
+    for (unsigned T : {8u, 1u}) {
+        hw::SubtreeConfig c = config(4, T, 16, hw::Fidelity::transaction, prims.size());
+        ASSERT_EQ(c.stack_depth, 462u);
+        const hw::SubtreeReport r = hw::run_subtree(prims, c).report;
+        EXPECT_GT(r.max_stack_depth, 4u);
+        EXPECT_LE(r.max_stack_depth, c.stack_depth);
+        c.stack_depth = r.max_stack_depth - 1;
+        EXPECT_THROW(hw::run_subtree(prims, c), std::runtime_error) << "T " << T;
+    }
 }
 
 TEST(SubtreeControl, ThreadsSpawnUntilTExist) {

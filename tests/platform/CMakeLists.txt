@@ -131,6 +131,13 @@ add_test(NAME cli.fidelity_every_frame_json
           "-DSAME_IN_B=hardware.0.frames.2.detailed_cycles=hardware.1.frames.2.cycles|hardware.0.frames.1.detailed_cycles=hardware.1.frames.1.cycles|hardware.0.frames.1.cycles=host.frame_cycles.1|hardware.0.frames.0.cycles=hardware.0.cycles"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/json_check.cmake)
 set_tests_properties(cli.fidelity_every_frame_json PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# A wide stack too shallow for the scene stops the run by name (exit 3), and
+# nothing is written (issue 9 item 25).
+file(WRITE ${out}/stack_depth_4.json "{\"subtree\": {\"stack_depth\": 4}}")
+bvhsim_cli_test(stack_depth_exceeded RC 3
+  REGEX "error: .*subtree_0.control: thread [0-9]+'s wide stack is full: node [0-9]+ does not fit its depth of 4 elements \\(subtree.stack_depth\\)"
+  NOT_REGEX "In file|cycles +[0-9]+ \\(" NO_FILE ${out}/stack_depth_4_out.json
+  ARGS --config ${out}/stack_depth_4.json --no-sweep --json ${out}/stack_depth_4_out.json)
 bvhsim_cli_test(hw_oversize_leaf_shown RC 0 REGEX "degenerate +1 oversize leaves"
   ARGS degenerate-identical --fidelity transaction --no-sweep)
 if(EXISTS ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb)

@@ -31,9 +31,12 @@ void MainControl::load() {
     Node root;
     root.id = m_next_id++;
     uint64_t start = 0;
+    const uint64_t idle_since = m_clk.now();  // a paced run's load cannot start before the builder was free
     for (bool first = true;; first = false) {
         const LoadRun r = in_load.read();
-        if (first) start = m_load_start = m_clk.now();
+        if (first) start = m_clk.now();
+        if (r.first && r.first < start) start = std::max(idle_since, r.first);
+        m_load_start = start;
         m_finished = false;
         m_tag = r.subtree;
         const uint64_t n = r.end - r.begin;
@@ -262,6 +265,14 @@ void MainControl::complete(unsigned t) {
         set_active(static_cast<unsigned>(free_slot - m_threads.begin()), true);
         ++m_stats.threads_spawned;
     } else {
+        if (th.stack.size() >= m_cfg.stack_depth) {
+            SC_REPORT_ERROR(kMsg, (std::string(name()) + ": thread " + std::to_string(t) +
+                                   "'s wide stack is full: node " + std::to_string(child[1].id) +
+                                   " does not fit its depth of " + std::to_string(m_cfg.stack_depth) +
+                                   " elements (subtree.stack_depth) at cycle " + std::to_string(m_clk.now()))
+                                      .c_str());
+            return;
+        }
         th.stack.push_back(child[1]);
         ++m_stats.stack_pushes;
         m_stats.max_stack_depth = std::max<unsigned>(m_stats.max_stack_depth, th.stack.size());

@@ -132,15 +132,26 @@ hw::HwConfig level_config(const Options& o, hw::Fidelity f) {
 // `platform` (its build is moved into the outcome). Errors come back as the
 // exit code and message the command prints, so that a level run in a child
 // process (--fidelity both) fails as it would in the parent.
+// The frames of a level whose trees are not checked (the reference level's
+// child process): the same geometry, no per-frame callback.
+vp::FrameSource geometry_only(vp::FrameSource s) {
+    s.on_tree = {};
+    return s;
+}
+
 report::LevelOutcome run_hw_level(const scenes::Scene& scene, const Options& o, hw::Fidelity f, bool first,
                                   trace::TraceWriter* tracer, report::Progress* progress,
                                   const vp::FrameSource& frames, vp::PlatformResult* platform = nullptr) {
     report::LevelOutcome out;
     try {
-        vp::PlatformResult p = vp::run_platform(scene, level_config(o, f),
-                                                first && o.cfg.traversal_enabled ? &o.traversal : nullptr, tracer,
+        // Every level builds every frame, so each frame's error is known; from
+        // the second frame on the builds overlap the traversal of an earlier
+        // tree, so then every level runs it too (only the first level's is reported).
+        const bool traverse = o.cfg.traversal_enabled && (first || frames.count > 1);
+        vp::PlatformResult p = vp::run_platform(scene, level_config(o, f), traverse ? &o.traversal : nullptr, tracer,
                                                 tracer, {}, frames, progress);
         out.build = std::move(p.build);
+        out.build.report.frame_cycles = p.frame_cycles;
         if (platform) *platform = std::move(p);
     } catch (const std::invalid_argument& e) {
         out.exit_code = 2;
@@ -254,7 +265,7 @@ int run(const Options& o) {
         // process beside the first, so the run takes the slower level's time.
         std::unique_ptr<cli::ChildProcess> second;
         if (runs.size() > 1) {
-            auto work = [&] { return report::encode_level(run_hw_level(scene, o, runs[1], false, nullptr, nullptr, vp::FrameSource{})); };
+            auto work = [&] { return report::encode_level(run_hw_level(scene, o, runs[1], false, nullptr, nullptr, geometry_only(frame_log.source()))); };
             auto start = [&] {
                 second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(runs[1]) + " level", work);
             };

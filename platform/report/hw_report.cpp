@@ -12,6 +12,11 @@ namespace bvh::report {
 
 namespace {
 double mb(uint64_t b) { return double(b) / 1e6; }
+double ms_of(const hw::HwReport& r, uint64_t cycles) { return double(cycles) * r.config.subtree.clock_period_ns * 1e-6; }
+// Every frame's cycles of a level; a report without them has its one build.
+std::vector<uint64_t> frames_of(const hw::HwReport& r) {
+    return r.frame_cycles.empty() ? std::vector<uint64_t>{r.cycles} : r.frame_cycles;
+}
 nlohmann::json ddr_json(const mem::DdrTiming& d) {
     return {{"cl", d.cl},       {"cwl", d.cwl},   {"trcd", d.trcd},   {"trp", d.trp},
             {"tras", d.tras},   {"trc", d.trc},   {"trrd", d.trrd},   {"tfaw", d.tfaw},
@@ -107,6 +112,22 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
         << " %, busiest " << 100.0 * r.busiest_buffer_port_activity << " % (paper: every FP-core class and port within 20 %)\n";
     print_cost(out, r);
     print_fidelity_rows(out, levels);
+    const hw::HwReport* d = detailed_level(levels);
+    // Every frame compared, not only the first (issue 9 item 6): a later frame
+    // overlaps the traversal of an earlier tree, so its error can differ.
+    if (d && frames_of(*d).size() > 1)
+        for (const auto& l : levels) {
+            if (&l == d) continue;
+            const std::vector<uint64_t> f = frames_of(l), fd = frames_of(*d);
+            for (std::size_t k = 0; k < f.size() && k < fd.size(); ++k) {
+                const int64_t diff = int64_t(f[k]) - int64_t(fd[k]);
+                row(out, k ? "" : "fidelity by frame")
+                    << "frame " << k + 1 << ": " << to_string(l.config.subtree.fidelity) << " " << f[k] << ", detailed "
+                    << fd[k] << " cycles; error " << std::showpos << diff << std::noshowpos << " cycles ("
+                    << (diff > 0 ? "+" : "") << figure(ms_of(l, f[k]) - ms_of(*d, fd[k]), 3) << " ms), "
+                    << std::showpos << std::setprecision(3) << cycle_error_percent(f[k], fd[k]) << std::noshowpos << " %\n";
+            }
+        }
     out << std::defaultfloat;
 }
 
@@ -187,6 +208,22 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
         j["cost"] = cost_json(r);
         j["not_elaborated"] = r.left_out;
         if (const auto e = error_vs_detailed(r, levels)) j["error_percent_vs_detailed"] = *e;
+        const hw::HwReport* d = detailed_level(levels);
+        // Every frame (START to interrupt); beside the detailed level, each one's error.
+        const std::vector<uint64_t> f = frames_of(r);
+        j["frames"] = nlohmann::json::array();
+        for (std::size_t k = 0; k < f.size(); ++k) {
+            nlohmann::json fj{{"frame", k + 1}, {"cycles", f[k]}, {"milliseconds", ms_of(r, f[k])}};
+            if (d && &r != d && k < frames_of(*d).size()) {
+                const uint64_t fd = frames_of(*d)[k];
+                fj["detailed_cycles"] = fd;
+                fj["detailed_milliseconds"] = ms_of(*d, fd);
+                fj["error_cycles"] = int64_t(f[k]) - int64_t(fd);
+                fj["error_milliseconds"] = ms_of(r, f[k]) - ms_of(*d, fd);
+                fj["error_percent"] = cycle_error_percent(f[k], fd);
+            }
+            j["frames"].push_back(std::move(fj));
+        }
         out.push_back(std::move(j));
     }
     return out;

@@ -9,6 +9,7 @@
 #include "scenes/gltf_loader.h"
 #include "subtree/control_timing.h"
 #include "subtree/subtree_run.h"
+#include "sc_report_hook.h"
 
 #include <gtest/gtest.h>
 
@@ -203,6 +204,7 @@ TEST(SubtreeControl, OneThreadUsesOnlyTheStack) {
 // exhausted stack fails by name). One thread on 8192 primitives needs at least
 // 11 elements; a stack of 4 stops the build, naming the thread and the key.
 TEST(SubtreeControl, AFullStackStopsTheBuildByName) {
+    test::expect_sc_reports("bvh/main_control");
     for (hw::Fidelity f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) {
         hw::SubtreeConfig c = config(4, 1, 16, f, kCapacity);
         c.stack_depth = 4;
@@ -222,6 +224,7 @@ TEST(SubtreeControl, AFullStackStopsTheBuildByName) {
 // exponentially spread area-overflow, whole in one subtree builder), with one
 // thread too; a depth one short of what it used fails.
 TEST(SubtreeControl, TheDefaultStackHoldsTheDeepestBuiltinScene) {
+    test::expect_sc_reports("bvh/main_control");  // one element less than the scene needs fails by name
     const scenes::Scene s = scenes::load_scene("area-overflow");
     const auto prims = core::make_prim_refs(s.vertices, s.indices);
     for (unsigned T : {8u, 1u}) {

@@ -1,6 +1,7 @@
 // The whole builder (upper builder over RAM pairs, DRAM channels, S subtree
 // builders, tree writer) against the reference builder, the tree read back
 // from DRAM; and its traffic and timing held to inequalities.
+#include "sc_report_hook.h"
 #include "core/bvh_validate.h"
 #include "core/canonical_tree.h"
 #include "core/reference_builder.h"
@@ -366,6 +367,7 @@ TEST(HwErrors, BadCountsNameTheParameter) {
 // The upper builder's stack has a depth too: a low hand-off threshold makes
 // the upper levels deep enough to need more than one element.
 TEST(HwErrors, AFullUpperStackStopsTheBuildByName) {
+    test::expect_sc_reports("bvh/upper_control");
     const auto prims = prims_of("random-soup");
     hw::HwConfig c = config(2, 2, hw::Fidelity::transaction);
     c.handoff_threshold = 256;

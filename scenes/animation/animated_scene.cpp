@@ -152,41 +152,39 @@ AnimatedScene make(gltf::LoadedModel loaded, const std::string& wanted, std::vec
     return AnimatedScene(std::move(loaded.scene), name, end, [ev](double t, std::vector<glm::vec3>& out) { (*ev)(t, out); });
 }
 
-}  // namespace
-
-AnimatedScene load_animated_gltf(const std::string& path, const std::string& animation,
-                                 std::vector<std::string>* warnings, const LoadOptions& options) {
-    std::vector<std::string> ignored;  // the static loader's "skinning ignored" warnings do not apply here
-    gltf::LoadedModel loaded = gltf::load_model(path, &ignored, options);
+// The loaded model's animation, its errors named after `source` (a path or a
+// name). The static loader's "skinning ignored" and "targets ignored" warnings
+// do not apply here: this loader animates them.
+AnimatedScene animate(gltf::LoadedModel loaded, const std::vector<std::string>& load_warnings, const std::string& source,
+                      const std::string& animation, std::vector<std::string>* warnings) {
     if (warnings)
-        for (const auto& w : ignored)
+        for (const auto& w : load_warnings)
             if (w.find("skinning ignored") == std::string::npos && w.find("targets ignored") == std::string::npos)
                 warnings->push_back(w);
     try {
         return make(std::move(loaded), animation, warnings);
     } catch (const gltf::Problem& p) {
-        throw SceneError(path + ": " + p.what);
+        throw SceneError(source + ": " + p.what);
     } catch (const std::bad_alloc&) {
-        throw SceneError(path + ": out of memory while reading the animation");
+        throw SceneError(source + ": out of memory while reading the animation");
     }
+}
+
+}  // namespace
+
+AnimatedScene load_animated_gltf(const std::string& path, const std::string& animation,
+                                 std::vector<std::string>* warnings, const LoadOptions& options) {
+    std::vector<std::string> load_warnings;
+    gltf::LoadedModel loaded = gltf::load_model(path, &load_warnings, options);
+    return animate(std::move(loaded), load_warnings, path, animation, warnings);
 }
 
 AnimatedScene load_animated_gltf_from_memory(const void* data, std::size_t size, const std::string& name,
                                              const std::string& animation, std::vector<std::string>* warnings,
                                              const LoadOptions& options) {
-    std::vector<std::string> ignored;
-    gltf::LoadedModel loaded = gltf::load_model_from_memory(data, size, name, &ignored, options);
-    if (warnings)
-        for (const auto& w : ignored)
-            if (w.find("skinning ignored") == std::string::npos && w.find("targets ignored") == std::string::npos)
-                warnings->push_back(w);
-    try {
-        return make(std::move(loaded), animation, warnings);
-    } catch (const gltf::Problem& p) {
-        throw SceneError(name + ": " + p.what);
-    } catch (const std::bad_alloc&) {
-        throw SceneError(name + ": out of memory while reading the animation");
-    }
+    std::vector<std::string> load_warnings;
+    gltf::LoadedModel loaded = gltf::load_model_from_memory(data, size, name, &load_warnings, options);
+    return animate(std::move(loaded), load_warnings, name, animation, warnings);
 }
 
 }  // namespace bvh::scenes

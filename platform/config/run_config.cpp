@@ -305,6 +305,18 @@ json to_json(const RunConfig& c) {
     return j;
 }
 
+json group_json(const RunConfig& c, const std::string& group, const std::vector<std::string>& keys) {
+    const json all = to_json(c);
+    if (!all.contains(group) || !all[group].is_object()) throw std::logic_error("no configuration group " + group);
+    if (keys.empty()) return all[group];
+    json out = json::object();
+    for (const std::string& k : keys) {
+        if (!all[group].contains(k)) throw std::logic_error("no configuration key " + group + "." + k);
+        out[k] = all[group][k];
+    }
+    return out;
+}
+
 RunConfig from_json(const json& j, RunConfig base) {
     read(j, "", base);
     const auto problems = base.problems();

@@ -38,6 +38,12 @@ public:
 };
 
 nlohmann::json to_json(const RunConfig& c);
+// One group of to_json's document ("upper", "dram", "subtree", "build"), from
+// the same field table, so a report's configuration block writes the keys and
+// values --print-config does. `keys` picks some of the group's keys (all of
+// them when empty); a key not in the group is a programming error
+// (std::logic_error).
+nlohmann::json group_json(const RunConfig& c, const std::string& group, const std::vector<std::string>& keys = {});
 // Reads the keys present in `j` over `base`. Unknown keys, wrong types and
 // out-of-range values throw ConfigError naming the key (e.g. "upper.ram_pairs").
 RunConfig from_json(const nlohmann::json& j, RunConfig base = {});

@@ -1,5 +1,6 @@
 #include "report/build_report.h"
 
+#include "config/run_config.h"
 #include "report/format.h"
 
 #include <iomanip>
@@ -41,8 +42,10 @@ nlohmann::json BuildReport::to_json() const {
     j["scene"] = scene;
     j["triangles"] = triangles;
     j["builder"] = builder;
-    j["params"] = {{"bins", params.bins}, {"max_leaf", params.max_leaf}, {"k_t", params.k_t},
-                   {"k_i", params.k_i}};
+    // The build group of run_config's field table: the keys and values --print-config writes.
+    config::RunConfig rc;
+    rc.hw.subtree.build = params;
+    j["params"] = config::group_json(rc, "build");
     j["tree"] = {{"nodes", tree.nodes},
                  {"inner_nodes", tree.inner_nodes},
                  {"leaves", tree.leaves},

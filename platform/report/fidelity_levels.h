@@ -1,11 +1,13 @@
 // The fidelity levels of one run, written once for the subtree builder's and
 // the whole builder's reports: which run is the detailed level (the accuracy
 // reference), each other level's cycle error against it, and the summary's
-// `fidelity` rows.
+// `fidelity` rows, and the keys every level's JSON has.
 #pragma once
 
 #include "report/format.h"
 #include "upper/hw_run.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <iomanip>
@@ -47,6 +49,25 @@ void print_fidelity_rows(std::ostream& out, const std::vector<Report>& levels) {
             out << "error " << std::showpos << std::setprecision(3) << *e << std::noshowpos << " % vs detailed, ";
         out << "host " << figure(l.host_seconds, 2) << " s\n";
     }
+}
+
+// The JSON array of the levels: each level's fidelity, cycles, milliseconds,
+// host time and error against the detailed level are written here; `add_own`
+// (const Report&, nlohmann::json&) adds the report's own keys.
+template <class Report, class AddOwn>
+nlohmann::json levels_json(const std::vector<Report>& levels, AddOwn add_own) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& r : levels) {
+        nlohmann::json j;
+        j["fidelity"] = to_string(fidelity_of(r));
+        j["cycles"] = r.cycles;
+        j["milliseconds"] = r.milliseconds;
+        j["host_seconds"] = r.host_seconds;
+        if (const auto e = error_vs_detailed(r, levels)) j["error_percent_vs_detailed"] = *e;
+        add_own(r, j);
+        out.push_back(std::move(j));
+    }
+    return out;
 }
 
 }  // namespace bvh::report

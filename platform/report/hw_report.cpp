@@ -1,9 +1,11 @@
 #include "report/hw_report.h"
 
+#include "config/run_config.h"
 #include "cost/area_model.h"
 #include "report/cost_report.h"
 #include "report/fidelity_levels.h"
 #include "report/format.h"
+#include "report/stat_table.h"
 
 #include <iomanip>
 #include <ostream>
@@ -17,13 +19,29 @@ double ms_of(const hw::HwReport& r, uint64_t cycles) { return double(cycles) * r
 std::vector<uint64_t> frames_of(const hw::HwReport& r) {
     return r.frame_cycles.empty() ? std::vector<uint64_t>{r.cycles} : r.frame_cycles;
 }
-nlohmann::json ddr_json(const mem::DdrTiming& d) {
-    return {{"cl", d.cl},       {"cwl", d.cwl},   {"trcd", d.trcd},   {"trp", d.trp},
-            {"tras", d.tras},   {"trc", d.trc},   {"trrd", d.trrd},   {"tfaw", d.tfaw},
-            {"tccd", d.tccd},   {"twr", d.twr},   {"twtr", d.twtr},   {"trtp", d.trtp},
-            {"trtw", d.trtw},   {"trefi", d.trefi}, {"trfc", d.trfc}, {"burst_length", d.burst_length},
-            {"banks", d.banks}, {"columns", d.columns}, {"queue_depth", d.queue_depth}};
+// The configuration block from run_config's field table, so its keys and
+// values are those --print-config writes; the keys of the upper and subtree
+// groups are those this block has had since it was written.
+nlohmann::json config_json(const hw::HwConfig& c) {
+    config::RunConfig rc;
+    rc.hw = c;
+    nlohmann::json j = config::group_json(rc, "upper",
+                                          {"ram_pairs", "subtree_builders", "handoff_threshold", "prim_record_bytes",
+                                           "quantum_cycles", "read_ahead_bursts", "tree_channel"});
+    j["handoff_threshold"] = c.threshold();  // the one in effect: 0 stands for the subtree builders' capacity
+    j["dram"] = config::group_json(rc, "dram");
+    j["subtree"] = config::group_json(rc, "subtree", {"partitioning_units", "threads", "buffer_capacity", "clock_period_ns"});
+    return j;
 }
+using R = hw::HwReport;
+// The upper builder's counts as the summary's "upper builder" row lists them
+// and the JSON's "upper" block holds them: its work, then its stalls.
+const Count<R> kUpperWork[] = {{"inner_nodes", &R::upper_inner_nodes, "nodes split"},
+                               {"handoffs", &R::handoffs, "subtrees handed off"},
+                               {"oversize_leaves", &R::upper_oversize_leaves, "oversize leaves"}};
+const Count<R> kUpperStalls[] = {{"idle_wait_cycles", &R::upper_idle_wait_cycles, "cycles for an idle subtree builder"},
+                                 {"sah_wait_cycles", &R::upper_sah_wait_cycles, "for splits"},
+                                 {"dram_stall_cycles", &R::upper_dram_stall_cycles, "unit-cycles for DRAM data"}};
 nlohmann::json commands_json(const mem::DramCommandCounts& k) {
     return {{"activates", k.activates},
             {"precharges", k.precharges},
@@ -76,11 +94,9 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
     row(out, "DRAM footprint") << figure(mb(r.footprint_bytes), 2) << " MB peak, tree excluded ("
                                << std::setprecision(2) << (r.scene_bytes ? double(r.footprint_bytes) / r.scene_bytes : 0.0)
                                << "x the scene's " << figure(mb(r.scene_bytes), 2) << " MB); tree " << figure(mb(r.tree_bytes), 2) << " MB\n";
-    row(out, "upper builder") << r.upper_inner_nodes << " nodes split, " << r.handoffs << " subtrees handed off, "
-                              << r.upper_oversize_leaves << " oversize leaves; activity " << std::setprecision(1)
-                              << 100.0 * r.upper_pu_activity << " %; stalls: " << r.upper_idle_wait_cycles
-                              << " cycles for an idle subtree builder, " << r.upper_sah_wait_cycles << " for splits, "
-                              << r.upper_dram_stall_cycles << " unit-cycles for DRAM data\n";
+    print_counts(row(out, "upper builder"), r, kUpperWork)
+        << "; activity " << std::setprecision(1) << 100.0 * r.upper_pu_activity << " %; stalls: ";
+    print_counts(out, r, kUpperStalls) << '\n';
     const auto pct = [&r](uint64_t c) { return r.cycles ? 100.0 * double(c) / double(r.cycles) : 0.0; };
     row(out, "phases") << "upper levels " << r.phase_upper_cycles << " cycles (" << std::setprecision(1)
                        << pct(r.phase_upper_cycles) << " %), parallel " << r.phase_parallel_cycles << " ("
@@ -132,34 +148,8 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
 }
 
 nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& r : levels) {
-        const hw::HwConfig& c = r.config;
-        nlohmann::json j;
-        j["fidelity"] = to_string(c.subtree.fidelity);
-        j["config"] = {{"ram_pairs", c.ram_pairs},
-                       {"subtree_builders", c.subtree_builders},
-                       {"handoff_threshold", c.threshold()},
-                       {"prim_record_bytes", c.prim_record_bytes},
-                       {"quantum_cycles", c.quantum_cycles},
-                       {"read_ahead_bursts", c.read_ahead_bursts},
-                       {"tree_channel", c.tree_channel},
-                       {"dram",
-                        {{"model", mem::to_string(c.dram.model)},
-                         {"bytes_per_cycle", c.dram.bytes_per_cycle},
-                         {"clock_period_ns", c.dram.clock_period_ns},
-                         {"latency_cycles", c.dram.latency_cycles},
-                         {"burst_words", c.dram.burst_words},
-                         {"turnaround_cycles", c.dram.turnaround_cycles},
-                         {"size_bytes", c.dram.size_bytes},
-                         {"ddr", ddr_json(c.dram.ddr)}}},
-                       {"subtree",
-                        {{"partitioning_units", c.subtree.partitioning_units},
-                         {"threads", c.subtree.threads},
-                         {"buffer_capacity", c.subtree.buffer_capacity},
-                         {"clock_period_ns", c.subtree.clock_period_ns}}}};
-        j["cycles"] = r.cycles;
-        j["milliseconds"] = r.milliseconds;
+    return levels_json(levels, [&levels](const hw::HwReport& r, nlohmann::json& j) {
+        j["config"] = config_json(r.config);
         j["dram"] = {{"bytes_read", r.bytes_read},
                      {"bytes_written", r.bytes_written},
                      {"footprint_bytes", r.footprint_bytes},
@@ -176,15 +166,11 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
                                              {"commands", commands_json(ch.commands)}});
         for (const auto& i : r.initiators)
             j["dram"]["initiators"].push_back({{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
-        j["upper"] = {{"inner_nodes", r.upper_inner_nodes},
-                      {"handoffs", r.handoffs},
-                      {"oversize_leaves", r.upper_oversize_leaves},
-                      {"centre_fallbacks", r.upper_centre_fallbacks},
-                      {"idle_wait_cycles", r.upper_idle_wait_cycles},
-                      {"sah_wait_cycles", r.upper_sah_wait_cycles},
-                      {"dram_stall_cycles", r.upper_dram_stall_cycles},
-                      {"activity", r.upper_pu_activity},
-                      {"finish_cycle", r.upper_finish_cycle}};
+        j["upper"] = counts_json(r, kUpperWork);
+        add_counts(j["upper"], r, kUpperStalls);
+        j["upper"]["centre_fallbacks"] = r.upper_centre_fallbacks;
+        j["upper"]["activity"] = r.upper_pu_activity;
+        j["upper"]["finish_cycle"] = r.upper_finish_cycle;
         j["bottleneck"] = {{"phases",
                             {{"upper_levels_cycles", r.phase_upper_cycles},
                              {"parallel_cycles", r.phase_parallel_cycles},
@@ -204,10 +190,8 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
                                                          {"paper", "within 20 % (4.6.3)"}};
         for (const auto& u : r.subtree_units)
             j["subtree_builders"]["units"][u.unit] = {{"instances", u.instances}, {"busy_cycles", u.busy_cycles}, {"activity", u.activity}};
-        j["host_seconds"] = r.host_seconds;
         j["cost"] = cost_json(r);
         j["not_elaborated"] = r.left_out;
-        if (const auto e = error_vs_detailed(r, levels)) j["error_percent_vs_detailed"] = *e;
         const hw::HwReport* d = detailed_level(levels);
         // Every frame (START to interrupt); beside the detailed level, each one's error.
         const std::vector<uint64_t> f = frames_of(r);
@@ -224,9 +208,7 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
             }
             j["frames"].push_back(std::move(fj));
         }
-        out.push_back(std::move(j));
-    }
-    return out;
+    });
 }
 
 void print_traversal(std::ostream& out, const vp::TraversalReport& t) {

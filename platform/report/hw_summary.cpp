@@ -1,12 +1,41 @@
 #include "report/hw_summary.h"
 
 #include "report/fidelity_levels.h"
+#include "config/run_config.h"
 #include "report/format.h"
+#include "report/stat_table.h"
 
 #include <iomanip>
 #include <ostream>
 
 namespace bvh::report {
+
+namespace {
+using R = hw::SubtreeReport;
+// The jobs by kind, in the summary's order.
+const Count<R> kJobs[] = {{"partition", &R::jobs_partition, "partition"},
+                          {"leaf", &R::jobs_leaf, "leaf"},
+                          {"setup", &R::jobs_setup, "setup"},
+                          {"rebin", &R::jobs_rebin, "re-bin"}};
+// The counts written at the top level of a level's JSON as they are.
+const Count<R> kTopCounts[] = {{"load_cycles", &R::load_cycles},
+                               {"setup_done_cycle", &R::setup_done_cycle},
+                               {"sah_wait_cycles", &R::sah_wait_cycles},
+                               {"switch_cycles", &R::switch_cycles},
+                               {"nodes", &R::nodes},
+                               {"leaves", &R::leaves},
+                               {"oversize_leaves", &R::oversize_leaves},
+                               {"centre_fallbacks", &R::centre_fallbacks},
+                               {"prim_visits", &R::prim_visits},
+                               {"tree_bytes", &R::tree_bytes}};
+// The configuration keys of the subtree group a level's JSON has had since it
+// was written; values from run_config's field table, as --print-config gives them.
+const std::vector<std::string> kConfigKeys = {"partitioning_units",     "threads",
+                                              "buffer_capacity",        "clock_period_ns",
+                                              "buffer_latency_cycles",  "binning_latency_cycles",
+                                              "sah_eval_latency_cycles", "thread_switch_cycles",
+                                              "load_prims_per_cycle",   "fifo_depth"};
+}  // namespace
 
 void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& levels) {
     if (levels.empty()) return;
@@ -36,37 +65,20 @@ void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& leve
                         << " stack pushes (deepest " << r.max_stack_depth << ")\n";
     row(out, "primitive buffers") << r.buffer_reads << " reads, " << r.buffer_writes << " writes (busiest port "
                                   << r.max_port_accesses << ")\n";
-    row(out, "jobs") << r.jobs_partition << " partition, " << r.jobs_leaf << " leaf, " << r.jobs_setup
-                     << " setup, " << r.jobs_rebin << " re-bin\n";
+    print_counts(row(out, "jobs"), r, kJobs) << '\n';
     row(out, "tree output") << r.nodes << " nodes (" << r.leaves << " leaves), " << r.tree_bytes << " bytes\n";
     print_fidelity_rows(out, levels);
     out << std::defaultfloat;
 }
 
 nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& r : levels) {
-        const hw::SubtreeConfig& c = r.config;
-        nlohmann::json j;
-        j["fidelity"] = to_string(c.fidelity);
-        j["config"] = {{"partitioning_units", c.partitioning_units},
-                       {"threads", c.threads},
-                       {"buffer_capacity", c.buffer_capacity},
-                       {"clock_period_ns", c.clock_period_ns},
-                       {"buffer_latency_cycles", c.buffer_latency_cycles},
-                       {"binning_latency_cycles", c.binning_latency_cycles},
-                       {"sah_eval_latency_cycles", c.sah_eval_latency_cycles},
-                       {"thread_switch_cycles", c.thread_switch_cycles},
-                       {"load_prims_per_cycle", c.load_prims_per_cycle},
-                       {"fifo_depth", c.fifo_depth}};
-        j["cycles"] = r.cycles;
-        j["milliseconds"] = r.milliseconds;
-        j["load_cycles"] = r.load_cycles;
-        j["setup_done_cycle"] = r.setup_done_cycle;
+    return levels_json(levels, [](const hw::SubtreeReport& r, nlohmann::json& j) {
+        config::RunConfig rc;
+        rc.hw.subtree = r.config;
+        j["config"] = config::group_json(rc, "subtree", kConfigKeys);
+        add_counts(j, r, kTopCounts);
         for (const auto& u : r.units)
             j["units"][u.unit] = {{"instances", u.instances}, {"busy_cycles", u.busy_cycles}, {"activity", u.activity}};
-        j["sah_wait_cycles"] = r.sah_wait_cycles;
-        j["switch_cycles"] = r.switch_cycles;
         j["threads"] = {{"mean_active", r.mean_active_threads},
                         {"max_active", r.max_active_threads},
                         {"spawned", r.threads_spawned},
@@ -79,18 +91,8 @@ nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels) {
         for (const auto& [cycle, n] : r.occupancy) occ.push_back({cycle, n});
         j["thread_occupancy"] = std::move(occ);
         j["buffers"] = {{"reads", r.buffer_reads}, {"writes", r.buffer_writes}, {"busiest_port", r.max_port_accesses}};
-        j["jobs"] = {{"setup", r.jobs_setup}, {"partition", r.jobs_partition}, {"rebin", r.jobs_rebin}, {"leaf", r.jobs_leaf}};
-        j["nodes"] = r.nodes;
-        j["leaves"] = r.leaves;
-        j["oversize_leaves"] = r.oversize_leaves;
-        j["centre_fallbacks"] = r.centre_fallbacks;
-        j["prim_visits"] = r.prim_visits;
-        j["tree_bytes"] = r.tree_bytes;
-        j["host_seconds"] = r.host_seconds;
-        if (const auto e = error_vs_detailed(r, levels)) j["error_percent_vs_detailed"] = *e;
-        out.push_back(std::move(j));
-    }
-    return out;
+        j["jobs"] = counts_json(r, kJobs);
+    });
 }
 
 }  // namespace bvh::report

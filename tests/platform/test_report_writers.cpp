@@ -1,11 +1,14 @@
 // The report writers' fidelity rows and errors (report/fidelity_levels.h), as
 // the subtree builder's and the whole builder's summaries and JSON write them.
+#include "config/run_config.h"
+#include "report/build_report.h"
 #include "report/fidelity_levels.h"
 #include "report/hw_report.h"
 #include "report/hw_summary.h"
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <sstream>
 
 using namespace bvh;
@@ -70,4 +73,146 @@ TEST(FidelityLevels, JsonHasTheErrorOnlyBesideTheDetailedLevel) {
     EXPECT_EQ(j[1]["fidelity"], "detailed");
     EXPECT_FALSE(j[1].contains("error_percent_vs_detailed"));
     EXPECT_EQ(j[1]["cycles"], 1000u);
+}
+
+namespace {
+
+std::set<std::string> keys_of(const nlohmann::json& j) {
+    std::set<std::string> out;
+    for (const auto& [k, v] : j.items()) out.insert(k);
+    return out;
+}
+
+// A configuration unlike the default in every group the reports write.
+config::RunConfig unusual_config() {
+    config::RunConfig rc;
+    rc.hw.ram_pairs = 3;
+    rc.hw.subtree_builders = 5;
+    rc.hw.handoff_threshold = 0;  // stands for the capacity
+    rc.hw.quantum_cycles = 77;
+    rc.hw.dram.model = mem::DramModel::simple;
+    rc.hw.dram.ddr.cl = 13;
+    rc.hw.dram.size_bytes = 123456789;
+    rc.hw.subtree.partitioning_units = 6;
+    rc.hw.subtree.threads = 3;
+    rc.hw.subtree.clock_period_ns = 1.25;
+    rc.hw.subtree.fifo_depth = 9;
+    rc.hw.subtree.build.bins = 24;
+    rc.hw.subtree.build.k_t = 0.5f;
+    return rc;
+}
+
+}  // namespace
+
+// The configuration blocks of the reports are written from run_config's field
+// table: each key has the value --print-config (config::to_json) gives it, and
+// each block has exactly the keys it had before the table was used (issue 14).
+TEST(ReportConfig, HwBlockIsPrintConfigsValues) {
+    const config::RunConfig rc = unusual_config();
+    const nlohmann::json printed = config::to_json(rc);
+    hw::HwReport r;
+    r.config = rc.hw;
+    const nlohmann::json block = report::hw_json({r})[0]["config"];
+    EXPECT_EQ(keys_of(block), (std::set<std::string>{"ram_pairs", "subtree_builders", "handoff_threshold",
+                                                      "prim_record_bytes", "quantum_cycles", "read_ahead_bursts",
+                                                      "tree_channel", "dram", "subtree"}));
+    EXPECT_EQ(block["dram"], printed["dram"]);
+    EXPECT_EQ(keys_of(block["dram"]["ddr"]).size(), 19u);
+    for (const auto& [k, v] : block.items()) {
+        if (k == "dram" || k == "subtree" || k == "handoff_threshold") continue;
+        EXPECT_EQ(v, printed["upper"][k]) << k;
+    }
+    // The threshold in effect: 0 is written as the subtree builders' capacity.
+    EXPECT_EQ(printed["upper"]["handoff_threshold"], 0u);
+    EXPECT_EQ(block["handoff_threshold"], rc.hw.subtree.capacity());
+    EXPECT_EQ(keys_of(block["subtree"]),
+              (std::set<std::string>{"partitioning_units", "threads", "buffer_capacity", "clock_period_ns"}));
+    for (const auto& [k, v] : block["subtree"].items()) EXPECT_EQ(v, printed["subtree"][k]) << k;
+    EXPECT_EQ(block["subtree"]["clock_period_ns"], 1.25);
+}
+
+TEST(ReportConfig, SubtreeBlockIsPrintConfigsValues) {
+    const config::RunConfig rc = unusual_config();
+    const nlohmann::json printed = config::to_json(rc);
+    hw::SubtreeReport r;
+    r.config = rc.hw.subtree;
+    const nlohmann::json block = report::subtree_json({r})[0]["config"];
+    EXPECT_EQ(keys_of(block), (std::set<std::string>{"partitioning_units", "threads", "buffer_capacity",
+                                                      "clock_period_ns", "buffer_latency_cycles",
+                                                      "binning_latency_cycles", "sah_eval_latency_cycles",
+                                                      "thread_switch_cycles", "load_prims_per_cycle", "fifo_depth"}));
+    for (const auto& [k, v] : block.items()) EXPECT_EQ(v, printed["subtree"][k]) << k;
+    EXPECT_EQ(block["fifo_depth"], 9u);
+}
+
+TEST(ReportConfig, BuildParamsArePrintConfigsBuildGroup) {
+    const config::RunConfig rc = unusual_config();
+    report::BuildReport b;
+    b.params = rc.hw.subtree.build;
+    const nlohmann::json params = b.to_json()["params"];
+    EXPECT_EQ(params, config::to_json(rc)["build"]);
+    EXPECT_EQ(keys_of(params), (std::set<std::string>{"bins", "max_leaf", "k_t", "k_i"}));
+    EXPECT_EQ(params["bins"], 24u);
+}
+
+TEST(ReportConfig, GroupJsonRefusesWhatTheTableDoesNotHave) {
+    const config::RunConfig rc;
+    EXPECT_THROW(config::group_json(rc, "nonesuch"), std::logic_error);
+    EXPECT_THROW(config::group_json(rc, "builder"), std::logic_error);  // a key, not a group
+    EXPECT_THROW(config::group_json(rc, "upper", {"ram_pairs", "nonesuch"}), std::logic_error);
+    EXPECT_EQ(config::group_json(rc, "upper", {"ram_pairs"}), (nlohmann::json{{"ram_pairs", 2u}}));
+}
+
+// The jobs row of the summary and the JSON's jobs block come from one table.
+TEST(ReportStatistics, SubtreeJobsInTheSummaryAndTheJson) {
+    hw::SubtreeReport r;
+    r.jobs_partition = 5;
+    r.jobs_leaf = 3;
+    r.jobs_setup = 1;
+    r.jobs_rebin = 2;
+    r.nodes = 11;
+    r.tree_bytes = 640;
+    std::ostringstream out;
+    report::print_subtree(out, {r});
+    EXPECT_NE(out.str().find("  jobs                5 partition, 3 leaf, 1 setup, 2 re-bin\n"), std::string::npos)
+        << out.str();
+    const nlohmann::json j = report::subtree_json({r})[0];
+    EXPECT_EQ(j["jobs"], (nlohmann::json{{"partition", 5u}, {"leaf", 3u}, {"setup", 1u}, {"rebin", 2u}}));
+    EXPECT_EQ(j["nodes"], 11u);
+    EXPECT_EQ(j["tree_bytes"], 640u);
+    for (const char* k : {"load_cycles", "setup_done_cycle", "sah_wait_cycles", "switch_cycles", "leaves",
+                          "oversize_leaves", "centre_fallbacks", "prim_visits"})
+        EXPECT_EQ(j[k], 0u) << k;
+}
+
+// The upper builder's row of the summary and the JSON's upper block come from
+// the same tables.
+TEST(ReportStatistics, UpperBuilderInTheSummaryAndTheJson) {
+    hw::HwReport r;
+    r.upper_inner_nodes = 7;
+    r.handoffs = 8;
+    r.upper_oversize_leaves = 1;
+    r.upper_centre_fallbacks = 2;
+    r.upper_idle_wait_cycles = 30;
+    r.upper_sah_wait_cycles = 40;
+    r.upper_dram_stall_cycles = 50;
+    r.upper_finish_cycle = 900;
+    r.upper_pu_activity = 0.125;
+    std::ostringstream out;
+    report::print_hw(out, {r});
+    EXPECT_NE(out.str().find("  upper builder       7 nodes split, 8 subtrees handed off, 1 oversize leaves; "
+                             "activity 12.5 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
+                             "50 unit-cycles for DRAM data\n"),
+              std::string::npos)
+        << out.str();
+    const nlohmann::json j = report::hw_json({r})[0]["upper"];
+    EXPECT_EQ(j, (nlohmann::json{{"inner_nodes", 7u},
+                                 {"handoffs", 8u},
+                                 {"oversize_leaves", 1u},
+                                 {"centre_fallbacks", 2u},
+                                 {"idle_wait_cycles", 30u},
+                                 {"sah_wait_cycles", 40u},
+                                 {"dram_stall_cycles", 50u},
+                                 {"activity", 0.125},
+                                 {"finish_cycle", 900u}}));
 }

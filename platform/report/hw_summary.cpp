@@ -17,6 +17,12 @@ const Count<R> kJobs[] = {{"partition", &R::jobs_partition, "partition"},
                           {"leaf", &R::jobs_leaf, "leaf"},
                           {"setup", &R::jobs_setup, "setup"},
                           {"rebin", &R::jobs_rebin, "re-bin"}};
+// The threads' counts the summary's "threads" row lists, and those only the JSON has.
+const Count<R> kThreadCounts[] = {{"spawned", &R::threads_spawned, "spawned"},
+                                  {"stack_pushes", &R::stack_pushes, "stack pushes"}};
+const Count<R> kThreadJsonCounts[] = {{"stack_pops", &R::stack_pops},
+                                      {"control_busy_cycles", &R::control_busy_cycles},
+                                      {"control_wait_cycles", &R::control_wait_cycles}};
 // The counts written at the top level of a level's JSON as they are.
 const Count<R> kTopCounts[] = {{"load_cycles", &R::load_cycles},
                                {"setup_done_cycle", &R::setup_done_cycle},
@@ -61,8 +67,8 @@ void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& leve
                            << (r.cycles ? 100.0 * r.sah_wait_cycles / (double(r.cycles) * c.partitioning_units) : 0.0)
                            << " % of their cycles)\n";
     row(out, "threads") << "mean " << std::setprecision(2) << r.mean_active_threads << " active, max "
-                        << r.max_active_threads << "; " << r.threads_spawned << " spawned, " << r.stack_pushes
-                        << " stack pushes (deepest " << r.max_stack_depth << ")\n";
+                        << r.max_active_threads << "; ";
+    print_counts(out, r, kThreadCounts) << " (deepest " << r.max_stack_depth << ")\n";
     row(out, "primitive buffers") << r.buffer_reads << " reads, " << r.buffer_writes << " writes (busiest port "
                                   << r.max_port_accesses << ")\n";
     print_counts(row(out, "jobs"), r, kJobs) << '\n';
@@ -81,12 +87,9 @@ nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels) {
             j["units"][u.unit] = {{"instances", u.instances}, {"busy_cycles", u.busy_cycles}, {"activity", u.activity}};
         j["threads"] = {{"mean_active", r.mean_active_threads},
                         {"max_active", r.max_active_threads},
-                        {"spawned", r.threads_spawned},
-                        {"stack_pushes", r.stack_pushes},
-                        {"stack_pops", r.stack_pops},
-                        {"control_busy_cycles", r.control_busy_cycles},
-                        {"control_wait_cycles", r.control_wait_cycles},
                         {"max_stack_depth", r.max_stack_depth}};
+        add_counts(j["threads"], r, kThreadCounts);
+        add_counts(j["threads"], r, kThreadJsonCounts);
         nlohmann::json occ = nlohmann::json::array();
         for (const auto& [cycle, n] : r.occupancy) occ.push_back({cycle, n});
         j["thread_occupancy"] = std::move(occ);

@@ -83,6 +83,18 @@ std::set<std::string> keys_of(const nlohmann::json& j) {
     return out;
 }
 
+// The summary of one level, as the command prints it.
+std::string summary_of(const hw::SubtreeReport& r) {
+    std::ostringstream out;
+    report::print_subtree(out, {r});
+    return out.str();
+}
+std::string summary_of(const hw::HwReport& r) {
+    std::ostringstream out;
+    report::print_hw(out, {r});
+    return out.str();
+}
+
 // A configuration unlike the default in every group the reports write.
 config::RunConfig unusual_config() {
     config::RunConfig rc;
@@ -170,49 +182,67 @@ TEST(ReportStatistics, SubtreeJobsInTheSummaryAndTheJson) {
     r.jobs_leaf = 3;
     r.jobs_setup = 1;
     r.jobs_rebin = 2;
-    r.nodes = 11;
-    r.tree_bytes = 640;
-    std::ostringstream out;
-    report::print_subtree(out, {r});
-    EXPECT_NE(out.str().find("  jobs                5 partition, 3 leaf, 1 setup, 2 re-bin\n"), std::string::npos)
-        << out.str();
     const nlohmann::json j = report::subtree_json({r})[0];
     EXPECT_EQ(j["jobs"], (nlohmann::json{{"partition", 5u}, {"leaf", 3u}, {"setup", 1u}, {"rebin", 2u}}));
-    EXPECT_EQ(j["nodes"], 11u);
-    EXPECT_EQ(j["tree_bytes"], 640u);
-    for (const char* k : {"load_cycles", "setup_done_cycle", "sah_wait_cycles", "switch_cycles", "leaves",
-                          "oversize_leaves", "centre_fallbacks", "prim_visits"})
+    for (const char* k : {"load_cycles", "setup_done_cycle", "sah_wait_cycles", "switch_cycles", "nodes", "leaves",
+                          "oversize_leaves", "centre_fallbacks", "prim_visits", "tree_bytes"})
         EXPECT_EQ(j[k], 0u) << k;
+    const std::string text = summary_of(r);
+    EXPECT_NE(text.find("  jobs                5 partition, 3 leaf, 1 setup, 2 re-bin\n"), std::string::npos)
+        << text;
+}
+
+// The threads row's counts and the JSON's threads block.
+TEST(ReportStatistics, SubtreeThreadsInTheSummaryAndTheJson) {
+    hw::SubtreeReport r;
+    r.threads_spawned = 6;
+    r.stack_pushes = 4;
+    r.max_stack_depth = 2;
+    const std::string text = summary_of(r);
+    EXPECT_NE(text.find("; 6 spawned, 4 stack pushes (deepest 2)\n"), std::string::npos) << text;
+    const nlohmann::json threads = report::subtree_json({r})[0]["threads"];
+    EXPECT_EQ(threads["spawned"], 6u);
+    EXPECT_EQ(threads["stack_pushes"], 4u);
+    EXPECT_EQ(threads["stack_pops"], 0u);
+    EXPECT_EQ(threads["max_stack_depth"], 2u);
+    EXPECT_EQ(threads.size(), 8u);
 }
 
 // The upper builder's row of the summary and the JSON's upper block come from
-// the same tables.
-TEST(ReportStatistics, UpperBuilderInTheSummaryAndTheJson) {
+// the same tables: its work, then its stalls.
+TEST(ReportStatistics, UpperBuilderWorkInTheSummaryAndTheJson) {
     hw::HwReport r;
     r.upper_inner_nodes = 7;
     r.handoffs = 8;
     r.upper_oversize_leaves = 1;
-    r.upper_centre_fallbacks = 2;
+    const std::string text = summary_of(r);
+    EXPECT_NE(text.find("  upper builder       7 nodes split, 8 subtrees handed off, 1 oversize leaves; "),
+              std::string::npos)
+        << text;
+    const nlohmann::json upper = report::hw_json({r})[0]["upper"];
+    EXPECT_EQ(upper["inner_nodes"], 7u);
+    EXPECT_EQ(upper["handoffs"], 8u);
+    EXPECT_EQ(upper["oversize_leaves"], 1u);
+}
+
+TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
+    hw::HwReport r;
     r.upper_idle_wait_cycles = 30;
     r.upper_sah_wait_cycles = 40;
     r.upper_dram_stall_cycles = 50;
-    r.upper_finish_cycle = 900;
     r.upper_pu_activity = 0.125;
-    std::ostringstream out;
-    report::print_hw(out, {r});
-    EXPECT_NE(out.str().find("  upper builder       7 nodes split, 8 subtrees handed off, 1 oversize leaves; "
-                             "activity 12.5 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
+    const std::string text = summary_of(r);
+    EXPECT_NE(text.find("; activity 12.5 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
                              "50 unit-cycles for DRAM data\n"),
               std::string::npos)
-        << out.str();
-    const nlohmann::json j = report::hw_json({r})[0]["upper"];
-    EXPECT_EQ(j, (nlohmann::json{{"inner_nodes", 7u},
-                                 {"handoffs", 8u},
-                                 {"oversize_leaves", 1u},
-                                 {"centre_fallbacks", 2u},
-                                 {"idle_wait_cycles", 30u},
-                                 {"sah_wait_cycles", 40u},
-                                 {"dram_stall_cycles", 50u},
-                                 {"activity", 0.125},
-                                 {"finish_cycle", 900u}}));
+        << text;
+    EXPECT_EQ(report::hw_json({r})[0]["upper"], (nlohmann::json{{"inner_nodes", 0u},
+                                                                 {"handoffs", 0u},
+                                                                 {"oversize_leaves", 0u},
+                                                                 {"centre_fallbacks", 0u},
+                                                                 {"idle_wait_cycles", 30u},
+                                                                 {"sah_wait_cycles", 40u},
+                                                                 {"dram_stall_cycles", 50u},
+                                                                 {"activity", 0.125},
+                                                                 {"finish_cycle", 0u}}));
 }

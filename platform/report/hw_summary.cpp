@@ -1,7 +1,7 @@
 #include "report/hw_summary.h"
 
-#include "report/fidelity_levels.h"
 #include "config/run_config.h"
+#include "report/fidelity_levels.h"
 #include "report/format.h"
 #include "report/stat_table.h"
 

@@ -139,6 +139,21 @@ add_test(NAME cli.fidelity_every_frame_json
           "-DSAME_IN_B=hardware.0.frames.2.detailed_cycles=hardware.1.frames.2.cycles|hardware.0.frames.1.detailed_cycles=hardware.1.frames.1.cycles|hardware.0.frames.1.cycles=host.frame_cycles.1|hardware.0.frames.0.cycles=hardware.0.cycles"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/json_check.cmake)
 set_tests_properties(cli.fidelity_every_frame_json PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# The JSON's configuration blocks are --print-config's values for the same run
+# (issue 14: both are written from run_config's field table), with options and
+# a configuration file away from the defaults. Not subtree_builders: the report
+# has the builders elaborated (one for a scene that fits one), --print-config
+# those configured.
+file(WRITE ${out}/config_block.json "{\"dram\": {\"model\": \"simple\", \"ddr\": {\"cl\": 9}}, \"upper\": {\"quantum_cycles\": 300}, \"subtree\": {\"fifo_depth\": 3}}")
+set(config_block_args --config|${out}/config_block.json|--pairs|3|--pu|2|--handoff|1000|--bins|8|--kt|0.5)
+add_test(NAME cli.json_config_is_print_config
+  COMMAND ${CMAKE_COMMAND}
+          "-DCMD_A=$<TARGET_FILE:bvhsim>|few-prims|${config_block_args}|--fidelity|transaction|--no-sweep|--print-config"
+          "-DCMD_B=$<TARGET_FILE:bvhsim>|few-prims|${config_block_args}|--fidelity|transaction|--no-sweep|--json|${out}/config_block_run.json"
+          -DA_FROM_STDOUT=1 -DA=${out}/config_block_print.json -DB=${out}/config_block_run.json
+          "-DACROSS=dram=hardware.0.config.dram|build=params|upper.ram_pairs=hardware.0.config.ram_pairs|upper.handoff_threshold=hardware.0.config.handoff_threshold|upper.quantum_cycles=hardware.0.config.quantum_cycles|upper.prim_record_bytes=hardware.0.config.prim_record_bytes|upper.read_ahead_bursts=hardware.0.config.read_ahead_bursts|upper.tree_channel=hardware.0.config.tree_channel|subtree.partitioning_units=hardware.0.config.subtree.partitioning_units|subtree.threads=hardware.0.config.subtree.threads|subtree.buffer_capacity=hardware.0.config.subtree.buffer_capacity|subtree.clock_period_ns=hardware.0.config.subtree.clock_period_ns"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/json_check.cmake)
+set_tests_properties(cli.json_config_is_print_config PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 # A wide stack too shallow for the scene stops the run by name (exit 3), and
 # nothing is written (issue 9 item 25).
 file(WRITE ${out}/stack_depth_4.json "{\"subtree\": {\"stack_depth\": 4}}")

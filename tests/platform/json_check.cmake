@@ -1,7 +1,10 @@
 # Runs CMD_A and CMD_B ("|"-separated), which write the JSON documents A and B,
 # then checks: every dotted path in KEYS ("|"-separated, e.g. tree.prim_visits)
 # has the same value in A and B; every "x=y" in SAME_IN_B has path x equal to
-# path y within B. Array elements are numbered (hardware.0.cycles).
+# path y within B; every "x=y" in ACROSS has path x of A equal to path y of B
+# (objects compared whole). With A_FROM_STDOUT, A is what CMD_A prints (as
+# --print-config does) and is written to A. Array elements are numbered
+# (hardware.0.cycles).
 function(json_get out doc path)
   string(REPLACE "." ";" parts "${path}")
   string(JSON v ERROR_VARIABLE err GET "${doc}" ${parts})
@@ -17,6 +20,9 @@ foreach(which A B)
   execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${cmd}: exit ${rc}\n${out}${err}")
+  endif()
+  if(A_FROM_STDOUT AND which MATCHES "^A$")
+    file(WRITE "${A}" "${out}")
   endif()
   file(READ "${${which}}" doc_${which})
 endforeach()
@@ -40,4 +46,16 @@ foreach(p IN LISTS pairs)
     message(FATAL_ERROR "${B}: ${x} is ${vx}, ${y} is ${vy}")
   endif()
   message(STATUS "${x} = ${y} = ${vx}")
+endforeach()
+string(REPLACE "|" ";" across "${ACROSS}")
+foreach(p IN LISTS across)
+  string(REPLACE "=" ";" xy "${p}")
+  list(GET xy 0 x)
+  list(GET xy 1 y)
+  json_get(vx "${doc_A}" ${x})
+  json_get(vy "${doc_B}" ${y})
+  if(NOT vx STREQUAL vy)
+    message(FATAL_ERROR "${x} is ${vx} in ${A}, ${y} is ${vy} in ${B}")
+  endif()
+  message(STATUS "${x} in ${A} = ${y} in ${B} = ${vx}")
 endforeach()

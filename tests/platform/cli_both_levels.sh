@@ -27,6 +27,8 @@ def strip(level):
     level["dram"] = {k: v for k, v in level["dram"].items() if k != "platform_initiators"}  # the first level's only
     for k in ("host_seconds", "error_percent_vs_detailed"):
         level.pop(k, None)
+    # Each frame's comparison with the detailed level is there only beside it.
+    level["frames"] = [{k: v for k, v in f.items() if not k.startswith(("detailed_", "error_"))} for f in level["frames"]]
     return level
 hb = both["hardware"]
 assert len(hb) == 2 and hb[0]["fidelity"] == "transaction" and hb[1]["fidelity"] == "detailed", [h["fidelity"] for h in hb]

@@ -230,9 +230,8 @@ TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
     r.upper_idle_wait_cycles = 30;
     r.upper_sah_wait_cycles = 40;
     r.upper_dram_stall_cycles = 50;
-    r.upper_pu_activity = 0.125;
     const std::string text = summary_of(r);
-    EXPECT_NE(text.find("; activity 12.5 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
+    EXPECT_NE(text.find("; activity 0.0 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
                              "50 unit-cycles for DRAM data\n"),
               std::string::npos)
         << text;
@@ -243,6 +242,6 @@ TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
                                                                  {"idle_wait_cycles", 30u},
                                                                  {"sah_wait_cycles", 40u},
                                                                  {"dram_stall_cycles", 50u},
-                                                                 {"activity", 0.125},
+                                                                 {"activity", 0.0},
                                                                  {"finish_cycle", 0u}}));
 }

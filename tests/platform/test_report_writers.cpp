@@ -1,11 +1,14 @@
 // The report writers' fidelity rows and errors (report/fidelity_levels.h), as
 // the subtree builder's and the whole builder's summaries and JSON write them.
+#include "config/run_config.h"
+#include "report/build_report.h"
 #include "report/fidelity_levels.h"
 #include "report/hw_report.h"
 #include "report/hw_summary.h"
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <sstream>
 
 using namespace bvh;
@@ -70,4 +73,175 @@ TEST(FidelityLevels, JsonHasTheErrorOnlyBesideTheDetailedLevel) {
     EXPECT_EQ(j[1]["fidelity"], "detailed");
     EXPECT_FALSE(j[1].contains("error_percent_vs_detailed"));
     EXPECT_EQ(j[1]["cycles"], 1000u);
+}
+
+namespace {
+
+std::set<std::string> keys_of(const nlohmann::json& j) {
+    std::set<std::string> out;
+    for (const auto& [k, v] : j.items()) out.insert(k);
+    return out;
+}
+
+// The summary of one level, as the command prints it.
+std::string summary_of(const hw::SubtreeReport& r) {
+    std::ostringstream out;
+    report::print_subtree(out, {r});
+    return out.str();
+}
+std::string summary_of(const hw::HwReport& r) {
+    std::ostringstream out;
+    report::print_hw(out, {r});
+    return out.str();
+}
+
+// A configuration unlike the default in every group the reports write.
+config::RunConfig unusual_config() {
+    config::RunConfig rc;
+    rc.hw.ram_pairs = 3;
+    rc.hw.subtree_builders = 5;
+    rc.hw.handoff_threshold = 0;  // stands for the capacity
+    rc.hw.quantum_cycles = 77;
+    rc.hw.dram.model = mem::DramModel::simple;
+    rc.hw.dram.ddr.cl = 13;
+    rc.hw.dram.size_bytes = 123456789;
+    rc.hw.subtree.partitioning_units = 6;
+    rc.hw.subtree.threads = 3;
+    rc.hw.subtree.clock_period_ns = 1.25;
+    rc.hw.subtree.fifo_depth = 9;
+    rc.hw.subtree.build.bins = 24;
+    rc.hw.subtree.build.k_t = 0.5f;
+    return rc;
+}
+
+}  // namespace
+
+// The configuration blocks of the reports are written from run_config's field
+// table: each key has the value --print-config (config::to_json) gives it, and
+// each block has exactly the keys it had before the table was used (issue 14).
+TEST(ReportConfig, HwBlockIsPrintConfigsValues) {
+    const config::RunConfig rc = unusual_config();
+    const nlohmann::json printed = config::to_json(rc);
+    hw::HwReport r;
+    r.config = rc.hw;
+    const nlohmann::json block = report::hw_json({r})[0]["config"];
+    EXPECT_EQ(keys_of(block), (std::set<std::string>{"ram_pairs", "subtree_builders", "handoff_threshold",
+                                                      "prim_record_bytes", "quantum_cycles", "read_ahead_bursts",
+                                                      "tree_channel", "dram", "subtree"}));
+    EXPECT_EQ(block["dram"], printed["dram"]);
+    EXPECT_EQ(keys_of(block["dram"]["ddr"]).size(), 19u);
+    for (const auto& [k, v] : block.items()) {
+        if (k == "dram" || k == "subtree" || k == "handoff_threshold") continue;
+        EXPECT_EQ(v, printed["upper"][k]) << k;
+    }
+    // The threshold in effect: 0 is written as the subtree builders' capacity.
+    EXPECT_EQ(printed["upper"]["handoff_threshold"], 0u);
+    EXPECT_EQ(block["handoff_threshold"], rc.hw.subtree.capacity());
+    EXPECT_EQ(keys_of(block["subtree"]),
+              (std::set<std::string>{"partitioning_units", "threads", "buffer_capacity", "clock_period_ns"}));
+    for (const auto& [k, v] : block["subtree"].items()) EXPECT_EQ(v, printed["subtree"][k]) << k;
+    EXPECT_EQ(block["subtree"]["clock_period_ns"], 1.25);
+}
+
+TEST(ReportConfig, SubtreeBlockIsPrintConfigsValues) {
+    const config::RunConfig rc = unusual_config();
+    const nlohmann::json printed = config::to_json(rc);
+    hw::SubtreeReport r;
+    r.config = rc.hw.subtree;
+    const nlohmann::json block = report::subtree_json({r})[0]["config"];
+    EXPECT_EQ(keys_of(block), (std::set<std::string>{"partitioning_units", "threads", "buffer_capacity",
+                                                      "clock_period_ns", "buffer_latency_cycles",
+                                                      "binning_latency_cycles", "sah_eval_latency_cycles",
+                                                      "thread_switch_cycles", "load_prims_per_cycle", "fifo_depth"}));
+    for (const auto& [k, v] : block.items()) EXPECT_EQ(v, printed["subtree"][k]) << k;
+    EXPECT_EQ(block["fifo_depth"], 9u);
+}
+
+TEST(ReportConfig, BuildParamsArePrintConfigsBuildGroup) {
+    const config::RunConfig rc = unusual_config();
+    report::BuildReport b;
+    b.params = rc.hw.subtree.build;
+    const nlohmann::json params = b.to_json()["params"];
+    EXPECT_EQ(params, config::to_json(rc)["build"]);
+    EXPECT_EQ(keys_of(params), (std::set<std::string>{"bins", "max_leaf", "k_t", "k_i"}));
+    EXPECT_EQ(params["bins"], 24u);
+}
+
+TEST(ReportConfig, GroupJsonRefusesWhatTheTableDoesNotHave) {
+    const config::RunConfig rc;
+    EXPECT_THROW(config::group_json(rc, "nonesuch"), std::logic_error);
+    EXPECT_THROW(config::group_json(rc, "builder"), std::logic_error);  // a key, not a group
+    EXPECT_THROW(config::group_json(rc, "upper", {"ram_pairs", "nonesuch"}), std::logic_error);
+    EXPECT_EQ(config::group_json(rc, "upper", {"ram_pairs"}), (nlohmann::json{{"ram_pairs", 2u}}));
+}
+
+// The jobs row of the summary and the JSON's jobs block come from one table.
+TEST(ReportStatistics, SubtreeJobsInTheSummaryAndTheJson) {
+    hw::SubtreeReport r;
+    r.jobs_partition = 5;
+    r.jobs_leaf = 3;
+    r.jobs_setup = 1;
+    r.jobs_rebin = 2;
+    const nlohmann::json j = report::subtree_json({r})[0];
+    EXPECT_EQ(j["jobs"], (nlohmann::json{{"partition", 5u}, {"leaf", 3u}, {"setup", 1u}, {"rebin", 2u}}));
+    for (const char* k : {"load_cycles", "setup_done_cycle", "sah_wait_cycles", "switch_cycles", "nodes", "leaves",
+                          "oversize_leaves", "centre_fallbacks", "prim_visits", "tree_bytes"})
+        EXPECT_EQ(j[k], 0u) << k;
+    const std::string text = summary_of(r);
+    EXPECT_NE(text.find("  jobs                5 partition, 3 leaf, 1 setup, 2 re-bin\n"), std::string::npos)
+        << text;
+}
+
+// The threads row's counts and the JSON's threads block.
+TEST(ReportStatistics, SubtreeThreadsInTheSummaryAndTheJson) {
+    hw::SubtreeReport r;
+    r.threads_spawned = 6;
+    r.stack_pushes = 4;
+    r.max_stack_depth = 2;
+    const std::string text = summary_of(r);
+    EXPECT_NE(text.find("; 6 spawned, 4 stack pushes (deepest 2)\n"), std::string::npos) << text;
+    const nlohmann::json threads = report::subtree_json({r})[0]["threads"];
+    EXPECT_EQ(threads["spawned"], 6u);
+    EXPECT_EQ(threads["stack_pushes"], 4u);
+    EXPECT_EQ(threads["stack_pops"], 0u);
+    EXPECT_EQ(threads["max_stack_depth"], 2u);
+    EXPECT_EQ(threads.size(), 8u);
+}
+
+// The upper builder's row of the summary and the JSON's upper block come from
+// the same tables: its work, then its stalls.
+TEST(ReportStatistics, UpperBuilderWorkInTheSummaryAndTheJson) {
+    hw::HwReport r;
+    r.upper_inner_nodes = 7;
+    r.handoffs = 8;
+    r.upper_oversize_leaves = 1;
+    const std::string text = summary_of(r);
+    EXPECT_NE(text.find("  upper builder       7 nodes split, 8 subtrees handed off, 1 oversize leaves; "),
+              std::string::npos)
+        << text;
+    const nlohmann::json upper = report::hw_json({r})[0]["upper"];
+    EXPECT_EQ(upper["inner_nodes"], 7u);
+    EXPECT_EQ(upper["handoffs"], 8u);
+    EXPECT_EQ(upper["oversize_leaves"], 1u);
+}
+
+TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
+    hw::HwReport r;
+    r.upper_idle_wait_cycles = 30;
+    r.upper_sah_wait_cycles = 40;
+    r.upper_dram_stall_cycles = 50;
+    const std::string text = summary_of(r);
+    EXPECT_NE(text.find("; activity 0.0 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
+                             "50 unit-cycles for DRAM data\n"),
+              std::string::npos)
+        << text;
+    EXPECT_EQ(report::hw_json({r})[0]["upper"], (nlohmann::json{{"inner_nodes", 0u},
+                                                                 {"handoffs", 0u},
+                                                                 {"oversize_leaves", 0u},
+                                                                 {"centre_fallbacks", 0u},
+                                                                 {"idle_wait_cycles", 30u},
+                                                                 {"sah_wait_cycles", 40u},
+                                                                 {"dram_stall_cycles", 50u},
+                                                                 {"activity", 0.0},
+                                                                 {"finish_cycle", 0u}}));
 }

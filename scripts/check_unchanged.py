@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+"""Prove that a change left the hardware model's behaviour alone.
+
+  check_unchanged.py record BVHSIM OUT.json [--scenes-dir DIR] [--only NAME ...]
+  check_unchanged.py compare BASE.json NEW.json
+
+`record` runs one bvhsim binary on every shared scene (DIR/*.glb, by default
+../shared/scenes relative to the repository) and every built-in scene, at the
+transaction and the detailed level in one run (`--fidelity both`, which also
+checks that the two levels build the same tree), and writes per scene and
+level: the build cycles, the DRAM bytes read and written, every integer
+counter of the level's JSON block (the channels' commands, the upper and
+subtree builders' counts, the cost model's operation counts), and a SHA-256 of
+the tree (`--tree-out`). The traversal runs on the scenes below
+TRAVERSAL_MAX_TRIANGLES (its hits, reads and cycles are recorded too); the
+bigger ones use `--no-traversal` to keep the whole record to minutes. The
+sweep tree is skipped (`--no-sweep`): it is not the model.
+
+`compare` exits 0 when the two records are equal, else 1 with one line per
+scene, level and field that differs (or a scene missing on one side).
+"""
+import argparse
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_SCENES_DIR = os.path.normpath(os.path.join(REPO, "..", "shared", "scenes"))
+
+# Above this many triangles the traversal stub (a few seconds of brute-force
+# checks on the biggest scenes) is left out; the build is what a model change
+# moves. 150k keeps the traversal on 23 of the 28 shared scenes.
+TRAVERSAL_MAX_TRIANGLES = 150_000
+
+# Floats in the level block (activities, energies, host times) are derived from
+# the integer counters or are the host's own time; only integers are compared.
+IGNORED_KEYS = {"host_seconds"}
+
+
+def builtin_scenes(bvhsim):
+    out = subprocess.run([bvhsim, "--list-scenes"], check=True, capture_output=True, text=True).stdout
+    return [line.split()[0] for line in out.splitlines() if line.strip()]
+
+
+def integer_leaves(value, path, into):
+    """Flatten every integer leaf (not bool) of a JSON value into path -> int."""
+    if isinstance(value, dict):
+        for key in sorted(value):
+            if key not in IGNORED_KEYS:
+                integer_leaves(value[key], f"{path}.{key}" if path else key, into)
+    elif isinstance(value, list):
+        for index, item in enumerate(value):
+            integer_leaves(item, f"{path}[{index}]", into)
+    elif isinstance(value, int) and not isinstance(value, bool):
+        into[path] = value
+    elif isinstance(value, str) and path.endswith("fidelity"):
+        into[path] = value
+    return into
+
+
+def run_scene(bvhsim, scene, workdir, traversal):
+    json_path = os.path.join(workdir, "run.json")
+    tree_path = os.path.join(workdir, "tree.json")
+    args = [bvhsim, scene, "--fidelity", "both", "--no-sweep", "--json", json_path, "--tree-out", tree_path]
+    started = time.monotonic()
+    first = subprocess.run(args if traversal else args + ["--no-traversal"], capture_output=True, text=True)
+    seconds = time.monotonic() - started
+    record = {"exit_code": first.returncode, "host_seconds": round(seconds, 2)}
+    if first.returncode != 0:
+        record["stderr"] = first.stderr.strip().splitlines()[-1:] if first.stderr else []
+        return record
+    with open(json_path) as f:
+        report = json.load(f)
+    with open(tree_path, "rb") as f:
+        record["tree_sha256"] = hashlib.sha256(f.read()).hexdigest()
+    record["triangles"] = report.get("triangles")
+    record["levels"] = {}
+    for level in report.get("hardware", []):
+        record["levels"][level["fidelity"]] = {
+            "cycles": level["cycles"],
+            "dram_bytes_read": level["dram"]["bytes_read"],
+            "dram_bytes_written": level["dram"]["bytes_written"],
+            "counters": integer_leaves(level, "", {}),
+        }
+    if report.get("traversal"):
+        record["traversal"] = integer_leaves(report["traversal"], "", {})
+    return record
+
+
+def load_manifest_sizes(scenes_dir):
+    """Triangles per shared scene, from the folder's MANIFEST.tsv."""
+    sizes = {}
+    manifest = os.path.join(scenes_dir, "MANIFEST.tsv")
+    if os.path.exists(manifest):
+        with open(manifest) as f:
+            next(f, None)
+            for line in f:
+                fields = line.rstrip("\n").split("\t")
+                if len(fields) >= 2 and fields[1].isdigit():
+                    sizes[os.path.join(scenes_dir, fields[0])] = int(fields[1])
+    return sizes
+
+
+def record(args):
+    bvhsim = os.path.abspath(args.bvhsim)
+    if not os.access(bvhsim, os.X_OK):
+        sys.exit(f"check_unchanged: {args.bvhsim}: not an executable bvhsim binary")
+    scenes_dir = os.path.abspath(args.scenes_dir)
+    if not os.path.isdir(scenes_dir):
+        sys.exit(f"check_unchanged: {args.scenes_dir}: no such scene folder")
+    sizes = load_manifest_sizes(scenes_dir)
+    shared = sorted(os.path.join(scenes_dir, n) for n in os.listdir(scenes_dir) if n.endswith(".glb"))
+    # Built-in scenes over the limit by their documented size (--list-scenes).
+    big_builtins = {"room", "scan-1m"}
+    scenes = shared + builtin_scenes(bvhsim)
+    if args.only:
+        scenes = [s for s in scenes if os.path.basename(s) in args.only or s in args.only]
+    results = {}
+    total_started = time.monotonic()
+    with tempfile.TemporaryDirectory(prefix="check_unchanged.") as workdir:
+        for index, scene in enumerate(scenes, 1):
+            name = os.path.basename(scene)
+            big = sizes.get(scene, 0) > TRAVERSAL_MAX_TRIANGLES or scene in big_builtins
+            results[name] = run_scene(bvhsim, scene, workdir, traversal=not big)
+            r = results[name]
+            status = "ok" if r["exit_code"] == 0 else f"exit {r['exit_code']}"
+            print(f"[{index}/{len(scenes)}] {name}: {status}, {r['host_seconds']} s", file=sys.stderr, flush=True)
+    out = {"format": "bvhsim-unchanged-1", "bvhsim": bvhsim,
+           "seconds": round(time.monotonic() - total_started, 1), "scenes": results}
+    tmp = args.out + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(out, f, indent=1, sort_keys=True)
+        f.write("\n")
+    os.replace(tmp, args.out)
+    print(f"check_unchanged: {len(results)} scenes in {out['seconds']} s -> {args.out}", file=sys.stderr)
+    return 0
+
+
+def flatten_scene(record_of_scene):
+    flat = {"exit_code": record_of_scene.get("exit_code"), "tree_sha256": record_of_scene.get("tree_sha256")}
+    for level, values in record_of_scene.get("levels", {}).items():
+        for key, value in values.items():
+            if key == "counters":
+                for ckey, cvalue in value.items():
+                    flat[f"{level}.{ckey}"] = cvalue
+            else:
+                flat[f"{level}.{key}"] = value
+    for key, value in record_of_scene.get("traversal", {}).items():
+        flat[f"traversal.{key}"] = value
+    return flat
+
+
+def compare(args):
+    with open(args.base) as f:
+        base = json.load(f)["scenes"]
+    with open(args.new) as f:
+        new = json.load(f)["scenes"]
+    differences = []
+    levels_compared = 0
+    for scene in sorted(set(base) | set(new)):
+        if scene not in new or scene not in base:
+            differences.append(f"{scene}: only in {'base' if scene in base else 'new'}")
+            continue
+        a, b = flatten_scene(base[scene]), flatten_scene(new[scene])
+        levels_compared += len(base[scene].get("levels", {}))
+        for key in sorted(set(a) | set(b)):
+            if a.get(key) != b.get(key):
+                differences.append(f"{scene}: {key}: {a.get(key)} -> {b.get(key)}")
+    shown = differences[: args.max_lines]
+    for line in shown:
+        print(line)
+    if len(differences) > len(shown):
+        print(f"... and {len(differences) - len(shown)} more")
+    scenes = len(set(base) | set(new))
+    if differences:
+        print(f"check_unchanged: {len(differences)} differences over {scenes} scenes")
+        return 1
+    print(f"check_unchanged: {scenes} scenes, {levels_compared} scene-levels: all equal "
+          "(tree digests, cycles, DRAM bytes, every integer counter)")
+    return 0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    rec = sub.add_parser("record", help="run BVHSIM on every scene and write OUT")
+    rec.add_argument("bvhsim")
+    rec.add_argument("out")
+    rec.add_argument("--scenes-dir", default=DEFAULT_SCENES_DIR)
+    rec.add_argument("--only", nargs="*", help="scene names (file name or built-in) to restrict to")
+    cmp = sub.add_parser("compare", help="compare two records; non-zero exit on any difference")
+    cmp.add_argument("base")
+    cmp.add_argument("new")
+    cmp.add_argument("--max-lines", type=int, default=200)
+    args = parser.parse_args()
+    return record(args) if args.command == "record" else compare(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -37,9 +37,8 @@ add_library(bvh_models STATIC
   subtree/sah_calculator.cpp
   subtree/control_timing.cpp
   subtree/main_control.cpp
-  subtree/tree_writer.cpp
+  subtree/node_collector.cpp
   subtree/subtree_builder.cpp
-  subtree/subtree_run.cpp
   memory/dram_timing.cpp
   memory/channel_timing.cpp
   memory/fixed_latency_timing.cpp
@@ -48,15 +47,13 @@ add_library(bvh_models STATIC
   memory/mem_port.cpp
   memory/tree_layout.cpp
   memory/scene_placement.cpp
-  upper/hw_config.cpp
   upper/upper_partitioning_unit.cpp
   upper/upper_control.cpp
-  upper/work_dispatcher.cpp
-  upper/dram_tree_writer.cpp
-  upper/builder_component.cpp
-  upper/hw_builder.cpp
-  upper/hw_run.cpp
-  upper/cost_counts.cpp
+  upper/upper_builder.cpp
+  builder/hw_config.cpp
+  builder/work_dispatcher.cpp
+  builder/dram_tree_writer.cpp
+  builder/builder_component.cpp
 )
 target_include_directories(bvh_models PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bvhsim>)
@@ -68,10 +65,23 @@ set_target_properties(bvh_models PROPERTIES EXPORT_NAME models)
 set_target_properties(bvhsim_warnings PROPERTIES EXPORT_NAME warnings)
 add_library(bvhsim::models ALIAS bvh_models)
 
+# bvh_harness: the model's own test benches and runners (HwBuilder: the
+# component with its DRAM channels; run_hw, run_subtree: one simulation and its
+# figures). Used by the command and the tests; not part of the package.
+add_library(bvh_harness STATIC
+  harness/hw_builder.cpp
+  harness/hw_run.cpp
+  harness/subtree_run.cpp
+  harness/cost_counts.cpp
+)
+target_include_directories(bvh_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bvh_harness PUBLIC bvh_models PRIVATE bvhsim_warnings)
+add_library(bvhsim::harness ALIAS bvh_harness)
+
 # The builder as a package for other virtual platforms: find_package(bvhsim)
 # gives bvhsim::models (the SystemC units, BuilderComponent among them),
 # bvhsim::core and bvhsim::cost; add_subdirectory() gives the same names.
 install(TARGETS bvh_core bvh_cost bvh_models bvhsim_warnings EXPORT bvhsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bvhsim
-        FILES_MATCHING PATTERN "*.h")
+        FILES_MATCHING PATTERN "*.h" PATTERN harness EXCLUDE)

@@ -26,7 +26,7 @@ add_library(bvh_report STATIC
 )
 target_include_directories(bvh_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the progress line's ticker
-target_link_libraries(bvh_report PUBLIC bvh_output bvh_core bvh_models bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(bvh_report PUBLIC bvh_output bvh_core bvh_models bvh_harness bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
                                  PRIVATE bvhsim_warnings)
 
 add_executable(bvhsim cli/bvhsim_main.cpp)

@@ -17,7 +17,9 @@ bigger ones use `--no-traversal` to keep the whole record to minutes. The
 sweep tree is skipped (`--no-sweep`): it is not the model.
 
 `compare` exits 0 when the two records are equal, else 1 with one line per
-scene, level and field that differs (or a scene missing on one side).
+scene, level and field that differs (or a scene missing on one side; with
+`--common` only the scenes both hold are compared, for a quick record of a few
+scenes made with `--only` against a whole one).
 """
 import argparse
 import hashlib
@@ -161,7 +163,8 @@ def compare(args):
         new = json.load(f)["scenes"]
     differences = []
     levels_compared = 0
-    for scene in sorted(set(base) | set(new)):
+    scenes = sorted(set(base) & set(new)) if args.common else sorted(set(base) | set(new))
+    for scene in scenes:
         if scene not in new or scene not in base:
             differences.append(f"{scene}: only in {'base' if scene in base else 'new'}")
             continue
@@ -175,7 +178,7 @@ def compare(args):
         print(line)
     if len(differences) > len(shown):
         print(f"... and {len(differences) - len(shown)} more")
-    scenes = len(set(base) | set(new))
+    scenes = len(scenes)
     if differences:
         print(f"check_unchanged: {len(differences)} differences over {scenes} scenes")
         return 1
@@ -196,6 +199,8 @@ def main():
     cmp.add_argument("base")
     cmp.add_argument("new")
     cmp.add_argument("--max-lines", type=int, default=200)
+    cmp.add_argument("--common", action="store_true",
+                     help="compare only the scenes both records hold (a quick record made with --only)")
     args = parser.parse_args()
     return record(args) if args.command == "record" else compare(args)
 

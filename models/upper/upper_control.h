@@ -9,7 +9,7 @@
 #include "sim/clock_domain.h"
 #include "subtree/tokens.h"
 #include "upper/handoff.h"
-#include "upper/hw_config.h"
+#include "builder/hw_config.h"
 
 #include <systemc>
 

@@ -19,11 +19,11 @@
 #include "report/temp_registry.h"
 #include "report/tree_json.h"
 #include "scenes/builtin_scenes.h"
-#include "subtree/subtree_run.h"
+#include "harness/subtree_run.h"
 #include "trace/trace_writer.h"
-#include "upper/hw_builder.h"
+#include "harness/hw_builder.h"
 #include "vp/platform_top.h"
-#include "upper/hw_run.h"
+#include "harness/hw_run.h"
 
 #include <CLI/CLI.hpp>
 

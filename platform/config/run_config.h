@@ -6,7 +6,7 @@
 
 #include "scenes/gltf_loader.h"
 #include "traversal/traversal_stub.h"
-#include "upper/hw_config.h"
+#include "builder/hw_config.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 #include "report/cost_report.h"
 
 #include "report/format.h"
-#include "upper/cost_counts.h"
+#include "harness/cost_counts.h"
 
 #include <iomanip>
 #include <ostream>

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "traversal/traversal_stub.h"
-#include "upper/hw_run.h"
+#include "harness/hw_run.h"
 
 #include <nlohmann/json.hpp>
 

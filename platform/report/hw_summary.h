@@ -2,7 +2,7 @@
 // fidelity level, and the error of each level against the detailed one.
 #pragma once
 
-#include "subtree/subtree_run.h"
+#include "harness/subtree_run.h"
 
 #include <nlohmann/json.hpp>
 

@@ -3,7 +3,7 @@
 // (../shared/scenes/README.md), printed beside ours.
 #pragma once
 
-#include "upper/hw_config.h"
+#include "builder/hw_config.h"
 
 #include <nlohmann/json.hpp>
 

@@ -9,7 +9,7 @@
 #include "core/prim_ref.h"
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
-#include "upper/builder_component.h"
+#include "builder/builder_component.h"
 
 #include <systemc>
 

@@ -4,7 +4,7 @@
 #include "memory/tree_layout.h"
 #include "report/progress.h"
 #include "sim/simcontext.h"
-#include "upper/builder_component.h"
+#include "builder/builder_component.h"
 #include "vp/host_stub.h"
 #include "vp/memory_router.h"
 

@@ -12,7 +12,7 @@
 #include "scenes/scene.h"
 #include "sim/activity.h"
 #include "traversal/traversal_stub.h"
-#include "upper/hw_run.h"
+#include "harness/hw_run.h"
 
 #include <functional>
 #include <string>

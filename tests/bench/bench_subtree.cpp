@@ -4,7 +4,7 @@
 // Usage: bench_subtree [SCENES_DIR] [REPEATS]
 #include "core/prim_ref.h"
 #include "scenes/gltf_loader.h"
-#include "subtree/subtree_run.h"
+#include "harness/subtree_run.h"
 
 #include <systemc>
 

@@ -4,7 +4,7 @@
 #include "memory/dram_channel.h"
 #include "memory/mem_port.h"
 #include "memory/prim_record.h"
-#include "upper/builder_component.h"
+#include "builder/builder_component.h"
 
 #include <cstring>
 

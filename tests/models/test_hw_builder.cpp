@@ -7,7 +7,7 @@
 #include "memory/tree_layout.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
-#include "upper/hw_run.h"
+#include "harness/hw_run.h"
 
 #include <gtest/gtest.h>
 

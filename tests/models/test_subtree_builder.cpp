@@ -8,7 +8,7 @@
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
 #include "subtree/control_timing.h"
-#include "subtree/subtree_run.h"
+#include "harness/subtree_run.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #include "harness.h"
-#include "subtree/tree_writer.h"
+#include "subtree/node_collector.h"
 
 using namespace bvh;
 
@@ -8,7 +8,7 @@ namespace {
 struct Bench : sc_core::sc_module {
     hw::SubtreeConfig cfg;
     sim::ClockDomain clk{2.0};
-    std::unique_ptr<hw::TreeWriter> writer;
+    std::unique_ptr<hw::NodeCollector> writer;
     sc_core::sc_fifo<hw::NodeRec> nodes{"nodes", 16};
     std::vector<std::unique_ptr<sc_core::sc_fifo<hw::IdTok>>> ids;
     std::vector<hw::NodeRec> node_todo;
@@ -16,7 +16,7 @@ struct Bench : sc_core::sc_module {
 
     explicit Bench(const sc_core::sc_module_name& n) : sc_core::sc_module(n) {
         cfg.partitioning_units = 2;
-        writer = std::make_unique<hw::TreeWriter>("writer", cfg, clk);
+        writer = std::make_unique<hw::NodeCollector>("writer", cfg, clk);
         writer->in_node.bind(nodes);
         for (int p = 0; p < 2; ++p) {
             ids.push_back(std::make_unique<sc_core::sc_fifo<hw::IdTok>>(16));
@@ -51,7 +51,7 @@ TEST_F(TreeWriterTest, AssemblesNodesAndIdsFromEveryUnit) {
     ASSERT_EQ(bvh.nodes[1].count, 3u);
     EXPECT_EQ(std::vector<uint32_t>(bvh.prim_ids.begin() + bvh.nodes[1].first, bvh.prim_ids.begin() + bvh.nodes[1].first + 3),
               (std::vector<uint32_t>{0, 2, 3}));
-    EXPECT_EQ(b.writer->stats().bytes, 3u * hw::TreeWriter::kNodeBytes + 4u * hw::TreeWriter::kIdBytes);
+    EXPECT_EQ(b.writer->stats().bytes, 3u * hw::NodeCollector::kNodeBytes + 4u * hw::NodeCollector::kIdBytes);
     // 3 x 32 + 4 x 4 = 112 bytes at 24 bytes per cycle: each record rounds up to whole words.
     EXPECT_EQ(b.writer->stats().busy_cycles, 3u * 2u + 3u * 1u);
 }

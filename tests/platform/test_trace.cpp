@@ -1,8 +1,8 @@
 // Trace dumps end to end: the files agree with the DRAM counters.
 #include "scenes/builtin_scenes.h"
 #include "trace/trace_writer.h"
-#include "upper/hw_builder.h"
-#include "upper/hw_run.h"
+#include "harness/hw_builder.h"
+#include "harness/hw_run.h"
 #include "vp/platform_top.h"
 
 #include <gtest/gtest.h>

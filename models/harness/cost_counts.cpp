@@ -1,6 +1,6 @@
-#include "upper/cost_counts.h"
+#include "harness/cost_counts.h"
 
-#include "upper/builder_component.h"
+#include "builder/builder_component.h"
 
 #include <cmath>
 

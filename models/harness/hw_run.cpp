@@ -1,11 +1,11 @@
-#include "upper/hw_run.h"
+#include "harness/hw_run.h"
 
 #include "cost/area_model.h"
 
 #include "sim/simcontext.h"
-#include "upper/builder_component.h"
-#include "upper/cost_counts.h"
-#include "upper/hw_builder.h"
+#include "builder/builder_component.h"
+#include "harness/cost_counts.h"
+#include "harness/hw_builder.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "subtree/tree_writer.h"
+#include "subtree/node_collector.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -6,13 +6,13 @@
 
 namespace bvh::hw {
 
-TreeWriter::TreeWriter(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk)
+NodeCollector::NodeCollector(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk)
     : sc_core::sc_module(name), in_ids("in_ids", cfg.partitioning_units), m_clk(clk) {
-    SC_HAS_PROCESS(TreeWriter);
+    SC_HAS_PROCESS(NodeCollector);
     SC_THREAD(run);
 }
 
-void TreeWriter::run() {
+void NodeCollector::run() {
     sc_core::sc_event_or_list any;
     any |= in_node->data_written_event();
     for (auto& in : in_ids) any |= in->data_written_event();
@@ -70,7 +70,7 @@ void TreeWriter::run() {
     m_done.notify(sc_core::SC_ZERO_TIME);
 }
 
-core::Bvh TreeWriter::take_tree() {
+core::Bvh NodeCollector::take_tree() {
     core::Bvh bvh;
     bvh.root = 0;
     bvh.nodes = std::move(m_nodes);

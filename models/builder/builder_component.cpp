@@ -1,4 +1,4 @@
-#include "upper/builder_component.h"
+#include "builder/builder_component.h"
 
 #include "memory/prim_record.h"
 #include "memory/tree_layout.h"
@@ -27,12 +27,6 @@ HwConfig elaborated(const HwConfig& cfg, uint32_t prims, std::vector<std::string
     return e;
 }
 
-SubtreeConfig unit_config(const HwConfig& cfg) {
-    SubtreeConfig u = cfg.subtree;
-    u.partitioning_units = cfg.ram_pairs;
-    u.threads = 1;
-    return u;
-}
 }  // namespace
 
 std::vector<std::string> initiator_names(const HwConfig& cfg) {
@@ -55,7 +49,6 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
     : sc_core::sc_module(name),
       mem("mem", 2 * cfg.ram_pairs + 1),
       m_cfg(elaborated(checked(cfg, max_primitives), max_primitives, m_left_out)),
-      m_unit_cfg(unit_config(cfg)),
       m_clk(cfg.subtree.clock_period_ns),
       m_max_prims(max_primitives) {
     const unsigned R = m_cfg.ram_pairs, S = m_cfg.subtree_builders, P = m_cfg.subtree.partitioning_units;
@@ -72,21 +65,8 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
     reg_socket.register_b_transport(this, &BuilderComponent::b_transport);
     irq.bind(m_irq);
 
-    for (unsigned r = 0; r < R; ++r) {
-        const std::string s = std::to_string(r);
-        const unsigned ia = 1 + 2 * r;  // as initiator_names() numbers them
-        m_upper_pus.push_back(std::make_unique<UpperPartitioningUnit>(("upper_pu_" + s).c_str(), r, m_cfg, m_clk,
-                                                                      share, ia, ia + 1));
-        m_upper_pus.back()->mem_a.socket.bind(mem[2 * r]);
-        m_upper_pus.back()->mem_b.socket.bind(mem[2 * r + 1]);
-        for (unsigned a = 0; a < 3 && splits; ++a)
-            m_upper_binning.push_back(std::make_unique<BinningUnit>(("upper_bin_" + s + "_" + "xyz"[a]).c_str(), r, a,
-                                                                    m_unit_cfg, m_clk, 2 * share));
-    }
-    for (unsigned side = 0; side < 2 && splits; ++side)
-        m_upper_sah.push_back(
-            std::make_unique<SahCalculator>(side ? "upper_sah_right" : "upper_sah_left", 0, side == 1, m_unit_cfg, m_clk));
-    m_upper = std::make_unique<UpperControl>("upper_control", m_cfg, m_clk);
+    m_upper = std::make_unique<UpperBuilder>("upper", m_cfg, m_clk, share, splits, 1);  // initiators as initiator_names()
+    for (unsigned i = 0; i < 2 * R; ++i) m_upper->mem[i].bind(mem[i]);
     m_dispatcher = std::make_unique<WorkDispatcher>("dispatcher", R, S);
     for (unsigned k = 0; k < S; ++k)
         m_subtrees.push_back(std::make_unique<SubtreeBuilder>(("subtree_" + std::to_string(k)).c_str(), m_cfg.subtree));
@@ -95,39 +75,15 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
     SC_HAS_PROCESS(BuilderComponent);
     SC_THREAD(interrupt);
 
-    // Upper builder wiring: control <-> units, units -> binning -> SAH pair -> control.
+    // Upper builder -> dispatcher (hand-offs) and tree writer (upper nodes, oversize leaves' IDs).
     for (unsigned r = 0; r < R; ++r) {
         const std::string s = std::to_string(r);
-        UpperPartitioningUnit& pu = *m_upper_pus[r];
-        auto& job = fifo(m_jobs, "upper_job_" + s, 2);
-        m_upper->out_job[r].bind(job);
-        pu.in_job.bind(job);
-        auto& done = fifo(m_dones, "upper_done_" + s, 2);
-        pu.out_done.bind(done);
-        m_upper->in_done[r].bind(done);
         auto& ho = fifo(m_handoff, "handoff_" + s, D);
-        pu.out_handoff.bind(ho);
+        m_upper->out_handoff[r].bind(ho);
         m_dispatcher->in_runs[r].bind(ho);
         auto& ids = fifo(m_ids, "upper_ids_" + s, D);
-        pu.out_ids.bind(ids);
+        m_upper->out_ids[r].bind(ids);
         m_writer->in_upper_ids[r].bind(ids);
-        for (unsigned a = 0; a < 3; ++a) {
-            auto& pf = fifo(m_prims_f, "upper_prims_" + s + "_" + "xyz"[a], D);
-            pu.out_prims[a].bind(pf);  // unread when there are no binning units: nothing is ever sent
-            if (!splits) continue;
-            BinningUnit& b = *m_upper_binning[3 * r + a];
-            b.in_prims.bind(pf);
-            for (unsigned c = 0; c < 2; ++c) {
-                auto& bf = fifo(m_binned, "upper_binned_" + s + "_" + "xyz"[a] + std::to_string(c), D);
-                b.out_binned[c].bind(bf);
-                m_upper_sah[c]->in_binned[3 * r + a].bind(bf);
-            }
-        }
-    }
-    for (unsigned c = 0; c < 2; ++c) {
-        auto& sf = fifo(m_splits, "upper_split_" + std::to_string(c), 2);
-        if (splits) m_upper_sah[c]->out_split.bind(sf);
-        m_upper->in_split[c].bind(sf);
     }
     auto& un = fifo(m_nodes, "upper_nodes", D);
     m_upper->out_node.bind(un);
@@ -154,13 +110,10 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
 void BuilderComponent::start(const BuilderRegisters& regs) {
     m_regs = regs;
     const unsigned R = m_cfg.ram_pairs;
-    std::vector<uint32_t> per_pair(R);
+    const std::vector<uint32_t> per_pair(regs.count, regs.count + R);
+    const std::vector<uint64_t> scene(regs.scene, regs.scene + R), scratch(regs.scratch, regs.scratch + R);
     uint64_t total = 0;
-    for (unsigned r = 0; r < R; ++r) {
-        per_pair[r] = regs.count[r];
-        total += regs.count[r];
-        m_upper_pus[r]->set_bases(regs.scene[r], regs.scratch[r]);
-    }
+    for (unsigned r = 0; r < R; ++r) total += regs.count[r];
     if (total == 0 || total > m_max_prims) {
         SC_REPORT_ERROR("bvh/builder", (std::string(name()) + ": START with " + std::to_string(total) +
                                         " primitives; this builder was elaborated for 1 to " + std::to_string(m_max_prims))
@@ -181,7 +134,7 @@ void BuilderComponent::start(const BuilderRegisters& regs) {
     m_busy = true;
     m_done_flag = false;
     m_started_at = sc_core::sc_get_status() == sc_core::SC_ELABORATION ? 0 : m_clk.now();
-    m_upper->start(per_pair, regs.root_box);
+    m_upper->start(scene, scratch, per_pair, regs.root_box);
     m_writer->start(static_cast<uint32_t>(total), regs.out);
 }
 
@@ -318,7 +271,6 @@ void BuilderComponent::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_tim
 }
 
 void BuilderComponent::set_activity_sink(sim::ActivitySink* s) {
-    for (auto& pu : m_upper_pus) pu->set_activity_sink(s);
     m_upper->set_activity_sink(s);
     for (auto& sb : m_subtrees) sb->control_mut().set_activity_sink(s);
 }

@@ -5,8 +5,8 @@
 #pragma once
 
 #include "cost/energy_model.h"
-#include "upper/hw_config.h"
-#include "upper/hw_run.h"
+#include "builder/hw_config.h"
+#include "harness/hw_run.h"
 
 #include <vector>
 

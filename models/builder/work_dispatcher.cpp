@@ -1,4 +1,4 @@
-#include "upper/work_dispatcher.h"
+#include "builder/work_dispatcher.h"
 
 namespace bvh::hw {
 

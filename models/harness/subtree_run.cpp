@@ -1,8 +1,8 @@
-#include "subtree/subtree_run.h"
+#include "harness/subtree_run.h"
 
 #include "sim/simcontext.h"
 #include "subtree/subtree_builder.h"
-#include "subtree/tree_writer.h"
+#include "subtree/node_collector.h"
 
 #include <systemc>
 
@@ -42,7 +42,7 @@ private:
 // output FIFOs.
 struct SubtreeTop : sc_core::sc_module {
     SubtreeBuilder builder;
-    TreeWriter writer;
+    NodeCollector writer;
     Loader loader;
     sc_core::sc_fifo<NodeRec> nodes;
     std::vector<std::unique_ptr<sc_core::sc_fifo<IdTok>>> ids;
@@ -75,7 +75,7 @@ UnitActivity activity(const char* unit, const std::vector<std::unique_ptr<U>>& u
     return a;
 }
 
-SubtreeReport collect(const SubtreeBuilder& b, const TreeWriter& writer) {
+SubtreeReport collect(const SubtreeBuilder& b, const NodeCollector& writer) {
     SubtreeReport r;
     r.config = b.config();
     const auto& ctl = b.control().stats();

@@ -1,4 +1,4 @@
-#include "upper/dram_tree_writer.h"
+#include "builder/dram_tree_writer.h"
 
 #include "memory/tree_layout.h"
 

@@ -9,8 +9,8 @@
 #include "memory/dram_channel.h"
 #include "memory/transaction_record.h"
 #include "sim/activity.h"
-#include "subtree/subtree_run.h"
-#include "upper/hw_config.h"
+#include "harness/subtree_run.h"
+#include "builder/hw_config.h"
 
 #include <array>
 #include <memory>

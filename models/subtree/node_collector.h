@@ -1,8 +1,9 @@
-// Tree writer (paper §3.2.1: "Nodes and primitive IDs are then collected from
-// these FIFOs and written out to RAM"): drains the node FIFO of the main control
-// and the primitive-ID FIFOs of the partitioning units and assembles the subtree.
-// Bytes are counted in the layout of the DRAM tree (node record kNodeBytes, ID
-// kIdBytes); writing them into DRAM is the upper builder's issue.
+// Node collector (paper §3.2.1: "Nodes and primitive IDs are then collected from
+// these FIFOs and written out to RAM"): the subtree builder's end of its output
+// FIFOs when it runs alone. It drains the node FIFO of the main control and the
+// primitive-ID FIFOs of the partitioning units and assembles the subtree. Bytes
+// are counted in the layout of the DRAM tree (node record kNodeBytes, ID
+// kIdBytes); writing them into DRAM is builder/dram_tree_writer's job.
 #pragma once
 
 #include "core/bvh.h"
@@ -16,7 +17,7 @@
 
 namespace bvh::hw {
 
-class TreeWriter : public sc_core::sc_module {
+class NodeCollector : public sc_core::sc_module {
 public:
     sc_core::sc_fifo_in<NodeRec> in_node{"in_node"};
     sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_ids;  // one per partitioning unit
@@ -31,7 +32,7 @@ public:
         uint64_t done_cycle = 0;
     };
 
-    TreeWriter(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk);
+    NodeCollector(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk);
 
     const sc_core::sc_event& done_event() const { return m_done; }
     bool done() const { return m_finished; }

@@ -9,7 +9,7 @@
 #include "core/bvh.h"
 #include "core/prim_ref.h"
 #include "memory/dram_channel.h"
-#include "upper/builder_component.h"
+#include "builder/builder_component.h"
 
 #include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>

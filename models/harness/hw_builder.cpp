@@ -1,4 +1,4 @@
-#include "upper/hw_builder.h"
+#include "harness/hw_builder.h"
 
 #include "memory/prim_record.h"
 #include "memory/tree_layout.h"

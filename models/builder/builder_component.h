@@ -1,6 +1,5 @@
 // The builder of paper Fig. 1a as a reusable virtual-platform component: the
-// upper builder (a partitioning unit per RAM pair with its three binning units,
-// one SAH calculator pair, one-thread control), the work dispatcher, S subtree
+// upper builder (upper/upper_builder.h), the work dispatcher, S subtree
 // builders and the tree writer, without any memory of its own. Another platform
 // binds `mem` to its interconnect or memories, programs the registers through
 // `reg_socket`, writes START and waits for `irq` (or done_event()).
@@ -34,14 +33,11 @@
 #include "core/aabb.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
-#include "subtree/binning_unit.h"
-#include "subtree/sah_calculator.h"
+#include "builder/dram_tree_writer.h"
+#include "builder/hw_config.h"
+#include "builder/work_dispatcher.h"
 #include "subtree/subtree_builder.h"
-#include "upper/dram_tree_writer.h"
-#include "upper/hw_config.h"
-#include "upper/upper_control.h"
-#include "upper/upper_partitioning_unit.h"
-#include "upper/work_dispatcher.h"
+#include "upper/upper_builder.h"
 
 #include <systemc>
 #include <tlm>
@@ -95,10 +91,13 @@ public:
     const HwConfig& config() const { return m_cfg; }
     const std::vector<std::string>& left_out() const { return m_left_out; }
     const sim::ClockDomain& clock() const { return m_clk; }
-    const std::vector<std::unique_ptr<UpperPartitioningUnit>>& upper_units() const { return m_upper_pus; }
-    const std::vector<std::unique_ptr<BinningUnit>>& upper_binning() const { return m_upper_binning; }
-    const std::vector<std::unique_ptr<SahCalculator>>& upper_sah() const { return m_upper_sah; }
-    const UpperControl& upper_control() const { return *m_upper; }
+    const UpperBuilder& upper_builder() const { return *m_upper; }
+    const std::vector<std::unique_ptr<UpperPartitioningUnit>>& upper_units() const {
+        return m_upper->partitioning_units();
+    }
+    const std::vector<std::unique_ptr<BinningUnit>>& upper_binning() const { return m_upper->binning_units(); }
+    const std::vector<std::unique_ptr<SahCalculator>>& upper_sah() const { return m_upper->sah_calculators(); }
+    const UpperControl& upper_control() const { return m_upper->control(); }
     const std::vector<std::unique_ptr<SubtreeBuilder>>& subtree_builders() const { return m_subtrees; }
     const DramTreeWriter& writer() const { return *m_writer; }
     uint64_t last_build_cycles() const { return m_last_cycles; }
@@ -123,25 +122,16 @@ private:
 
     std::vector<std::string> m_left_out;  // before m_cfg: filled while it is made
     const HwConfig m_cfg;                 // as elaborated (see left_out())
-    const SubtreeConfig m_unit_cfg;       // the upper builder's binning units and SAH pair: P = R, T = 1
     const sim::ClockDomain m_clk;
     const uint32_t m_max_prims;
     BuilderRegisters m_regs;
     bool m_busy = false, m_done_flag = false;
     uint64_t m_started_at = 0, m_last_cycles = 0;
     sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> m_irq{"irq_signal"};
-    std::vector<std::unique_ptr<UpperPartitioningUnit>> m_upper_pus;
-    std::vector<std::unique_ptr<BinningUnit>> m_upper_binning;
-    std::vector<std::unique_ptr<SahCalculator>> m_upper_sah;
-    std::unique_ptr<UpperControl> m_upper;
+    std::unique_ptr<UpperBuilder> m_upper;
     std::unique_ptr<WorkDispatcher> m_dispatcher;
     std::vector<std::unique_ptr<SubtreeBuilder>> m_subtrees;
     std::unique_ptr<DramTreeWriter> m_writer;
-    Fifos<UpperJob> m_jobs;
-    Fifos<PuDone> m_dones;
-    Fifos<PrimTok> m_prims_f;
-    Fifos<BinnedTok> m_binned;
-    Fifos<SplitTok> m_splits;
     Fifos<HandoffRun> m_handoff;
     Fifos<IdTok> m_ids;
     Fifos<NodeRec> m_nodes;

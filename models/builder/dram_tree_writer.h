@@ -8,7 +8,7 @@
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
 #include "subtree/tokens.h"
-#include "upper/hw_config.h"
+#include "builder/hw_config.h"
 
 #include <systemc>
 

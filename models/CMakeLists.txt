@@ -36,6 +36,7 @@ add_library(bvh_models STATIC
   subtree/binning_unit.cpp
   subtree/sah_calculator.cpp
   subtree/control_timing.cpp
+  subtree/node_schedule.cpp
   subtree/main_control.cpp
   subtree/node_collector.cpp
   subtree/subtree_builder.cpp

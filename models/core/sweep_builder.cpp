@@ -8,6 +8,10 @@
 
 namespace bvh::core {
 
+// One function of about 100 lines on purpose: the three sorted orders, the
+// sweep's area buffers and the partition scratch are shared by every node, and
+// the sweep, the partition and the recursion read better together than as
+// functions that pass all of them around.
 Bvh build_sweep(const std::vector<PrimRef>& prims, const BuildParams& params, BuildStats* stats) {
     const auto problems = params.problems();
     if (!problems.empty()) throw std::invalid_argument("build parameters: " + problems.front());

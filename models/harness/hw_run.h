@@ -10,6 +10,7 @@
 #include "memory/transaction_record.h"
 #include "sim/activity.h"
 #include "harness/subtree_run.h"
+#include "subtree/tokens.h"
 #include "builder/hw_config.h"
 
 #include <array>
@@ -56,7 +57,7 @@ struct HwReport {
     uint64_t tree_bytes = 0;       // the tree as written (header, nodes, ids)
     // Upper builder.
     uint64_t upper_inner_nodes = 0, handoffs = 0, upper_oversize_leaves = 0, upper_centre_fallbacks = 0;
-    uint64_t upper_jobs[5] = {};
+    uint64_t upper_jobs[kJobKinds] = {};  // by JobKind; hand-offs are `handoffs`
     uint64_t upper_idle_wait_cycles = 0, upper_sah_wait_cycles = 0, upper_dram_stall_cycles = 0;
     uint64_t upper_finish_cycle = 0;
     // Phases: the upper levels until the first hand-off, the parallel phase

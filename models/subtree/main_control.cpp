@@ -60,7 +60,7 @@ void MainControl::load() {
     if (m_activity) m_activity->span(name(), "load subtree", start, m_clk.now());
     m_build_start = m_clk.now();
     root.count = m_prims;
-    root.state = root.count > m_cfg.build.max_leaf ? NodeState::setup : NodeState::leaf;
+    root.state = root.count > m_cfg.build.max_leaf ? NodeState::setup : NodeState::small;
     m_threads[0].cur = root;
     set_active(0, true);
 }
@@ -152,57 +152,22 @@ void MainControl::issue(unsigned t) {
     Thread& th = m_threads[t];
     const Node& n = th.cur;
     ThreadJob& job = th.job;
-    job.node = n.id;
-    job.subtree = m_tag;
-    job.side = n.side;
-    std::copy(std::begin(n.lo), std::end(n.lo), job.lo);
-    std::copy(std::begin(n.hi), std::end(n.hi), job.hi);
-    const unsigned bins = m_cfg.build.bins;
+    const bool leaf = n.state == NodeState::small || n.state == NodeState::oversize;
     occupy(m_ct.context_load);  // the thread's context into the units' registers
-    if (n.state == NodeState::leaf) occupy(m_ct.node_write);
+    if (leaf) occupy(m_ct.node_write);
     wait_for_control();
-    switch (n.state) {
-        case NodeState::setup:
-            job.kind = JobKind::setup;
-            job.map[0] = core::BinMapping::of_node(n.box, bins);
-            break;
-        case NodeState::rebin:
-            job.kind = JobKind::rebin;
-            job.map[0] = core::BinMapping::of_centres(n.centre_bounds, bins);
-            break;
-        case NodeState::split:
-            job.kind = JobKind::partition;
-            job.split = n.split;
-            job.map[0] = core::BinMapping::of_node(n.split.left_box, bins);
-            job.map[1] = core::BinMapping::of_node(n.split.right_box, bins);
-            break;
-        case NodeState::leaf:
-            job.kind = JobKind::leaf;
-            out_node->write(NodeRec{n.id, n.box, 0, 0, n.count, m_tag});
-            ++m_stats.leaves;
-            if (n.count > m_cfg.build.max_leaf) ++m_stats.oversize_leaves;
-            break;
+    plan_job(n, job_for(n.state), m_cfg.build.bins, job);
+    job.subtree = m_tag;
+    if (leaf) {
+        out_node->write(NodeRec{n.id, n.box, 0, 0, n.count, m_tag});
+        ++m_stats.leaves;
+        if (n.count > m_cfg.build.max_leaf) ++m_stats.oversize_leaves;
     }
     ++m_stats.jobs[static_cast<int>(job.kind)];
     th.issued = true;
     th.dones = m_cfg.partitioning_units;
     th.splits = job.kind == JobKind::leaf ? 0 : 2;
     for (auto& out : out_job) out->write(PuJob{static_cast<uint16_t>(t), &job});
-}
-
-// The state of a node from its SAH result: a leaf by size, a split, the centre
-// fallback, or (all centres identical) an oversize leaf.
-void MainControl::decide(Node& n, const SplitTok& r) {
-    if (n.count <= m_cfg.build.max_leaf) n.state = NodeState::leaf;
-    else if (r.split.valid) {
-        n.state = NodeState::split;
-        n.split = r.split;
-    } else if (r.needs_fallback) {
-        n.state = NodeState::rebin;
-        n.centre_bounds = r.centre_bounds;
-    } else {
-        n.state = NodeState::leaf;
-    }
 }
 
 void MainControl::complete(unsigned t) {
@@ -213,38 +178,22 @@ void MainControl::complete(unsigned t) {
         case JobKind::setup:
             m_stats.setup_done_cycle = m_clk.now();
             occupy(m_ct.split_result);
-            decide(n, th.result[0]);
+            decide(n, th.result[0], m_cfg.build.max_leaf);
             return;
         case JobKind::rebin:
             occupy(m_ct.split_result);
             ++m_stats.centre_fallbacks;
-            decide(n, th.result[0]);
-            if (n.state == NodeState::split) n.split.centre_fallback = true;
+            decide(n, th.result[0], m_cfg.build.max_leaf, true);
             return;
         case JobKind::leaf:
             if (!th.stack.empty()) occupy(m_ct.stack_pop);
             if (!next_node(th)) set_active(t, false);
             return;
-        case JobKind::partition:
-        case JobKind::handoff:  // not a subtree-builder job
-            break;
+        case JobKind::partition: break;
     }
     Node child[2];
-    for (int c = 0; c < 2; ++c) {
-        child[c].id = m_next_id++;
-        child[c].side = 1 - n.side;
-        child[c].box = c ? n.split.right_box : n.split.left_box;
-        child[c].count = c ? n.split.right_count : n.split.left_count;
-        if (th.result[c].count != child[c].count || th.result[c].box != child[c].box)
-            SC_REPORT_ERROR(kMsg, (std::string(name()) + ": SAH calculator result disagrees with the split").c_str());
-    }
-    for (unsigned p = 0; p < m_cfg.partitioning_units; ++p) {
-        child[0].lo[p] = n.lo[p];
-        child[0].hi[p] = child[1].lo[p] = n.lo[p] + th.left_count[p];
-        child[1].hi[p] = n.hi[p];
-    }
-    decide(child[0], th.result[0]);
-    decide(child[1], th.result[1]);
+    if (!make_children(n, th.left_count, m_cfg.partitioning_units, th.result, m_cfg.build.max_leaf, m_next_id, child))
+        SC_REPORT_ERROR(kMsg, (std::string(name()) + ": SAH calculator result disagrees with the split").c_str());
     // Both results into the context, the node out, the right child onto the
     // stack or into a new thread's context (one element's transfer either way).
     occupy(2 * m_ct.split_result + m_ct.node_write + m_ct.stack_push);

@@ -9,6 +9,7 @@
 #include "sim/clock_domain.h"
 #include "subtree/buffer_pair.h"
 #include "subtree/control_timing.h"
+#include "subtree/node_schedule.h"
 #include "subtree/subtree_config.h"
 #include "subtree/tokens.h"
 
@@ -67,24 +68,15 @@ public:
     std::string state() const;  // for a stuck simulation: what each thread waits for
 
 private:
-    enum class NodeState : uint8_t { setup, split, rebin, leaf };
-    struct Node {
-        uint32_t id = 0;
-        core::Aabb box;
-        uint32_t count = 0;
-        uint8_t side = 0;
-        uint32_t lo[SubtreeConfig::kMaxUnits] = {}, hi[SubtreeConfig::kMaxUnits] = {};
-        NodeState state = NodeState::leaf;
-        core::SplitResult split;
-        core::Aabb centre_bounds;
-    };
+    using NodeState = NodeStep;
+    using Node = ControlNode;
     struct Thread {  // a thread context (§3.2.3)
         bool active = false, issued = false;
         Node cur;
         std::vector<Node> stack;  // the wide stack (§3.2.1)
         ThreadJob job;
         unsigned dones = 0, splits = 0;
-        uint32_t left_count[SubtreeConfig::kMaxUnits] = {};
+        uint32_t left_count[kMaxNodeRanges] = {};
         SplitTok result[2];
     };
 
@@ -93,7 +85,6 @@ private:
     void load();
     void issue(unsigned t);
     void complete(unsigned t);
-    void decide(Node& n, const SplitTok& r);
     bool next_node(Thread& th);  // pops the stack; false when it is empty
     void set_active(unsigned t, bool on);
     void occupy(unsigned cycles);  // books the control sequencer for `cycles`

@@ -47,9 +47,6 @@ void PartitioningUnit::run() {
             case JobKind::leaf:
                 write_ids(j);
                 break;
-            case JobKind::handoff:
-                SC_REPORT_ERROR("bvh/partitioning_unit", "a hand-off job reached a subtree builder");
-                break;
         }
         out_done->write(done);
     }

@@ -20,9 +20,12 @@ enum class JobKind : uint8_t {
     partition,  // partition a node by its split, binning the children (§3.2.1-3.2.2)
     rebin,      // bin a node again into its centre bounds (the fallback, core/bins.h)
     leaf,       // write the node's primitive IDs to the output FIFOs (§3.2.1)
-    handoff,    // upper builder: stream the node's primitives into a subtree builder (§3.2.4)
 };
-inline constexpr int kJobKinds = 5;
+inline constexpr int kJobKinds = 4;
+
+// The most per-unit ranges a node has: one per partitioning unit of a subtree
+// builder (P), or per RAM pair of the upper builder (R).
+inline constexpr unsigned kMaxNodeRanges = SubtreeConfig::kMaxUnits;
 
 // One thread's current job, held in its thread context by the main control and
 // read by the partitioning and binning units. Stable until the job's SAH results
@@ -33,7 +36,7 @@ struct ThreadJob {
     uint8_t side = 0;              // buffer of each pair the node's primitives are in
     core::SplitResult split;       // partition: the node's split
     core::BinMapping map[2];       // children's mappings (left, right); setup/rebin use map[0]
-    uint32_t lo[SubtreeConfig::kMaxUnits] = {}, hi[SubtreeConfig::kMaxUnits] = {};  // per pair
+    uint32_t lo[kMaxNodeRanges] = {}, hi[kMaxNodeRanges] = {};  // per pair
     uint32_t subtree = 0;  // subtree builder: the tag of the subtree it belongs to
 };
 

@@ -8,9 +8,12 @@
 
 namespace bvh::hw {
 
-// Upper control -> upper partitioning unit.
+// Upper control -> upper partitioning unit: one of the subtree builder's jobs
+// (job->kind), or a hand-off (§3.2.4: stream the node's primitives into a
+// subtree builder), an upper-builder job only.
 struct UpperJob {
     const ThreadJob* job = nullptr;  // kind, node ranges, split, mappings
+    bool handoff = false;            // a hand-off (job->kind is then not used)
     unsigned builder = 0;            // hand-off: the subtree builder to feed
 };
 

@@ -31,22 +31,10 @@ void UpperControl::start(const std::vector<uint32_t>& per_pair, const core::Aabb
     m_root.count = m_prims;
 }
 
-void UpperControl::run_job(const Node& n, JobKind kind, unsigned builder) {
-    m_job.kind = kind;
-    m_job.node = n.id;
-    m_job.side = n.side;
-    std::copy(std::begin(n.lo), std::end(n.lo), m_job.lo);
-    std::copy(std::begin(n.hi), std::end(n.hi), m_job.hi);
-    const unsigned bins = m_cfg.subtree.build.bins;
-    if (kind == JobKind::setup) m_job.map[0] = core::BinMapping::of_node(n.box, bins);
-    if (kind == JobKind::rebin) m_job.map[0] = core::BinMapping::of_centres(n.centre_bounds, bins);
-    if (kind == JobKind::partition) {
-        m_job.split = n.split;
-        m_job.map[0] = core::BinMapping::of_node(n.split.left_box, bins);
-        m_job.map[1] = core::BinMapping::of_node(n.split.right_box, bins);
-    }
-    ++m_stats.jobs[static_cast<int>(kind)];
-    for (auto& out : out_job) out->write(UpperJob{&m_job, builder});
+void UpperControl::run_job(const Node& n, JobKind kind, bool handoff, unsigned builder) {
+    plan_job(n, kind, m_cfg.subtree.build.bins, m_job);
+    if (!handoff) ++m_stats.jobs[static_cast<int>(kind)];
+    for (auto& out : out_job) out->write(UpperJob{&m_job, handoff, builder});
     m_waiting = "partitioning units";
     const uint64_t issued = m_clk.now();
     uint64_t last_done = 0, critical_stall = 0, critical_write_stall = 0;
@@ -59,7 +47,7 @@ void UpperControl::run_job(const Node& n, JobKind kind, unsigned builder) {
         critical_stall = d.dram_stall;
         critical_write_stall = d.dram_write_stall;
     }
-    const bool bins_children = kind == JobKind::setup || kind == JobKind::rebin || kind == JobKind::partition;
+    const bool bins_children = !handoff && kind != JobKind::leaf;
     if (bins_children) {
         m_waiting = "SAH calculators";
         for (int s = 0; s < 2; ++s) m_result[s] = in_split[s]->read();
@@ -76,30 +64,11 @@ void UpperControl::run_job(const Node& n, JobKind kind, unsigned builder) {
     m_waiting = "nothing";
 }
 
-void UpperControl::decide(Node& n, const SplitTok& r) {
-    if (n.count <= m_cfg.threshold()) n.state = State::handoff;
-    else if (r.split.valid) {
-        n.state = State::split;
-        n.split = r.split;
-    } else if (r.needs_fallback) {
-        n.state = State::rebin;
-        n.centre_bounds = r.centre_bounds;
-    } else {
-        n.state = State::leaf;  // identical centres and too many for a subtree builder
-    }
-}
-
 unsigned UpperControl::wait_for_idle_builder() {
     const uint64_t from = m_clk.now();
     m_waiting = "an idle subtree builder";
     for (;;) {
-        for (unsigned k = 0; k < m_cfg.subtree_builders; ++k) {
-            uint32_t tag;
-            while (in_idle[k]->nb_read(tag)) {
-                m_idle[k] = true;
-                --m_busy_builders;
-            }
-        }
+        take_idle();
         for (unsigned k = 0; k < m_cfg.subtree_builders; ++k)
             if (m_idle[k]) {
                 m_stats.idle_wait_cycles += m_clk.now() - from;
@@ -109,13 +78,22 @@ unsigned UpperControl::wait_for_idle_builder() {
                 m_waiting = "nothing";
                 return k;
             }
-        sc_core::sc_event_or_list any;
-        for (auto& in : in_idle) any |= in->data_written_event();
-        sc_core::wait(any);
+        sc_core::wait(m_any_idle);
+    }
+}
+
+void UpperControl::take_idle() {
+    for (unsigned k = 0; k < m_cfg.subtree_builders; ++k) {
+        uint32_t tag;
+        while (in_idle[k]->nb_read(tag)) {
+            m_idle[k] = true;
+            --m_busy_builders;
+        }
     }
 }
 
 void UpperControl::run() {
+    for (auto& in : in_idle) m_any_idle |= in->data_written_event();
     for (;;) {
         while (!m_pending) sc_core::wait(m_start_event);
         m_pending = false;
@@ -133,92 +111,67 @@ void UpperControl::build() {
     m_stack.clear();
     Node cur = m_root;
     cur.id = 0;
-    cur.state = cur.count <= m_cfg.threshold() ? State::handoff : State::setup;
+    cur.state = cur.count <= m_cfg.threshold() ? State::small : State::setup;
     for (;;) {
-        bool next = false;  // pop the stack after this node
-        switch (cur.state) {
-            case State::setup:
-                run_job(cur, JobKind::setup, 0);
-                decide(cur, m_result[0]);
-                break;
-            case State::rebin:
-                run_job(cur, JobKind::rebin, 0);
-                ++m_stats.centre_fallbacks;
-                decide(cur, m_result[0]);
-                if (cur.state == State::split) cur.split.centre_fallback = true;
-                break;
-            case State::leaf:
-                out_node->write(NodeRec{cur.id, cur.box, 0, 0, cur.count, 0});
-                run_job(cur, JobKind::leaf, 0);
-                ++m_stats.oversize_leaves;
-                next = true;
-                break;
-            case State::handoff: {
-                const unsigned k = wait_for_idle_builder();
-                m_idle[k] = false;
-                ++m_busy_builders;
-                if (m_stats.handoffs == handoffs_before) m_stats.first_handoff_cycle = m_clk.now();
-                run_job(cur, JobKind::handoff, k);
-                ++m_stats.handoffs;
-                m_stats.last_handoff_cycle = m_clk.now();
-                next = true;
-                break;
-            }
-            case State::split: {
-                run_job(cur, JobKind::partition, 0);
-                Node child[2];
-                for (int c = 0; c < 2; ++c) {
-                    child[c].id = m_next_id++;
-                    child[c].side = 1 - cur.side;
-                    child[c].box = c ? cur.split.right_box : cur.split.left_box;
-                    child[c].count = c ? cur.split.right_count : cur.split.left_count;
-                    if (m_result[c].count != child[c].count || m_result[c].box != child[c].box)
-                        SC_REPORT_ERROR("bvh/upper_control",
-                                        (std::string(name()) + ": SAH calculator result disagrees with the split").c_str());
-                }
-                for (unsigned r = 0; r < m_cfg.ram_pairs; ++r) {
-                    child[0].lo[r] = cur.lo[r];
-                    child[0].hi[r] = child[1].lo[r] = cur.lo[r] + m_left_count[r];
-                    child[1].hi[r] = cur.hi[r];
-                }
-                decide(child[0], m_result[0]);
-                decide(child[1], m_result[1]);
-                out_node->write(NodeRec{cur.id, cur.box, child[0].id, child[1].id, 0, 0});
-                ++m_stats.inner_nodes;
-                m_stack.push_back(child[1]);
-                m_stats.max_stack_depth = std::max<unsigned>(m_stats.max_stack_depth, m_stack.size());
-                cur = child[0];
-                break;
-            }
-        }
-        if (next) {
-            if (m_stack.empty()) break;
-            cur = m_stack.back();
-            m_stack.pop_back();
-        }
+        if (!advance(cur, m_stats.handoffs == handoffs_before)) continue;
+        if (m_stack.empty()) break;
+        cur = m_stack.back();
+        m_stack.pop_back();
     }
     // Done once every subtree builder is idle again.
     m_waiting = "the subtree builders to finish";
-    while (m_busy_builders) {
-        for (unsigned k = 0; k < m_cfg.subtree_builders; ++k) {
-            uint32_t tag;
-            while (in_idle[k]->nb_read(tag)) {
-                m_idle[k] = true;
-                --m_busy_builders;
-            }
-        }
-        if (m_busy_builders) {
-            sc_core::sc_event_or_list any;
-            for (auto& in : in_idle) any |= in->data_written_event();
-            sc_core::wait(any);
-        }
-    }
+    for (take_idle(); m_busy_builders; take_idle()) sc_core::wait(m_any_idle);
     m_stats.finish_cycle = m_clk.now();
     m_stats.limited_by_subtrees += m_stats.finish_cycle - m_last_job_end;  // the tail
     m_finished = true;
     m_waiting = "nothing (finished)";
     // Closes the tree: total primitives, and how many subtrees the writer must see end.
     out_node->write(NodeRec{NodeRec::kEnd, {}, uint32_t(m_stats.handoffs - handoffs_before), 0, m_prims, 0});
+}
+
+bool UpperControl::advance(Node& cur, bool first_handoff) {
+    switch (cur.state) {
+        case State::setup:
+            run_job(cur, JobKind::setup);
+            decide(cur, m_result[0], m_cfg.threshold());
+            return false;
+        case State::rebin:
+            run_job(cur, JobKind::rebin);
+            ++m_stats.centre_fallbacks;
+            decide(cur, m_result[0], m_cfg.threshold(), true);
+            return false;
+        case State::oversize:
+            out_node->write(NodeRec{cur.id, cur.box, 0, 0, cur.count, 0});
+            run_job(cur, JobKind::leaf);
+            ++m_stats.oversize_leaves;
+            return true;
+        case State::small: hand_off(cur, first_handoff); return true;
+        case State::split: split(cur); return false;
+    }
+    return true;
+}
+
+void UpperControl::hand_off(const Node& n, bool first) {
+    const unsigned k = wait_for_idle_builder();
+    m_idle[k] = false;
+    ++m_busy_builders;
+    if (first) m_stats.first_handoff_cycle = m_clk.now();
+    run_job(n, JobKind::leaf, true, k);
+    ++m_stats.handoffs;
+    m_stats.last_handoff_cycle = m_clk.now();
+}
+
+void UpperControl::split(Node& n) {
+    run_job(n, JobKind::partition);
+    Node child[2];
+    if (!make_children(n, m_left_count, m_cfg.ram_pairs, m_result, m_cfg.threshold(), m_next_id, child))
+        SC_REPORT_ERROR("bvh/upper_control",
+                        (std::string(name()) + ": SAH calculator result disagrees with the split").c_str());
+    out_node->write(NodeRec{n.id, n.box, child[0].id, child[1].id, 0, 0});
+    ++m_stats.inner_nodes;
+    m_stack.push_back(child[1]);
+    m_stats.max_stack_depth = std::max<unsigned>(m_stats.max_stack_depth, m_stack.size());
+    n = child[0];
 }
 
 std::string UpperControl::state() const {

@@ -7,6 +7,7 @@
 #include "core/aabb.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
+#include "subtree/node_schedule.h"
 #include "subtree/tokens.h"
 #include "upper/handoff.h"
 #include "builder/hw_config.h"
@@ -27,7 +28,7 @@ public:
     sc_core::sc_fifo_out<NodeRec> out_node{"out_node"};          // upper nodes, upper numbering
 
     struct Stats {
-        uint64_t jobs[kJobKinds] = {};
+        uint64_t jobs[kJobKinds] = {};  // by JobKind; hand-offs are `handoffs`
         uint64_t inner_nodes = 0, handoffs = 0, oversize_leaves = 0, centre_fallbacks = 0;
         uint64_t idle_wait_cycles = 0;  // stalled: no subtree builder idle
         uint64_t sah_wait_cycles = 0;   // between the partition's end and its split results
@@ -56,23 +57,23 @@ public:
     std::string state() const;
 
 private:
-    enum class State : uint8_t { setup, split, rebin, leaf, handoff };
-    struct Node {
-        uint32_t id = 0;
-        core::Aabb box;
-        uint32_t count = 0;
-        uint8_t side = 0;
-        uint32_t lo[HwConfig::kMaxRamPairs] = {}, hi[HwConfig::kMaxRamPairs] = {};
-        State state = State::setup;
-        core::SplitResult split;
-        core::Aabb centre_bounds;
-    };
+    // A small node (at most the threshold) is handed off; an oversize one is
+    // a leaf the upper builder writes itself.
+    using State = NodeStep;
+    using Node = ControlNode;
 
     void run();
     void build();
-    void run_job(const Node& n, JobKind kind, unsigned builder);  // issue to every pair, wait for them
-    void decide(Node& n, const SplitTok& r);
+    // Issues node n's job to every pair and waits for them (and for the SAH
+    // pair, for the kinds that bin); a hand-off feeds subtree builder `builder`.
+    void run_job(const Node& n, JobKind kind, bool handoff = false, unsigned builder = 0);
+    // One step of node n (its state): true when n is done and the next node
+    // comes off the stack.
+    bool advance(Node& n, bool first_handoff);
+    void hand_off(const Node& n, bool first);  // to an idle subtree builder
+    void split(Node& n);                       // partition; n becomes its left child
     unsigned wait_for_idle_builder();
+    void take_idle();  // every idle tag waiting, without blocking
 
     const HwConfig& m_cfg;
     const sim::ClockDomain& m_clk;
@@ -80,13 +81,14 @@ private:
     uint32_t m_prims = 0, m_next_id = 0;
     ThreadJob m_job;
     SplitTok m_result[2];
-    uint32_t m_left_count[HwConfig::kMaxRamPairs] = {};
+    uint32_t m_left_count[kMaxNodeRanges] = {};
     std::vector<bool> m_idle;
     unsigned m_busy_builders = 0;
     std::vector<Node> m_stack;
     bool m_finished = false, m_pending = false;
     uint64_t m_last_job_end = 0;
     sc_core::sc_event m_start_event;
+    sc_core::sc_event_or_list m_any_idle;  // a subtree builder became idle
     std::string m_waiting = "not started";
     Stats m_stats;
     sim::ActivitySink* m_activity = nullptr;

@@ -19,7 +19,8 @@ UpperPartitioningUnit::UpperPartitioningUnit(const sc_core::sc_module_name& name
       m_band(mem::sideband_bytes(cfg.prim_record_bytes)),
       m_per_burst(cfg.prims_per_burst()),
       m_detailed(cfg.subtree.fidelity == Fidelity::detailed),
-      m_slots(slots) {
+      m_slots(slots),
+      m_quantum(clk.cycles(cfg.quantum_cycles)) {
     // Reserved once: the tokens point into these, so they must never reallocate.
     m_left.reserve(slots);
     m_right.reserve(slots);
@@ -103,7 +104,7 @@ uint64_t UpperPartitioningUnit::stream(uint8_t side, uint32_t lo, uint32_t hi, u
         }
         m_done_at[b] = t;
         // Transaction level: keep within one quantum of simulation time.
-        if (!m_detailed && t > m_clk.now() + m_cfg.quantum_cycles) m_clk.wait_until(t);
+        if (!m_detailed && t > m_clk.now()) m_quantum.set_and_sync(m_clk.cycles(t - m_clk.now()));
     }
     m_stats.prims += n;
     m_stats.busy_cycles += n;
@@ -111,126 +112,139 @@ uint64_t UpperPartitioningUnit::stream(uint8_t side, uint32_t lo, uint32_t hi, u
 }
 
 void UpperPartitioningUnit::run() {
-    const unsigned bins = m_cfg.subtree.build.bins;
-    const std::size_t cap = m_slots;
     for (;;) {
         const UpperJob uj = in_job.read();
         const ThreadJob& job = *uj.job;
         ++m_stats.jobs;
-        const uint32_t lo = job.lo[m_pair], hi = job.hi[m_pair];
-        const uint64_t t0 = m_clk.now() + m_cfg.subtree.thread_switch_cycles;
+        const Share share{job.lo[m_pair], job.hi[m_pair], m_clk.now() + m_cfg.subtree.thread_switch_cycles};
         m_left.clear();
         m_right.clear();
         PuDone done{0, static_cast<uint8_t>(m_pair), 0, 0};
         const uint64_t stalls_before = m_stats.dram_stall_cycles;
         m_write_stall = 0;
-        uint64_t end = t0, writes_done = t0;
-        auto send = [&](const PrimTok& tok) {
-            for (auto& out : out_prims) out->write(tok);
-        };
-        switch (job.kind) {
-            case JobKind::setup:
-            case JobKind::rebin: {
-                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t) {
-                    m_left.push_back(p);
-                    if (m_detailed) send(PrimTok{0, false, {{&m_left.back(), 1, uint32_t(m_left.size() - 1)}, {}}, &job, 0});
-                });
-                if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
-                else send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0}, {}}, &job, end});
-                done.left_count = hi - lo;
+        uint64_t end = share.t0, writes_done = share.t0;
+        const Work work = uj.handoff ? Work::handoff : static_cast<Work>(job.kind);
+        switch (work) {
+            case Work::setup:
+            case Work::rebin:
+                end = bin_only(job, share);
+                done.left_count = share.hi - share.lo;
                 break;
-            }
-            case JobKind::partition: {
-                // Write buffers: the left one fills upwards from the lower register,
-                // the right one downwards from the upper register.
-                const uint8_t dst = 1 - job.side;
-                uint32_t lower = lo, upper = hi;
-                Records lbuf, ordered;
-                uint32_t lbuf_first = lo;
-                auto flush_left = [&](uint64_t at) {
-                    if (!lbuf.count) return;
-                    writes_done = std::max(writes_done, write_burst(dst, lbuf_first, lbuf, at));
-                    lbuf_first += lbuf.count;
-                    lbuf.clear();
-                };
-                std::vector<core::PrimRef> rprims;  // the right burst, from the top down
-                auto flush_right = [&](uint64_t at) {
-                    if (rprims.empty()) return;
-                    // The burst is the range below the last flush, in address order.
-                    ordered.clear();
-                    for (auto it = rprims.rbegin(); it != rprims.rend(); ++it) append(ordered, *it);
-                    writes_done = std::max(writes_done, write_burst(dst, upper, ordered, at));
-                    rprims.clear();
-                };
-                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t t) {
-                    const bool left = job.split.goes_left(p, bins);
-                    if (left) append(lbuf, p);
-                    else rprims.push_back(p);
-                    if (left) {
-                        ++lower;
-                        m_left.push_back(p);
-                    } else {
-                        --upper;
-                        m_right.push_back(p);
-                    }
-                    if (m_detailed) {
-                        PrimTok tok{0, false, {}, &job, 0};
-                        tok.run[!left] = left ? PrimRun{&m_left.back(), 1, uint32_t(m_left.size() - 1)}
-                                              : PrimRun{&m_right.back(), 1, uint32_t(cap + m_right.size() - 1)};
-                        send(tok);
-                    }
-                    if (lbuf.count == m_per_burst) flush_left(t + 1);
-                    if (rprims.size() == m_per_burst) flush_right(t + 1);
-                });
-                flush_left(end);
-                flush_right(end);
-                if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
-                else
-                    send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0},
-                                           {m_right.data(), uint32_t(m_right.size()), uint32_t(cap)}}, &job, end});
-                done.left_count = lower - lo;
-                break;
-            }
-            case JobKind::handoff: {
-                auto run = std::make_shared<std::vector<core::PrimRef>>();
-                run->reserve(hi - lo);
-                std::size_t sent = 0;
-                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t) {
-                    run->push_back(p);
-                    // Detailed level: a run per burst as it arrives; transaction level: one run.
-                    if (m_detailed && (run->size() - sent == m_per_burst)) {
-                        out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, 0}});
-                        sent = run->size();
-                    }
-                });
-                if (run->size() > sent)
-                    out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, end}});
-                out_handoff->write(HandoffRun{uj.builder, LoadRun{nullptr, 0, 0, true, job.node, end}});
-                break;
-            }
-            case JobKind::leaf: {
-                IdTok tok{job.node, 0, {}};
-                end = stream(job.side, lo, hi, t0, [&](const core::PrimRef& p, uint64_t) {
-                    tok.ids[tok.count++] = p.id;
-                    if (tok.count == IdTok::kIds) {
-                        out_ids->write(tok);
-                        tok.count = 0;
-                    }
-                });
-                if (tok.count) out_ids->write(tok);
-                break;
-            }
+            case Work::partition: end = partition(job, share, writes_done, done.left_count); break;
+            case Work::handoff: end = hand_off(uj, share); break;
+            case Work::leaf: end = write_ids(job, share); break;
         }
         // The node is done when its last primitive is processed and written back.
         m_clk.wait_until(std::max(end, writes_done));
         if (m_activity) {
             static const char* const kNames[] = {"setup", "partition", "rebin", "leaf", "handoff"};
-            m_activity->span(name(), kNames[static_cast<int>(job.kind)], t0 - m_cfg.subtree.thread_switch_cycles, m_clk.now());
+            m_activity->span(name(), kNames[int(work)], share.t0 - m_cfg.subtree.thread_switch_cycles, m_clk.now());
         }
         done.dram_stall = static_cast<uint32_t>(m_stats.dram_stall_cycles - stalls_before);
         done.dram_write_stall = static_cast<uint32_t>(m_write_stall);
         out_done->write(done);
     }
+}
+
+void UpperPartitioningUnit::send(const PrimTok& tok) {
+    for (auto& out : out_prims) out->write(tok);
+}
+
+uint64_t UpperPartitioningUnit::bin_only(const ThreadJob& job, const Share& sh) {
+    const uint64_t end = stream(job.side, sh.lo, sh.hi, sh.t0, [&](const core::PrimRef& p, uint64_t) {
+        m_left.push_back(p);
+        if (m_detailed) send(PrimTok{0, false, {{&m_left.back(), 1, uint32_t(m_left.size() - 1)}, {}}, &job, 0});
+    });
+    if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
+    else send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0}, {}}, &job, end});
+    return end;
+}
+
+uint64_t UpperPartitioningUnit::partition(const ThreadJob& job, const Share& sh, uint64_t& writes_done,
+                                          uint32_t& left_count) {
+    const unsigned bins = m_cfg.subtree.build.bins;
+    const std::size_t cap = m_slots;
+    // Write buffers: the left one fills upwards from the lower register,
+    // the right one downwards from the upper register.
+    const uint8_t dst = 1 - job.side;
+    uint32_t lower = sh.lo, upper = sh.hi;
+    Records lbuf, ordered;
+    uint32_t lbuf_first = sh.lo;
+    auto flush_left = [&](uint64_t at) {
+        if (!lbuf.count) return;
+        writes_done = std::max(writes_done, write_burst(dst, lbuf_first, lbuf, at));
+        lbuf_first += lbuf.count;
+        lbuf.clear();
+    };
+    std::vector<core::PrimRef> rprims;  // the right burst, from the top down
+    auto flush_right = [&](uint64_t at) {
+        if (rprims.empty()) return;
+        // The burst is the range below the last flush, in address order.
+        ordered.clear();
+        for (auto it = rprims.rbegin(); it != rprims.rend(); ++it) append(ordered, *it);
+        writes_done = std::max(writes_done, write_burst(dst, upper, ordered, at));
+        rprims.clear();
+    };
+    const uint64_t end = stream(job.side, sh.lo, sh.hi, sh.t0, [&](const core::PrimRef& p, uint64_t t) {
+        const bool left = job.split.goes_left(p, bins);
+        if (left) append(lbuf, p);
+        else rprims.push_back(p);
+        if (left) {
+            ++lower;
+            m_left.push_back(p);
+        } else {
+            --upper;
+            m_right.push_back(p);
+        }
+        if (m_detailed) {
+            PrimTok tok{0, false, {}, &job, 0};
+            tok.run[!left] = left ? PrimRun{&m_left.back(), 1, uint32_t(m_left.size() - 1)}
+                                  : PrimRun{&m_right.back(), 1, uint32_t(cap + m_right.size() - 1)};
+            send(tok);
+        }
+        if (lbuf.count == m_per_burst) flush_left(t + 1);
+        if (rprims.size() == m_per_burst) flush_right(t + 1);
+    });
+    flush_left(end);
+    flush_right(end);
+    if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
+    else
+        send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0},
+                               {m_right.data(), uint32_t(m_right.size()), uint32_t(cap)}}, &job, end});
+    left_count = lower - sh.lo;
+    return end;
+}
+
+uint64_t UpperPartitioningUnit::hand_off(const UpperJob& uj, const Share& sh) {
+    const ThreadJob& job = *uj.job;
+    auto run = std::make_shared<std::vector<core::PrimRef>>();
+    run->reserve(sh.hi - sh.lo);
+    std::size_t sent = 0;
+    const uint64_t end = stream(job.side, sh.lo, sh.hi, sh.t0, [&](const core::PrimRef& p, uint64_t) {
+        run->push_back(p);
+        // Detailed level: a run per burst as it arrives; transaction level: one run.
+        if (m_detailed && (run->size() - sent == m_per_burst)) {
+            out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, 0}});
+            sent = run->size();
+        }
+    });
+    if (run->size() > sent)
+        out_handoff->write(HandoffRun{uj.builder, LoadRun{run, sent, run->size(), false, job.node, end}});
+    out_handoff->write(HandoffRun{uj.builder, LoadRun{nullptr, 0, 0, true, job.node, end}});
+    return end;
+}
+
+uint64_t UpperPartitioningUnit::write_ids(const ThreadJob& job, const Share& sh) {
+    IdTok tok{job.node, 0, {}};
+    const uint64_t end = stream(job.side, sh.lo, sh.hi, sh.t0, [&](const core::PrimRef& p, uint64_t) {
+        tok.ids[tok.count++] = p.id;
+        if (tok.count == IdTok::kIds) {
+            out_ids->write(tok);
+            tok.count = 0;
+        }
+    });
+    if (tok.count) out_ids->write(tok);
+    return end;
 }
 
 }  // namespace bvh::hw

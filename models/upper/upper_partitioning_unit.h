@@ -12,6 +12,7 @@
 #include "memory/mem_port.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
+#include "sim/quantum_keeper.h"
 #include "subtree/tokens.h"
 #include "upper/handoff.h"
 #include "builder/hw_config.h"
@@ -59,6 +60,23 @@ private:
     template <class Visit>
     uint64_t stream(uint8_t side, uint32_t lo, uint32_t hi, uint64_t t0, Visit&& visit);
     void run();
+    // What the unit does for a job: the subtree builder's four kinds, in
+    // JobKind's order, and the upper builder's own hand-off.
+    enum class Work : uint8_t { setup, partition, rebin, leaf, handoff };
+    static_assert(int(JobKind::leaf) == int(Work::leaf) && kJobKinds == int(Work::handoff));
+    // This unit's share of a job's node, [lo, hi) in its RAMs, and the cycle
+    // its first primitive may be read (after the thread switch).
+    struct Share {
+        uint32_t lo = 0, hi = 0;
+        uint64_t t0 = 0;
+    };
+    // One function per kind of work; each returns the cycle after its last primitive.
+    uint64_t bin_only(const ThreadJob& job, const Share& share);  // setup, rebin
+    // `writes_done`: raised to the last write's completion; `left_count`: primitives that went left.
+    uint64_t partition(const ThreadJob& job, const Share& share, uint64_t& writes_done, uint32_t& left_count);
+    uint64_t hand_off(const UpperJob& job, const Share& share);
+    uint64_t write_ids(const ThreadJob& job, const Share& share);  // an oversize leaf
+    void send(const PrimTok& tok);  // to the three binning units
     // Records on their way to or from DRAM: the data and its side-band bytes.
     struct Records {
         std::vector<uint8_t> data, band;
@@ -83,6 +101,7 @@ private:
     std::deque<uint64_t> m_writes;  // completion cycles of the posted write bursts
     uint64_t m_hold = 0;            // a full write buffer holds processing until this cycle
     uint64_t m_write_stall = 0;     // of the current job
+    sim::QuantumKeeper m_quantum;   // transaction level: how far ahead of simulation time it may run
     Stats m_stats;
     sim::ActivitySink* m_activity = nullptr;
 };

@@ -134,11 +134,10 @@ TEST_P(UpperPuTest, PartitionLandsInTheOtherRamInBursts) {
 TEST_P(UpperPuTest, HandoffStreamsTheNodeToTheDispatcher) {
     Bench bench("bench", GetParam());
     hw::ThreadJob job;
-    job.kind = hw::JobKind::handoff;
     job.node = 7;
     job.lo[0] = 5;
     job.hi[0] = 30;
-    bench.todo.push_back({&job, 3});
+    bench.todo.push_back({&job, true, 3});
     sc_core::sc_start();
     std::set<uint32_t> got;
     bool closed = false;

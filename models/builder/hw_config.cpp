@@ -40,7 +40,7 @@ std::vector<std::string> HwConfig::problems(uint64_t prims) const {
         // swap roles), and the tree channel holds the tree beyond that.
         const uint64_t share = placement(prims).max_count();
         const uint64_t need = share * prim_record_bytes;
-        const uint64_t tree_need = (need + 63) / 64 * 64 + mem::TreeLayout::bytes(prims);
+        const uint64_t tree_need = mem::TreeLayout::align(need) + mem::TreeLayout::bytes(prims);
         if (need > dram.size_bytes || tree_need > dram.size_bytes)
             out.push_back("the scene (" + std::to_string(prims) + " primitives) needs " +
                           std::to_string(std::max(need, tree_need)) + " bytes in a channel; dram.size_bytes is " +

@@ -5,6 +5,7 @@
 #include <glm/vec3.hpp>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 namespace bvh::core {
@@ -44,5 +45,10 @@ inline Aabb merge(Aabb a, const Aabb& b) {
     a.extend(b);
     return a;
 }
+
+// The six floats of a box in the order every memory image of it uses (a
+// primitive record, a tree node, the ROOT_BOX registers): min x y z, max x y z.
+inline std::array<float, 6> to_floats(const Aabb& b) { return {b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z}; }
+inline Aabb from_floats(const float* f) { return Aabb{{f[0], f[1], f[2]}, {f[3], f[4], f[5]}}; }
 
 }  // namespace bvh::core

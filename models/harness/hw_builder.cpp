@@ -14,7 +14,7 @@ HwBuilder::HwBuilder(const sc_core::sc_module_name& name, const HwConfig& cfg, u
     const std::size_t share = c.placement(prims).max_count();
     m_scene_bytes = uint64_t(prims) * c.prim_record_bytes;
     // The tree goes above the partition area of its channel.
-    m_tree_base = (share * c.prim_record_bytes + 63) / 64 * 64;
+    m_tree_base = mem::TreeLayout::align(share * c.prim_record_bytes);
     m_initiators = bvh::hw::initiator_names(c);
     for (unsigned ch = 0; ch < c.channels(); ++ch) {
         m_channels.push_back(std::make_unique<mem::DramChannel>(("dram_" + std::to_string(ch)).c_str(), ch, c.dram));

@@ -14,6 +14,11 @@
 
 namespace bvh::hw {
 
+namespace {
+void add_upper(const BuilderComponent& b, HwReport& r);
+void add_subtree_builders(const BuilderComponent& b, HwReport& r);
+}  // namespace
+
 HwReport collect_report(const HwBuilder& b) {
     return collect_report(b.component(), b.channels(), b.initiator_names(), b.scene_bytes(), 0);
 }
@@ -59,6 +64,19 @@ HwReport collect_report(const BuilderComponent& b, const std::vector<std::unique
         r.footprint_bytes += ch->index() == b.config().tree_channel ? ch->high_water_below_limit() : ch->high_water();
     }
     r.tree_bytes = b.writer().stats().bytes;
+    add_upper(b, r);
+    add_subtree_builders(b, r);
+    // Each subtree root is an upper child, counted by its subtree builder.
+    r.nodes += r.upper_inner_nodes + r.upper_oversize_leaves;
+    r.leaves += r.upper_oversize_leaves;
+    r.activity = collect_activity(b, r.channels, r.cycles);
+    return r;
+}
+
+namespace {
+
+// The upper builder's counts, the build's phases and what limited it.
+void add_upper(const BuilderComponent& b, HwReport& r) {
     const auto& u = b.upper_control().stats();
     r.upper_inner_nodes = u.inner_nodes;
     r.handoffs = u.handoffs;
@@ -87,7 +105,11 @@ HwReport collect_report(const BuilderComponent& b, const std::vector<std::unique
         pu_busy += pu->stats().busy_cycles;
     }
     if (r.cycles) r.upper_pu_activity = double(pu_busy) / double(r.cycles) / double(b.upper_units().size());
-    // Subtree builders: units summed over builders.
+}
+
+// The subtree builders' counts, their units' activity summed over the
+// builders, and the activity per FP-core class and buffer port (§4.6.3).
+void add_subtree_builders(const BuilderComponent& b, HwReport& r) {
     UnitActivity pus{"partitioning_unit", 0, 0, 0}, bins{"binning_unit", 0, 0, 0}, sah{"sah_calculator", 0, 0, 0};
     for (const auto& sb : b.subtree_builders()) {
         r.subtrees_per_builder.push_back(sb->control().stats().subtrees);
@@ -137,12 +159,9 @@ HwReport collect_report(const BuilderComponent& b, const std::vector<std::unique
             r.busiest_buffer_port_activity = double(busiest) / double(r.cycles);
         }
     }
-    // Each subtree root is an upper child, counted by its subtree builder.
-    r.nodes += r.upper_inner_nodes + r.upper_oversize_leaves;
-    r.leaves += r.upper_oversize_leaves;
-    r.activity = collect_activity(b, r.channels, r.cycles);
-    return r;
 }
+
+}  // namespace
 
 HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, mem::TransactionSink* sink,
                 sim::ActivitySink* activity) {
@@ -158,14 +177,8 @@ HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, me
         if (sink)
             for (const auto& ch : builder.channels()) ch->set_sink(sink);
         if (activity) builder.set_activity_sink(activity);
-        try {
-            sc_core::sc_start();
-        } catch (const sc_core::sc_report& e) {
-            throw std::runtime_error(std::string("hardware builder simulation failed: ") + e.what());
-        }
-        if (!builder.done())
-            throw std::runtime_error("hardware builder stopped unfinished at cycle " +
-                                     std::to_string(builder.clock().now()) + ":" + builder.state());
+        sim::simulate_to_end("hardware builder", builder.clock(), [&] { return builder.done(); },
+                             [&] { return builder.state(); });
         out.bvh = builder.read_tree();
         out.report = collect_report(builder);
         out.report.primitives = static_cast<uint32_t>(prims.size());

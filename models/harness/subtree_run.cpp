@@ -147,14 +147,8 @@ SubtreeResult run_subtree(const std::vector<core::PrimRef>& prims, const Subtree
     SubtreeResult out;
     {
         SubtreeTop top("top", cfg, shared);
-        try {
-            sc_core::sc_start();
-        } catch (const sc_core::sc_report& e) {
-            throw std::runtime_error(std::string("subtree builder simulation failed: ") + e.what());
-        }
-        if (!top.writer.done())
-            throw std::runtime_error("subtree builder stopped unfinished at cycle " +
-                                     std::to_string(top.builder.clock().now()) + ":" + top.builder.control().state());
+        sim::simulate_to_end("subtree builder", top.builder.clock(), [&] { return top.writer.done(); },
+                             [&] { return top.builder.control().state(); });
         out.bvh = top.writer.take_tree();
         out.report = collect(top.builder, top.writer);
     }

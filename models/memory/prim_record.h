@@ -27,8 +27,8 @@ inline unsigned sideband_bytes(unsigned record_bytes) { return id_in_sideband(re
 
 // `side`: where this record's side-band bytes go (used only by the 24-byte format).
 inline void encode_prim(const core::PrimRef& p, uint8_t* out, unsigned record_bytes, uint8_t* side) {
-    const float f[6] = {p.box.lo.x, p.box.lo.y, p.box.lo.z, p.box.hi.x, p.box.hi.y, p.box.hi.z};
-    std::memcpy(out, f, sizeof f);
+    const auto f = core::to_floats(p.box);
+    std::memcpy(out, f.data(), 24);
     if (id_in_sideband(record_bytes)) {
         for (int k = 0; k < 3; ++k) side[k] = uint8_t(p.id >> (8 * k));
     } else {
@@ -42,7 +42,7 @@ inline core::PrimRef decode_prim(const uint8_t* in, unsigned record_bytes, const
     std::memcpy(f, in, sizeof f);
     if (id_in_sideband(record_bytes)) p.id = uint32_t(side[0]) | uint32_t(side[1]) << 8 | uint32_t(side[2]) << 16;
     else std::memcpy(&p.id, in + 24, 4);
-    p.box = core::Aabb{{f[0], f[1], f[2]}, {f[3], f[4], f[5]}};
+    p.box = core::from_floats(f);
     return p;
 }
 

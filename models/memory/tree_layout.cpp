@@ -22,21 +22,16 @@ core::Bvh read_tree(const std::function<void(uint64_t, void*, uint64_t)>& read) 
     read(h[6], bvh.prim_ids.data(), uint64_t(prims) * TreeLayout::kIdBytes);
     bvh.nodes.resize(nodes);
     for (uint32_t i = 0; i < nodes; ++i) {
-        const uint8_t* r = raw.data() + uint64_t(i) * TreeLayout::kNodeBytes;
-        float f[6];
-        uint32_t a, b;
-        std::memcpy(f, r, 24);
-        std::memcpy(&a, r + 24, 4);
-        std::memcpy(&b, r + 28, 4);
+        const TreeLayout::NodeWords w = TreeLayout::decode_node(raw.data() + uint64_t(i) * TreeLayout::kNodeBytes);
         core::BvhNode& n = bvh.nodes[i];
-        n.box = core::Aabb{{f[0], f[1], f[2]}, {f[3], f[4], f[5]}};
-        if (b & TreeLayout::kLeafBit) {
-            n.first = a;
-            n.count = b & ~TreeLayout::kLeafBit;
-            if (uint64_t(a) + n.count > prims) throw std::runtime_error("tree in DRAM: leaf " + std::to_string(i) + " beyond the ids");
+        n.box = w.box;
+        if (w.leaf()) {
+            n.first = w.a;
+            n.count = w.leaf_count();
+            if (uint64_t(w.a) + n.count > prims) throw std::runtime_error("tree in DRAM: leaf " + std::to_string(i) + " beyond the ids");
         } else {
-            n.left = a;
-            n.right = b;
+            n.left = w.a;
+            n.right = w.b;
         }
     }
     return bvh;

@@ -33,17 +33,36 @@ struct TreeLayout {
     static constexpr uint32_t kIdBytes = 4;
     static constexpr uint32_t kLeafBit = 0x80000000u;
 
-    static uint64_t ids_offset(uint64_t prims) {
-        const uint64_t end = kHeaderBytes + kNodeBytes * (2 * prims - 1);
-        return (end + 63) / 64 * 64;
-    }
+    // Regions in DRAM (the ids, a pair's scene share, a tree above it) start
+    // at multiples of 64 bytes, the header's size. Assumption: the paper gives
+    // no alignment; 64 keeps every region's start on a cache line of the host.
+    static constexpr uint64_t kAlignBytes = 64;
+    static constexpr uint64_t align(uint64_t bytes) { return (bytes + kAlignBytes - 1) / kAlignBytes * kAlignBytes; }
+
+    static uint64_t ids_offset(uint64_t prims) { return align(kHeaderBytes + kNodeBytes * (2 * prims - 1)); }
     static uint64_t bytes(uint64_t prims) { return ids_offset(prims) + kIdBytes * prims; }
 
     static void encode_node(const core::Aabb& box, uint32_t a, uint32_t b, uint8_t* out) {
-        const float f[6] = {box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z};
-        std::memcpy(out, f, 24);
+        const auto f = core::to_floats(box);
+        std::memcpy(out, f.data(), 24);
         std::memcpy(out + 24, &a, 4);
         std::memcpy(out + 28, &b, 4);
+    }
+    // A node record as encode_node wrote it: the box and the words a, b.
+    struct NodeWords {
+        core::Aabb box;
+        uint32_t a = 0, b = 0;
+        bool leaf() const { return b & kLeafBit; }
+        uint32_t leaf_count() const { return b & ~kLeafBit; }
+    };
+    static NodeWords decode_node(const uint8_t* in) {
+        float f[6];
+        NodeWords n;
+        std::memcpy(f, in, 24);
+        std::memcpy(&n.a, in + 24, 4);
+        std::memcpy(&n.b, in + 28, 4);
+        n.box = core::from_floats(f);
+        return n;
     }
     static void encode_header(uint32_t nodes, uint32_t prims, uint8_t* out) {
         const uint32_t h[7] = {kMagic, kVersion, nodes, prims, 0, kHeaderBytes, static_cast<uint32_t>(ids_offset(prims))};

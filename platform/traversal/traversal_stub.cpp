@@ -19,7 +19,8 @@ TraversalStub::TraversalStub(const sc_core::sc_module_name& name, const Traversa
       m_base(tree_base),
       m_max_read(std::max<uint32_t>(4, max_read_bytes / 4 * 4)),
       m_vertices(vertices),
-      m_indices(indices) {
+      m_indices(indices),
+      m_quantum(clk.cycles(cfg.quantum_cycles)) {
     SC_HAS_PROCESS(TraversalStub);
     SC_THREAD(run);
 }
@@ -30,14 +31,11 @@ void TraversalStub::fetch(uint64_t offset, void* data, uint32_t bytes) {
     auto* out = static_cast<uint8_t*>(data);
     for (uint32_t done = 0; done < bytes;) {
         const uint32_t n = std::min(m_max_read, bytes - done);
-        m_offset = mem.read(m_base + offset + done, out + done, n, m_offset);
+        m_quantum.set(mem.read(m_base + offset + done, out + done, n, m_quantum.get_local_time()));
         m_report.bytes_read += n;
         ++m_report.reads;
         done += n;
-        if (m_offset > m_clk.cycles(512)) {  // keep within a quantum of simulation time
-            sc_core::wait(m_offset);
-            m_offset = sc_core::SC_ZERO_TIME;
-        }
+        if (m_quantum.need_sync()) m_quantum.sync();  // keep within a quantum of simulation time
     }
 }
 
@@ -85,15 +83,12 @@ Hit TraversalStub::trace(const Ray& r) {
         if (i >= m_nodes) break;  // a corrupt index: the check will tell
         fetch(mem::TreeLayout::kHeaderBytes + uint64_t(i) * mem::TreeLayout::kNodeBytes, rec, sizeof rec);
         ++m_report.nodes_visited;
-        float f[6];
-        uint32_t a, b;
-        std::memcpy(f, rec, 24);
-        std::memcpy(&a, rec + 24, 4);
-        std::memcpy(&b, rec + 28, 4);
+        const mem::TreeLayout::NodeWords node = mem::TreeLayout::decode_node(rec);
+        const uint32_t a = node.a, b = node.b;
         double t_near;
-        if (!intersect_box(r, core::Aabb{{f[0], f[1], f[2]}, {f[3], f[4], f[5]}}, best.t, t_near)) continue;
-        if (b & mem::TreeLayout::kLeafBit) {
-            const uint32_t count = b & ~mem::TreeLayout::kLeafBit;
+        if (!intersect_box(r, node.box, best.t, t_near)) continue;
+        if (node.leaf()) {
+            const uint32_t count = node.leaf_count();
             if (uint64_t(a) + count > m_prims) continue;
             std::vector<uint32_t> ids(count);
             fetch(m_ids_offset + uint64_t(a) * 4, ids.data(), count * 4);
@@ -165,8 +160,7 @@ void TraversalStub::run() {
             ++m_report.mismatches;
         }
     });
-    sc_core::wait(m_offset);
-    m_offset = sc_core::SC_ZERO_TIME;
+    m_quantum.sync();
     m_report.end_cycle = m_clk.now();
     m_finished = true;
     m_done.notify(sc_core::SC_ZERO_TIME);

@@ -11,6 +11,7 @@
 #include "core/aabb.h"
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
+#include "sim/quantum_keeper.h"
 #include "traversal/ray_query.h"
 
 #include <systemc>
@@ -27,6 +28,9 @@ struct TraversalConfig {
     unsigned random_rays = 1024;       // rays between random points of the scene box
     unsigned check_every = 16;         // brute-force check of every N-th ray (1: all)
     uint64_t seed = 1;
+    // Cycles it may run ahead of simulation time (temporal decoupling): the
+    // platform gives it upper.quantum_cycles, the builder's quantum.
+    unsigned quantum_cycles = 512;
 };
 
 struct TraversalReport {
@@ -72,7 +76,7 @@ private:
     const std::vector<glm::vec3>& m_vertices;
     const std::vector<uint32_t>& m_indices;
     const sc_core::sc_event* m_start = nullptr;
-    sc_core::sc_time m_offset;  // local time ahead of simulation (temporal decoupling)
+    sim::QuantumKeeper m_quantum;  // its local time ahead of simulation (temporal decoupling)
     uint32_t m_nodes = 0, m_prims = 0, m_ids_offset = 0;
     TraversalReport m_report;
     bool m_finished = false;

@@ -10,15 +10,16 @@ namespace bvh::vp {
 
 HostStub::HostStub(const sc_core::sc_module_name& name, const hw::HwConfig& cfg, const MemoryMap& map,
                    const std::vector<core::PrimRef>& prims, unsigned frames, const sim::ClockDomain& clk)
-    : sc_core::sc_module(name), mem("mem", 0), m_cfg(cfg), m_map(map), m_prims(prims), m_frame_count(frames), m_clk(clk) {
+    : sc_core::sc_module(name), mem("mem", 0), m_cfg(cfg), m_map(map), m_prims(prims), m_frame_count(frames), m_clk(clk),
+      m_quantum(clk.cycles(cfg.quantum_cycles)) {
     SC_HAS_PROCESS(HostStub);
     SC_THREAD(run);
 }
 
 uint64_t HostStub::tree_offset(unsigned frame) const {
     const std::size_t share = m_cfg.placement(m_prims.size()).max_count();
-    const uint64_t scene_end = (uint64_t(share) * m_cfg.prim_record_bytes + 63) / 64 * 64;
-    const uint64_t tree = (mem::TreeLayout::bytes(m_prims.size()) + 63) / 64 * 64;
+    const uint64_t scene_end = mem::TreeLayout::align(uint64_t(share) * m_cfg.prim_record_bytes);
+    const uint64_t tree = mem::TreeLayout::align(mem::TreeLayout::bytes(m_prims.size()));
     return scene_end + (frame % 2) * tree;  // double-buffered trees above the scene region
 }
 
@@ -27,12 +28,12 @@ uint64_t HostStub::tree_address(unsigned frame) const {
 }
 
 void HostStub::write_reg(uint32_t reg, uint32_t v) {
-    m_offset = mem.write(m_map.registers + reg, &v, 4, m_offset);
+    m_quantum.set(mem.write(m_map.registers + reg, &v, 4, m_quantum.get_local_time()));
 }
 
 uint32_t HostStub::read_reg(uint32_t reg) {
     uint32_t v = 0;
-    m_offset = mem.read(m_map.registers + reg, &v, 4, m_offset);
+    m_quantum.set(mem.read(m_map.registers + reg, &v, 4, m_quantum.get_local_time()));
     return v;
 }
 
@@ -53,13 +54,11 @@ void HostStub::upload() {
         std::fill(burst.begin(), burst.end(), 0);
         for (std::size_t k = 0; k < n; ++k) mem::encode_prim(m_prims[i + k], burst.data() + k * rec, rec, side.data() + k * band);
         // Posted writes: the host streams, it does not wait for each one.
-        mem.write(m_map.channel(2 * r) + at * rec, burst.data(), static_cast<uint32_t>(n * rec), m_offset, band ? side.data() : nullptr);
+        mem.write(m_map.channel(2 * r) + at * rec, burst.data(), static_cast<uint32_t>(n * rec), m_quantum.get_local_time(),
+                  band ? side.data() : nullptr);
         i += n;
-        m_offset += m_clk.cycles((n * rec + m_cfg.dram.bytes_per_cycle - 1) / m_cfg.dram.bytes_per_cycle);
-        if (m_offset > m_clk.cycles(m_cfg.quantum_cycles)) {
-            sc_core::wait(m_offset);
-            m_offset = sc_core::SC_ZERO_TIME;
-        }
+        m_quantum.inc(m_clk.cycles((n * rec + m_cfg.dram.bytes_per_cycle - 1) / m_cfg.dram.bytes_per_cycle));
+        if (m_quantum.need_sync()) m_quantum.sync();
     }
 }
 
@@ -80,7 +79,7 @@ void HostStub::run() {
             write_reg(base + C::kPairScratchHi, uint32_t(scratch >> 32));
             write_reg(base + C::kPairCount, uint32_t(place.count(r)));
         }
-        const float f6[6] = {box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z};
+        const auto f6 = core::to_floats(box);
         for (int k = 0; k < 6; ++k) {
             uint32_t v;
             std::memcpy(&v, &f6[k], 4);
@@ -89,22 +88,19 @@ void HostStub::run() {
         const uint64_t out = tree_address(f);
         write_reg(C::kRegOutLo, uint32_t(out));
         write_reg(C::kRegOutHi, uint32_t(out >> 32));
-        sc_core::wait(m_offset);  // everything written before START
-        m_offset = sc_core::SC_ZERO_TIME;
+        m_quantum.sync();  // everything written before START
         if (before_start) before_start(f);
         Frame fr;
         fr.start_cycle = m_clk.now();
         fr.tree_address = out;
         if (on_frame_start) on_frame_start(f);
         write_reg(C::kRegCtrl, 1);
-        sc_core::wait(m_offset);
-        m_offset = sc_core::SC_ZERO_TIME;
+        m_quantum.sync();
         // The done interrupt.
         while (!m_irq->read()) sc_core::wait(m_irq->value_changed_event());
         fr.done_cycle = m_clk.now();
         write_reg(C::kRegStatus, C::kStatusDone);  // acknowledge
-        sc_core::wait(m_offset);
-        m_offset = sc_core::SC_ZERO_TIME;
+        m_quantum.sync();
         m_frames.push_back(fr);
         if (on_frame_done) on_frame_done(f, out);
     }

@@ -9,6 +9,7 @@
 #include "core/prim_ref.h"
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
+#include "sim/quantum_keeper.h"
 #include "builder/builder_component.h"
 
 #include <systemc>
@@ -63,7 +64,7 @@ private:
     const unsigned m_frame_count;
     const sim::ClockDomain& m_clk;
     sc_core::sc_signal_in_if<bool>* m_irq = nullptr;
-    sc_core::sc_time m_offset;
+    sim::QuantumKeeper m_quantum;  // its local time ahead of simulation (temporal decoupling)
     std::vector<Frame> m_frames;
     bool m_finished = false;
 };

@@ -60,7 +60,9 @@ struct Top : sc_core::sc_module {
         host.mem.socket.bind(router.target_socket);
         host.irq_from(*builder.irq.operator->());
         if (tc) {
-            stub = std::make_unique<TraversalStub>("traversal_stub", *tc, builder.clock(),
+            TraversalConfig t = *tc;
+            t.quantum_cycles = e.quantum_cycles;  // one quantum for the platform's initiators
+            stub = std::make_unique<TraversalStub>("traversal_stub", t, builder.clock(),
                                                    static_cast<unsigned>(platform_initiators(e).size() - 1), 0,
                                                    scene.vertices, scene.indices,
                                                    e.dram.burst_words * e.dram.bytes_per_cycle);
@@ -185,14 +187,8 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         if (transactions)
             for (const auto& ch : top.channels) ch->set_sink(transactions);
         if (activity) top.builder.set_activity_sink(activity);
-        try {
-            sc_core::sc_start();
-        } catch (const sc_core::sc_report& e) {
-            throw std::runtime_error(std::string("simulation failed: ") + e.what());
-        }
-        if (!top.built || !top.host.finished())
-            throw std::runtime_error("hardware builder stopped unfinished at cycle " +
-                                     std::to_string(top.builder.clock().now()) + ":" + top.builder.state());
+        sim::simulate_to_end("hardware builder", top.builder.clock(), [&] { return top.built && top.host.finished(); },
+                             [&] { return top.builder.state(); });
         if (top.stub && !top.stub->finished()) throw std::runtime_error("traversal stub stopped unfinished");
         if (activity) trace_host_and_traversal(*activity, top.host.frames(), top.stub.get());
         mem::DramChannel& tc = *top.channels[top.builder.config().tree_channel];

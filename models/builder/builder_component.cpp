@@ -4,14 +4,18 @@
 #include "memory/tree_layout.h"
 
 #include <cstring>
-#include <stdexcept>
 
 namespace bvh::hw {
 
 namespace {
 const HwConfig& checked(const HwConfig& cfg, uint32_t prims) {
     const auto problems = cfg.problems(prims);
-    if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
+    if (!problems.empty()) {
+        const std::string what = "hardware builder: " + problems.front();
+        SC_REPORT_ERROR("bvh/config", what.c_str());
+        // A platform whose actions for errors do not throw: never elaborate a bad configuration.
+        SC_REPORT_FATAL("bvh/config", what.c_str());
+    }
     return cfg;
 }
 // Elaborate only what the scene can use (DESIGN.md "Platform"): a scene that
@@ -187,8 +191,7 @@ uint32_t BuilderComponent::read_reg(uint32_t off) const {
         default: break;
     }
     if (off >= kRegRootBox && off < kRegRootBox + 24) {
-        const float f[6] = {m_regs.root_box.lo.x, m_regs.root_box.lo.y, m_regs.root_box.lo.z,
-                            m_regs.root_box.hi.x, m_regs.root_box.hi.y, m_regs.root_box.hi.z};
+        const auto f = core::to_floats(m_regs.root_box);
         uint32_t v;
         std::memcpy(&v, &f[(off - kRegRootBox) / 4], 4);
         return v;
@@ -217,10 +220,9 @@ void BuilderComponent::write_reg(uint32_t off, uint32_t v) {
     } else if (off == kRegOutLo) set_lo(m_regs.out);
     else if (off == kRegOutHi) set_hi(m_regs.out);
     else if (off >= kRegRootBox && off < kRegRootBox + 24) {
-        float f[6] = {m_regs.root_box.lo.x, m_regs.root_box.lo.y, m_regs.root_box.lo.z,
-                      m_regs.root_box.hi.x, m_regs.root_box.hi.y, m_regs.root_box.hi.z};
+        auto f = core::to_floats(m_regs.root_box);
         std::memcpy(&f[(off - kRegRootBox) / 4], &v, 4);
-        m_regs.root_box = core::Aabb{{f[0], f[1], f[2]}, {f[3], f[4], f[5]}};
+        m_regs.root_box = core::from_floats(f.data());
     } else {
         const uint32_t r = (off - kRegPairs) / kPairStride, field = (off - kRegPairs) % kPairStride;
         switch (field) {

@@ -28,6 +28,25 @@
 // r >= R); TLM_BYTE_ENABLE_ERROR_RESPONSE with byte enables;
 // TLM_BURST_ERROR_RESPONSE for a length other than 4.
 // Primitive records: memory/prim_record.h (prim_record_bytes each, contiguous).
+//
+// Failures: the component and its units fail in one way only, a SystemC error
+// report (SC_REPORT_ERROR), so that a platform handles them as it handles any
+// other module's; with SystemC's default actions an error throws
+// sc_core::sc_report, out of the constructor during elaboration and out of
+// sc_start() at run time. The message type names the failure:
+//   bvh/config        construction: a parameter out of range (named, with its
+//                     range); if the platform's actions do not throw, the same
+//                     message follows as a fatal report (nothing is elaborated
+//                     from a bad configuration)
+//   bvh/builder       START refused: no primitives, more than max_primitives,
+//                     or a COUNT above a pair's capacity
+//   bvh/memory        a memory response other than TLM_OK_RESPONSE (the unit,
+//                     the address and the response are named)
+//   bvh/main_control, bvh/upper_control, bvh/buffer_pair, bvh/tree_writer
+//                     a broken invariant of the model (a bug, never an input)
+// The harness's runners (harness/hw_run.h, harness/subtree_run.h) check the
+// configuration before elaborating and throw std::invalid_argument, the
+// command's "bad input".
 #pragma once
 
 #include "core/aabb.h"
@@ -76,7 +95,8 @@ public:
     sc_core::sc_export<sc_core::sc_signal_in_if<bool>> irq{"irq"};
 
     // `max_primitives`: the largest scene it will build (sizes the upper
-    // builder's staging); throws std::invalid_argument naming the parameter.
+    // builder's staging). A bad configuration is a "bvh/config" error report
+    // naming the parameter (see "Failures" above).
     BuilderComponent(const sc_core::sc_module_name& name, const HwConfig& cfg, uint32_t max_primitives);
 
     // The same as programming the registers and writing START, for a platform

@@ -22,7 +22,8 @@ namespace bvh::hw {
 
 class HwBuilder : public sc_core::sc_module {
 public:
-    // `prims`: the scene size. Throws std::invalid_argument naming the parameter.
+    // `prims`: the scene size. A bad configuration is the component's
+    // "bvh/config" error report.
     HwBuilder(const sc_core::sc_module_name& name, const HwConfig& cfg, uint32_t prims);
 
     // The host's part, before sc_start(): primitive records into the first

@@ -1,6 +1,5 @@
 #include "subtree/subtree_builder.h"
 
-#include <stdexcept>
 #include <string>
 
 namespace bvh::hw {
@@ -8,7 +7,11 @@ namespace bvh::hw {
 namespace {
 const SubtreeConfig& checked(const SubtreeConfig& cfg) {
     const auto problems = cfg.problems();
-    if (!problems.empty()) throw std::invalid_argument("subtree builder: " + problems.front());
+    if (!problems.empty()) {
+        const std::string what = "subtree builder: " + problems.front();
+        SC_REPORT_ERROR("bvh/config", what.c_str());
+        SC_REPORT_FATAL("bvh/config", what.c_str());  // as BuilderComponent does
+    }
     return cfg;
 }
 template <class T>

@@ -29,7 +29,8 @@ public:
     sc_core::sc_vector<sc_core::sc_fifo_out<IdTok>> out_ids;
     sc_core::sc_fifo_out<uint32_t> out_idle{"out_idle"};
 
-    // Throws std::invalid_argument naming the parameter for an unusable config.
+    // An unusable config is an SC error report "bvh/config" naming the parameter
+    // (builder/builder_component.h, "Failures").
     SubtreeBuilder(const sc_core::sc_module_name& name, const SubtreeConfig& cfg);
 
     const SubtreeConfig& config() const { return m_cfg; }

@@ -6,8 +6,7 @@
 #include "core/bvh.h"
 #include "core/prim_ref.h"
 #include "cost/energy_model.h"
-#include "memory/dram_channel.h"
-#include "memory/transaction_record.h"
+#include "memory/channel_timing.h"
 #include "sim/activity.h"
 #include "harness/subtree_run.h"
 #include "subtree/tokens.h"
@@ -18,6 +17,13 @@
 #include <string>
 #include <vector>
 
+namespace bvh::mem {
+class DramChannel;
+class TransactionSink;
+}  // namespace bvh::mem
+
+// Plain structs and declarations only (no SystemC), so that the reports and
+// the configuration can use the figures without a SystemC module header.
 namespace bvh::hw {
 
 // One channel during the build. "Busy" is defined once, in cycles of the DRAM's

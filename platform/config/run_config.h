@@ -5,7 +5,7 @@
 #pragma once
 
 #include "scenes/gltf_loader.h"
-#include "traversal/traversal_stub.h"
+#include "traversal/traversal_config.h"
 #include "builder/hw_config.h"
 
 #include <nlohmann/json.hpp>

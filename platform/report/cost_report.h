@@ -6,7 +6,7 @@
 
 #include "cost/area_model.h"
 #include "cost/energy_model.h"
-#include "traversal/traversal_stub.h"
+#include "traversal/traversal_config.h"
 #include "harness/hw_run.h"
 
 #include <nlohmann/json.hpp>

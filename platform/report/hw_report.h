@@ -2,7 +2,7 @@
 // people and as JSON, one HwReport per fidelity level.
 #pragma once
 
-#include "traversal/traversal_stub.h"
+#include "traversal/traversal_config.h"
 #include "harness/hw_run.h"
 
 #include <nlohmann/json.hpp>

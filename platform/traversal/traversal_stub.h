@@ -13,6 +13,7 @@
 #include "sim/clock_domain.h"
 #include "sim/quantum_keeper.h"
 #include "traversal/ray_query.h"
+#include "traversal/traversal_config.h"
 
 #include <systemc>
 
@@ -22,25 +23,6 @@
 #include <vector>
 
 namespace bvh::vp {
-
-struct TraversalConfig {
-    unsigned width = 32, height = 32;  // primary rays of a camera framing the scene
-    unsigned random_rays = 1024;       // rays between random points of the scene box
-    unsigned check_every = 16;         // brute-force check of every N-th ray (1: all)
-    uint64_t seed = 1;
-    // Cycles it may run ahead of simulation time (temporal decoupling): the
-    // platform gives it upper.quantum_cycles, the builder's quantum.
-    unsigned quantum_cycles = 512;
-};
-
-struct TraversalReport {
-    uint64_t rays = 0, hits = 0, nodes_visited = 0, triangles_tested = 0;
-    uint64_t checked = 0, mismatches = 0;
-    std::string first_mismatch;
-    uint64_t bytes_read = 0, reads = 0;
-    uint64_t start_cycle = 0, end_cycle = 0;
-    double host_seconds = 0.0;  // set by the platform
-};
 
 class TraversalStub : public sc_core::sc_module {
 public:

@@ -8,6 +8,7 @@
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
 #include "harness/hw_run.h"
+#include "memory/transaction_record.h"
 
 #include <gtest/gtest.h>
 

@@ -31,7 +31,7 @@ inline void simulate_to_end(const std::string& unit, const ClockDomain& clk, con
     try {
         sc_core::sc_start();
     } catch (const sc_core::sc_report& e) {
-        throw std::runtime_error(unit + " simulation failed: " + e.what());
+        throw std::runtime_error(unit + " simulation failed: " + e.get_msg_type() + ": " + e.get_msg());
     }
     if (!finished())
         throw std::runtime_error(unit + " stopped unfinished at cycle " + std::to_string(clk.now()) + ":" + state());

@@ -54,16 +54,15 @@ UpperBuilder::UpperBuilder(const sc_core::sc_module_name& name, const HwConfig& 
         pu.out_handoff.bind(out_handoff[r]);
         pu.out_ids.bind(out_ids[r]);
         for (unsigned a = 0; a < 3; ++a) {
-            auto& pf = fifo(m_prims, "prims_" + s + "_" + "xyz"[a], D);
-            pu.out_prims[a].bind(pf);  // unread when there are no binning units: nothing is ever sent
-            if (!splits) continue;
-            BinningUnit& b = *m_binning[3 * r + a];
-            b.in_prims.bind(pf);
-            for (unsigned c = 0; c < 2; ++c) {
-                auto& bf = fifo(m_binned, "binned_" + s + "_" + "xyz"[a] + std::to_string(c), D);
-                b.out_binned[c].bind(bf);
-                m_sah[c]->in_binned[3 * r + a].bind(bf);
+            if (!splits) {
+                // Unread when there are no binning units: nothing is ever sent.
+                pu.out_prims[a].bind(fifo(m_prims, "prims_" + s + "_" + "xyz"[a], D));
+                continue;
             }
+            BinningUnit& b = *m_binning[3 * r + a];
+            pu.out_prims[a].bind(b.in_prims);  // the unit bins in the writer's process
+            for (unsigned c = 0; c < 2; ++c)
+                b.out_binned[c].bind(m_sah[c]->in_binned[3 * r + a]);  // straight into the accumulators
         }
     }
     for (unsigned c = 0; c < 2; ++c) {

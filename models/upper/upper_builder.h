@@ -68,8 +68,7 @@ private:
     std::unique_ptr<UpperControl> m_control;
     Fifos<UpperJob> m_jobs;
     Fifos<PuDone> m_dones;
-    Fifos<PrimTok> m_prims;     // 3 * pair + axis
-    Fifos<BinnedTok> m_binned;  // (3 * pair + axis) * 2 + calculator
+    Fifos<PrimTok> m_prims;  // 3 * pair + axis, only when the binning units are left out
     Fifos<SplitTok> m_splits;
 };
 

@@ -109,10 +109,12 @@ void UpperControl::build() {
     m_last_job_end = m_clk.now();
     m_next_id = 1;
     m_stack.clear();
+    m_stack_overflow = false;
     Node cur = m_root;
     cur.id = 0;
     cur.state = cur.count <= m_cfg.threshold() ? State::small : State::setup;
     for (;;) {
+        if (m_stack_overflow) return;  // reported; only a platform whose error actions do not throw gets here
         if (!advance(cur, m_stats.handoffs == handoffs_before)) continue;
         if (m_stack.empty()) break;
         cur = m_stack.back();
@@ -169,6 +171,15 @@ void UpperControl::split(Node& n) {
                         (std::string(name()) + ": SAH calculator result disagrees with the split").c_str());
     out_node->write(NodeRec{n.id, n.box, child[0].id, child[1].id, 0, 0});
     ++m_stats.inner_nodes;
+    if (m_stack.size() >= m_cfg.stack_depth) {
+        SC_REPORT_ERROR("bvh/upper_control",
+                        (std::string(name()) + ": the stack is full: node " + std::to_string(child[1].id) +
+                         " does not fit its depth of " + std::to_string(m_cfg.stack_depth) +
+                         " nodes (upper.stack_depth) at cycle " + std::to_string(m_clk.now()))
+                            .c_str());
+        m_stack_overflow = true;
+        return;
+    }
     m_stack.push_back(child[1]);
     m_stats.max_stack_depth = std::max<unsigned>(m_stats.max_stack_depth, m_stack.size());
     n = child[0];

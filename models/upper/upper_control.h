@@ -85,6 +85,7 @@ private:
     std::vector<bool> m_idle;
     unsigned m_busy_builders = 0;
     std::vector<Node> m_stack;
+    bool m_stack_overflow = false;  // the build stopped: a split's right child did not fit the stack
     bool m_finished = false, m_pending = false;
     uint64_t m_last_job_end = 0;
     sc_core::sc_event m_start_event;

@@ -18,8 +18,8 @@ TraversalStub::TraversalStub(const sc_core::sc_module_name& name, const Traversa
       m_clk(clk),
       m_base(tree_base),
       m_max_read(std::max<uint32_t>(4, max_read_bytes / 4 * 4)),
-      m_vertices(vertices),
-      m_indices(indices),
+      m_vertices(&vertices),
+      m_indices(&indices),
       m_quantum(clk.cycles(cfg.quantum_cycles)) {
     SC_HAS_PROCESS(TraversalStub);
     SC_THREAD(run);
@@ -39,7 +39,7 @@ void TraversalStub::fetch(uint64_t offset, void* data, uint32_t bytes) {
     }
 }
 
-void TraversalStub::for_each_ray(const core::Aabb& box, const std::function<void(const Ray&)>& visit) const {
+void for_each_traversal_ray(const TraversalConfig& cfg, const core::Aabb& box, const std::function<void(const Ray&)>& visit) {
     // Rays are made as they are traced, so their number costs time, not memory.
     const glm::dvec3 lo(box.lo), hi(box.hi), centre = (lo + hi) * 0.5;
     const glm::dvec3 ext = hi - lo;
@@ -52,20 +52,20 @@ void TraversalStub::for_each_ray(const core::Aabb& box, const std::function<void
     right /= std::max(1e-300, std::sqrt(right.x * right.x + right.z * right.z));
     const glm::dvec3 up(right.y * fwd.z - right.z * fwd.y, right.z * fwd.x - right.x * fwd.z,
                         right.x * fwd.y - right.y * fwd.x);
-    for (unsigned y = 0; y < m_cfg.height; ++y)
-        for (unsigned x = 0; x < m_cfg.width; ++x) {
-            const double u = (x + 0.5) / m_cfg.width * 2.0 - 1.0, v = (y + 0.5) / m_cfg.height * 2.0 - 1.0;
+    for (unsigned y = 0; y < cfg.height; ++y)
+        for (unsigned x = 0; x < cfg.width; ++x) {
+            const double u = (x + 0.5) / cfg.width * 2.0 - 1.0, v = (y + 0.5) / cfg.height * 2.0 - 1.0;
             visit(Ray::make(eye, fwd + right * (0.4 * u) + up * (0.4 * v)));
         }
     // Random rays between points of the box (splitmix64: the same rays everywhere).
-    uint64_t s = m_cfg.seed;
+    uint64_t s = cfg.seed;
     auto next = [&s] {
         uint64_t z = (s += 0x9E3779B97F4A7C15ull);
         z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
         z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
         return double((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
     };
-    for (unsigned i = 0; i < m_cfg.random_rays; ++i) {
+    for (unsigned i = 0; i < cfg.random_rays; ++i) {
         const glm::dvec3 a = lo + ext * glm::dvec3(next(), next(), next());
         const glm::dvec3 b = lo + ext * glm::dvec3(next(), next(), next());
         if (a == b) continue;
@@ -92,13 +92,14 @@ Hit TraversalStub::trace(const Ray& r) {
             if (uint64_t(a) + count > m_prims) continue;
             std::vector<uint32_t> ids(count);
             fetch(m_ids_offset + uint64_t(a) * 4, ids.data(), count * 4);
+            const std::vector<glm::vec3>& vs = *m_vertices;
+            const std::vector<uint32_t>& is = *m_indices;
             for (uint32_t id : ids) {
-                if (id >= m_indices.size() / 3) continue;
+                if (id >= is.size() / 3) continue;
                 ++m_report.triangles_tested;
                 double t;
-                if (intersect_triangle(r, glm::dvec3(m_vertices[m_indices[3 * id]]),
-                                       glm::dvec3(m_vertices[m_indices[3 * id + 1]]),
-                                       glm::dvec3(m_vertices[m_indices[3 * id + 2]]), best.t, t) &&
+                if (intersect_triangle(r, glm::dvec3(vs[is[3 * id]]), glm::dvec3(vs[is[3 * id + 1]]),
+                                       glm::dvec3(vs[is[3 * id + 2]]), best.t, t) &&
                     (t < best.t || (t == best.t && id < best.triangle)))
                     best = Hit{t, id};
             }
@@ -112,19 +113,50 @@ Hit TraversalStub::trace(const Ray& r) {
 
 Hit TraversalStub::brute_force(const Ray& r) const {
     Hit best;
-    const std::size_t n = m_indices.size() / 3;
+    const std::vector<glm::vec3>& vs = *m_vertices;
+    const std::vector<uint32_t>& is = *m_indices;
+    const std::size_t n = is.size() / 3;
     for (uint32_t id = 0; id < n; ++id) {
         double t;
-        if (intersect_triangle(r, glm::dvec3(m_vertices[m_indices[3 * id]]), glm::dvec3(m_vertices[m_indices[3 * id + 1]]),
-                               glm::dvec3(m_vertices[m_indices[3 * id + 2]]), best.t, t) &&
+        if (intersect_triangle(r, glm::dvec3(vs[is[3 * id]]), glm::dvec3(vs[is[3 * id + 1]]),
+                               glm::dvec3(vs[is[3 * id + 2]]), best.t, t) &&
             (t < best.t || (t == best.t && id < best.triangle)))
             best = Hit{t, id};
     }
     return best;
 }
 
+void TraversalStub::enqueue(uint64_t tree_address, const std::vector<glm::vec3>* vertices,
+                            const std::vector<uint32_t>* indices) {
+    m_queue.push_back({tree_address, vertices, indices});
+    m_queued.notify(sc_core::SC_ZERO_TIME);
+}
+
 void TraversalStub::run() {
-    if (m_start) sc_core::wait(*m_start);
+    if (m_expected == 0) {
+        if (m_start) sc_core::wait(*m_start);
+        trace_pass();
+        m_finished = true;
+        m_done.notify(sc_core::SC_ZERO_TIME);
+        return;
+    }
+    for (unsigned p = 0; p < m_expected; ++p) {
+        while (m_queue.empty()) sc_core::wait(m_queued);
+        const Pending next = m_queue.front();
+        m_queue.erase(m_queue.begin());
+        m_base = next.tree;
+        m_vertices = next.vertices;
+        m_indices = next.indices;
+        m_report = TraversalReport{};
+        m_nodes = m_prims = m_ids_offset = 0;
+        trace_pass();
+        m_passes.push_back(m_report);
+        if (p + 1 == m_expected) m_finished = true;
+        m_done.notify(sc_core::SC_ZERO_TIME);
+    }
+}
+
+void TraversalStub::trace_pass() {
     m_report.start_cycle = m_clk.now();
     uint32_t h[16];
     fetch(0, h, sizeof h);
@@ -137,9 +169,9 @@ void TraversalStub::run() {
     }
     // Rays from the true scene bounds (the host knows its scene), not the tree's.
     core::Aabb truth;
-    for (const auto& v : m_vertices) truth.extend(v);
+    for (const auto& v : *m_vertices) truth.extend(v);
     uint64_t k = 0;
-    for_each_ray(truth, [&](const Ray& ray) {
+    for_each_traversal_ray(m_cfg, truth, [&](const Ray& ray) {
         if (!m_nodes) return;
         const Hit got = trace(ray);
         ++m_report.rays;
@@ -162,8 +194,6 @@ void TraversalStub::run() {
     });
     m_quantum.sync();
     m_report.end_cycle = m_clk.now();
-    m_finished = true;
-    m_done.notify(sc_core::SC_ZERO_TIME);
 }
 
 }  // namespace bvh::vp

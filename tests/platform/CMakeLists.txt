@@ -1,17 +1,25 @@
 # bvh_output only: this binary has no sc_main, so nothing in it may link SystemC.
 bvhsim_add_test(test_report
-  SOURCES test_tree_json.cpp test_atomic_file.cpp test_format.cpp
+  SOURCES test_tree_json.cpp test_atomic_file.cpp test_format.cpp test_child_process.cpp
   LIBS bvh_output)
 bvhsim_add_test(test_trace SYSTEMC
   SOURCES test_trace.cpp
-  LIBS bvh_report bvh_models bvh_scenes)
+  LIBS bvh_platform bvh_models bvh_scenes)
 bvhsim_add_test(test_config SYSTEMC
   SOURCES test_config.cpp
-  LIBS bvh_report)
-target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  LIBS bvh_platform)
+target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The platform's units alone (vp/).
+bvhsim_add_test(test_vp SYSTEMC
+  SOURCES test_memory_router.cpp
+  LIBS bvh_platform)
+# The report writers (report/): SYSTEMC for the sc_main bvh_platform's link needs.
+bvhsim_add_test(test_report_writers SYSTEMC
+  SOURCES test_report_writers.cpp
+  LIBS bvh_platform)
 bvhsim_add_test(test_platform SYSTEMC
-  SOURCES test_platform.cpp
-  LIBS bvh_report bvh_models bvh_scenes)
+  SOURCES test_platform.cpp test_level_codec.cpp
+  LIBS bvh_platform bvh_models bvh_scenes)
 
 # The command itself, through cli_check.cmake: exit code, message, files.
 # bvhsim_cli_test(name RC <0|nonzero> [REGEX re] [NOT_REGEX re] [FILE f] [NO_FILE f] ARGS ...)
@@ -42,14 +50,14 @@ file(WRITE ${out}/unknown_key.json "{\"upper\": {\"ram_pairz\": 2}}")
 file(WRITE ${out}/bad_range.json "{\"subtree\": {\"threads\": 0}}")
 bvhsim_cli_test(print_config RC 0 REGEX "\"threads\": 8.*\"ram_pairs\": 2" ARGS --print-config)
 bvhsim_cli_test(config_override RC 0 REGEX "\"ram_pairs\": 4"
-  ARGS --config ${CMAKE_SOURCE_DIR}/platform/configs/standard.json --pairs 4 --print-config)
+  ARGS --config ${PROJECT_SOURCE_DIR}/platform/configs/standard.json --pairs 4 --print-config)
 bvhsim_cli_test(config_unknown_key RC nonzero REGEX "unknown_key.json: upper.ram_pairz: unknown key"
   ARGS --config ${out}/unknown_key.json)
 bvhsim_cli_test(config_bad_range RC nonzero REGEX "threads = 0" ARGS --config ${out}/bad_range.json)
 # §4.6.3's scaled-down instantiation ships as a configuration; every run reports its cost.
 bvhsim_cli_test(config_scaled_down RC 0
   REGEX "R 1 RAM pairs .*S 1 subtree builders .* 250 MHz.*area .65 nm. +[0-9.]+ mm2: 1 x 31.88 per subtree builder.*energy per build +[0-9.]+ mJ.*power +[0-9.]+ W average.*its DRAM energy [0-9.]+ mJ"
-  ARGS --config ${CMAKE_SOURCE_DIR}/platform/configs/scaled_down.json --fidelity transaction --no-sweep)
+  ARGS --config ${PROJECT_SOURCE_DIR}/platform/configs/scaled_down.json --fidelity transaction --no-sweep)
 # The largest instantiation the model allows: 32 channels and the registers of 16 pairs on the map.
 bvhsim_cli_test(sixteen_pairs_and_builders RC 0 REGEX "R 16 RAM pairs \\(32 channels\\), S 16 subtree builders"
   ARGS random-soup --pairs 16 --builders 16 --handoff 512 --fidelity transaction --no-sweep --no-traversal)
@@ -116,6 +124,28 @@ function(bvhsim_json_test name scene)
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 endfunction()
 bvhsim_json_test(hw_tree_counts_degenerate degenerate-identical)
+# Every frame is built at both levels and compared (issue 9 item 6): the summary
+# lists each frame's error, the JSON each level's frames, the transaction level's
+# with the detailed level's cycles beside it.
+bvhsim_cli_test(fidelity_every_frame RC 0
+  REGEX "fidelity by frame +frame 1: transaction [0-9]+, detailed [0-9]+ cycles; error [-+]?[0-9]+ cycles \\([-+]?[0-9.]+ ms\\), [-+][0-9.]+ % +frame 2: .* +frame 3: transaction [0-9]+, detailed"
+  ARGS few-prims --frames 3 --no-sweep)
+add_test(NAME cli.fidelity_every_frame_json
+  COMMAND ${CMAKE_COMMAND}
+          "-DCMD_A=$<TARGET_FILE:bvhsim>|few-prims|--frames|3|--fidelity|transaction|--no-sweep|--json|${out}/frames_t.json"
+          "-DCMD_B=$<TARGET_FILE:bvhsim>|few-prims|--frames|3|--no-sweep|--json|${out}/frames_both.json"
+          -DA=${out}/frames_t.json -DB=${out}/frames_both.json
+          "-DKEYS=hardware.0.frames.1.cycles|hardware.0.frames.2.cycles"
+          "-DSAME_IN_B=hardware.0.frames.2.detailed_cycles=hardware.1.frames.2.cycles|hardware.0.frames.1.detailed_cycles=hardware.1.frames.1.cycles|hardware.0.frames.1.cycles=host.frame_cycles.1|hardware.0.frames.0.cycles=hardware.0.cycles"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/json_check.cmake)
+set_tests_properties(cli.fidelity_every_frame_json PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# A wide stack too shallow for the scene stops the run by name (exit 3), and
+# nothing is written (issue 9 item 25).
+file(WRITE ${out}/stack_depth_4.json "{\"subtree\": {\"stack_depth\": 4}}")
+bvhsim_cli_test(stack_depth_exceeded RC 3
+  REGEX "error: .*subtree_0.control: thread [0-9]+'s wide stack is full: node [0-9]+ does not fit its depth of 4 elements \\(subtree.stack_depth\\)"
+  NOT_REGEX "In file|cycles +[0-9]+ \\(" NO_FILE ${out}/stack_depth_4_out.json
+  ARGS --config ${out}/stack_depth_4.json --no-sweep --json ${out}/stack_depth_4_out.json)
 bvhsim_cli_test(hw_oversize_leaf_shown RC 0 REGEX "degenerate +1 oversize leaves"
   ARGS degenerate-identical --fidelity transaction --no-sweep)
 if(EXISTS ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb)
@@ -140,9 +170,9 @@ bvhsim_cli_test(scene_directory RC nonzero REGEX "scene_dir: is a directory" ARG
 bvhsim_cli_test(scene_no_extension RC nonzero REGEX "scene_noext: not a glTF file" ARGS ${out}/scene_noext)
 bvhsim_cli_test(max_triangles_refused RC nonzero
   REGEX "default.glb: expands to 5020 triangles .*limit of 5019 \\(--max-triangles, scene.max_triangles\\)"
-  ARGS ${CMAKE_SOURCE_DIR}/scenes/data/default.glb --max-triangles 5019 --builder reference)
+  ARGS ${PROJECT_SOURCE_DIR}/scenes/data/default.glb --max-triangles 5019 --builder reference)
 bvhsim_cli_test(max_triangles_exact RC 0 REGEX "triangles +5020"
-  ARGS ${CMAKE_SOURCE_DIR}/scenes/data/default.glb --max-triangles 5020 --builder reference --no-sweep)
+  ARGS ${PROJECT_SOURCE_DIR}/scenes/data/default.glb --max-triangles 5020 --builder reference --no-sweep)
 bvhsim_cli_test(max_triangles_range RC nonzero REGEX "scene.max_triangles = 0 \\(--max-triangles\\): must be in \\[1, 2147483647\\]"
   ARGS --config ${out}/max_triangles_zero.json)
 
@@ -160,11 +190,53 @@ add_test(NAME cli.summary_despite_failed_output_setup COMMAND ${CMAKE_COMMAND} -
 set_tests_properties(cli.summary_despite_failed_output_setup PROPERTIES FIXTURES_SETUP no_trace_dir)
 set_tests_properties(cli.summary_despite_failed_output PROPERTIES FIXTURES_REQUIRED no_trace_dir)
 # The progress line, forced on through a pipe: every phase, and the level, in order.
+# The detailed level runs in a child process (--fidelity both): the line waits for it.
 bvhsim_cli_test(progress_phases RC 0
-  REGEX "loading scene.*upload .transaction level.*build .transaction level.: cycle [0-9]+ of the build.*traversal .transaction level.: [0-9]+ tree reads.*upload .detailed level.*build .detailed level.*sweep build.*writing outputs"
+  REGEX "loading scene.*upload .transaction level.*build .transaction level.: cycle [0-9]+ of the build.*traversal .transaction level.: [0-9]+ tree reads.*waiting for the detailed level.*sweep build.*writing outputs"
   ARGS --camera-rays 8 --random-rays 64)
 set_tests_properties(cli.progress_phases PROPERTIES ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE;BVHSIM_PROGRESS=1")
 # SIGTERM and SIGINT during a traced run leave no temporary file behind.
 add_test(NAME cli.signal_removes_temporaries
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signal_cleanup.sh $<TARGET_FILE:bvhsim> ${out}/signal)
 set_tests_properties(cli.signal_removes_temporaries PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# --fidelity both runs its levels in two processes: the same figures as one at
+# a time, and a level's process that dies is named (issue 10, item 3).
+foreach(mode same killed)
+  add_test(NAME cli.both_levels_${mode}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_both_levels.sh $<TARGET_FILE:bvhsim> ${out}/both_${mode} ${mode})
+  set_tests_properties(cli.both_levels_${mode} PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+endforeach()
+
+# Animations (--animation, --fps, --all-frames) and --frames on a static scene:
+# every frame's tree is the reference's and every frame's traversal agrees with
+# brute force (exit 3 otherwise); the refusals by name.
+bvhsim_cli_test(static_frames_five RC 0
+  REGEX "frames +5 rebuilds of the same scene; every tree equal to the reference builder's for its frame.*640 rays checked against brute force over the frames, 0 mismatches"
+  ARGS default --frames 5 --fidelity transaction --no-sweep --camera-rays 8 --random-rays 64 --check-every 1)
+bvhsim_cli_test(animation_cloth_frames RC 0
+  REGEX "frames +3 at 30.00 fps of animation 'drape' .*every tree equal to the reference builder's.*rebuild vs refit +SAH rebuilt"
+  FILE_EXISTS ${out}/cloth_frames.json
+  ARGS cloth --animation drape --frames 3 --fidelity transaction --no-sweep --camera-rays 8 --random-rays 64 --json ${out}/cloth_frames.json)
+bvhsim_cli_test(animation_fps_positive RC 2 REGEX "--fps = 0.000000: must be a number > 0" ARGS cloth --animation 0 --fps 0)
+bvhsim_cli_test(animation_builtin_without RC 2 REGEX "built-in scene 'room' has no animations" ARGS room --animation 0)
+bvhsim_cli_test(animation_unknown RC 2 REGEX "cloth: no animation 'wave' \\(it has 1: 0 'drape'\\)" ARGS cloth --animation wave)
+bvhsim_cli_test(animation_fps_alone RC 1 REGEX "--fps needs --animation" ARGS default --fps 24)
+bvhsim_cli_test(animation_all_and_frames RC 1 REGEX "--all-frames and --frames exclude each other"
+  ARGS cloth --animation 0 --all-frames --frames 2)
+bvhsim_cli_test(animation_needs_hw RC 1 REGEX "--animation needs --builder hw" ARGS cloth --animation 0 --builder reference)
+if(EXISTS ${BVHSIM_SHARED_SCENES}/animated/Horse_morph.glb)
+  set(anim ${BVHSIM_SHARED_SCENES}/animated)
+  # The smallest shared animation, every frame of its clip at 30 fps; the others a few frames each.
+  bvhsim_cli_test(animation_horse_all_frames RC 0
+    REGEX "frames +46 at 30.00 fps of animation 'horse_A_' \\(t = 0 to 1.500 s.*every tree equal to the reference builder's"
+    ARGS ${anim}/Horse_morph.glb --animation 0 --all-frames --fidelity transaction --no-sweep --camera-rays 8 --random-rays 32)
+  foreach(scene BrainStem_skinned RobotExpressive_skin_morph Soldier_skinned Xbot_skinned)
+    bvhsim_cli_test(animation_${scene}_frames RC 0
+      REGEX "frames +3 at 10.00 fps of animation .*every tree equal to the reference builder's"
+      ARGS ${anim}/${scene}.glb --animation 0 --fps 10 --frames 3 --fidelity transaction --no-sweep --camera-rays 8 --random-rays 32)
+  endforeach()
+  bvhsim_cli_test(animation_file_without RC 2 REGEX "legocar_tinybvh.glb: has no animations"
+    ARGS ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb --animation 0)
+  bvhsim_cli_test(animation_file_unknown RC 2 REGEX "Horse_morph.glb: no animation 'Gallop' \\(the file has 1: 0 'horse_A_'\\)"
+    ARGS ${anim}/Horse_morph.glb --animation Gallop)
+endif()

@@ -299,6 +299,21 @@ TEST(HwTiming, LevelsAgreeClosely) {
     EXPECT_EQ(t.bytes_written, d.bytes_written);
 }
 
+// The README's stated bound on the transaction level's error against the
+// detailed level, on small built-in scenes: one oversize leaf of 4096 identical
+// triangles (+21.9 % before the hand-off's load started with its first
+// primitive and a leaf's ID work overlapped its FIFO waits), and the default.
+TEST(HwTiming, TransactionLevelWithinTheStatedBoundOfDetailed) {
+    constexpr double kStatedBoundPercent = 2.0;  // README "Fidelity levels"
+    for (const char* scene : {"degenerate-identical", "default"}) {
+        const std::vector<core::PrimRef> prims = prims_of(scene);
+        const auto t = hw::run_hw(prims, config(2, 2, hw::Fidelity::transaction)).report;
+        const auto d = hw::run_hw(prims, config(2, 2, hw::Fidelity::detailed)).report;
+        const double error = 100.0 * (double(t.cycles) - double(d.cycles)) / double(d.cycles);
+        EXPECT_LE(std::fabs(error), kStatedBoundPercent) << scene << ": " << t.cycles << " vs " << d.cycles;
+    }
+}
+
 TEST(HwTiming, DeterministicRunAfterRun) {
     Windows a, b;
     const auto r1 = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::transaction), &a).report;
@@ -349,6 +364,19 @@ TEST(HwErrors, BadCountsNameTheParameter) {
     EXPECT_NE(error_of(cloth(), c).find("prim_record_bytes = 26"), std::string::npos);
 }
 
+// The upper builder's stack has a depth too: a low hand-off threshold makes
+// the upper levels deep enough to need more than one element.
+TEST(HwErrors, AFullUpperStackStopsTheBuildByName) {
+    const auto prims = prims_of("random-soup");
+    hw::HwConfig c = config(2, 2, hw::Fidelity::transaction);
+    c.handoff_threshold = 256;
+    EXPECT_EQ(error_of(prims, c), "");  // the default depth holds it
+    c.stack_depth = 1;
+    const std::string e = error_of(prims, c);
+    EXPECT_NE(e.find("upper_control: the stack is full"), std::string::npos) << e;
+    EXPECT_NE(e.find("depth of 1 nodes (upper.stack_depth)"), std::string::npos) << e;
+}
+
 TEST(HwElaboration, OnlyWhatTheSceneNeeds) {
     const auto small = prims_of("few-prims");
     const hw::HwReport r = hw::run_hw(small, config(4, 2, hw::Fidelity::transaction)).report;
@@ -361,7 +389,7 @@ TEST(HwElaboration, OnlyWhatTheSceneNeeds) {
     EXPECT_TRUE(big.left_out.empty());
 }
 
-// --- what the cost model is given (upper/cost_counts.h) ----------------------------
+// --- what the cost model is given (harness/cost_counts.h) ----------------------------
 
 // Every primitive passing a partitioning unit is read from its buffer and
 // binned on three axes into one SAH calculator; every leaf's IDs are read once
@@ -399,4 +427,38 @@ TEST(HwCostCounts, FollowTheWorkDone) {
             EXPECT_EQ(c.cycles, r.cycles);  // DRAM and builder both at 500 MHz
         }
     }
+}
+
+// --- limits at 10M triangles (issue 10, item 4) -------------------------------------
+
+TEST(HwLimits, TenMillionTrianglesFitTheStandardInstantiation) {
+    const hw::HwConfig c;
+    EXPECT_EQ(c.dram.size_bytes, uint64_t(3) << 29);  // 1.5 GiB: six x16 devices of 2 Gb
+    EXPECT_TRUE(c.problems(10002828).empty()) << c.problems(10002828).front();  // scan:10M
+    EXPECT_TRUE(c.problems(scenes::kDefaultMaxTriangles).empty());              // the default file limit
+}
+
+TEST(HwLimits, ChannelSizeBoundaryIsExact) {
+    const uint64_t prims = 10002828;
+    hw::HwConfig c;
+    const uint64_t need = c.placement(prims).max_count() * c.prim_record_bytes;
+    const uint64_t tree_need = (need + 63) / 64 * 64 + mem::TreeLayout::bytes(prims);
+    c.dram.size_bytes = std::max(need, tree_need);
+    EXPECT_TRUE(c.problems(prims).empty());
+    c.dram.size_bytes -= 1;
+    ASSERT_EQ(c.problems(prims).size(), 1u);
+    EXPECT_NE(c.problems(prims).front().find("needs " + std::to_string(tree_need) + " bytes in a channel"),
+              std::string::npos)
+        << c.problems(prims).front();
+}
+
+TEST(HwLimits, SidebandIdsHoldTwoToThe24Primitives) {
+    hw::HwConfig c;
+    c.dram.size_bytes = uint64_t(4) << 30;  // room for the scene: only the ID limit is tested
+    EXPECT_TRUE(c.problems(uint64_t(1) << 24).empty());  // IDs 0 .. 2^24 - 1
+    const auto over = c.problems((uint64_t(1) << 24) + 1);
+    ASSERT_EQ(over.size(), 1u);
+    EXPECT_NE(over.front().find("below 2^24 (16777216)"), std::string::npos) << over.front();
+    c.prim_record_bytes = 28;  // the ID inline: 32 bits
+    EXPECT_TRUE(c.problems((uint64_t(1) << 24) + 1).empty());
 }

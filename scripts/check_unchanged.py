@@ -45,7 +45,8 @@ IGNORED_KEYS = {"host_seconds"}
 
 def builtin_scenes(bvhsim):
     out = subprocess.run([bvhsim, "--list-scenes"], check=True, capture_output=True, text=True).stdout
-    return [line.split()[0] for line in out.splitlines() if line.strip()]
+    # A parametrised generator (`scan:N`) is not one scene; its fixed sizes are listed on their own.
+    return [line.split()[0] for line in out.splitlines() if line.strip() and ":" not in line.split()[0]]
 
 
 def integer_leaves(value, path, into):

@@ -375,7 +375,7 @@ TEST(HwErrors, AFullUpperStackStopsTheBuildByName) {
     EXPECT_EQ(error_of(prims, c), "");  // the default depth holds it
     c.stack_depth = 1;
     const std::string e = error_of(prims, c);
-    EXPECT_NE(e.find("upper_control: the stack is full"), std::string::npos) << e;
+    EXPECT_NE(e.find("upper.control: the stack is full"), std::string::npos) << e;
     EXPECT_NE(e.find("depth of 1 nodes (upper.stack_depth)"), std::string::npos) << e;
 }
 

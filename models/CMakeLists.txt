@@ -41,10 +41,10 @@ add_library(bvh_models STATIC
   subtree/binning_unit.cpp
   subtree/sah_calculator.cpp
   subtree/control_timing.cpp
+  subtree/node_schedule.cpp
   subtree/main_control.cpp
-  subtree/tree_writer.cpp
+  subtree/node_collector.cpp
   subtree/subtree_builder.cpp
-  subtree/subtree_run.cpp
   memory/dram_timing.cpp
   memory/channel_timing.cpp
   memory/fixed_latency_timing.cpp
@@ -53,15 +53,13 @@ add_library(bvh_models STATIC
   memory/mem_port.cpp
   memory/tree_layout.cpp
   memory/scene_placement.cpp
-  upper/hw_config.cpp
   upper/upper_partitioning_unit.cpp
   upper/upper_control.cpp
-  upper/work_dispatcher.cpp
-  upper/dram_tree_writer.cpp
-  upper/builder_component.cpp
-  upper/hw_builder.cpp
-  upper/hw_run.cpp
-  upper/cost_counts.cpp
+  upper/upper_builder.cpp
+  builder/hw_config.cpp
+  builder/work_dispatcher.cpp
+  builder/dram_tree_writer.cpp
+  builder/builder_component.cpp
 )
 target_include_directories(bvh_models PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                              $<BUILD_INTERFACE:${BVHSIM_PUBLIC_INCLUDE_DIR}>
@@ -72,6 +70,19 @@ set_target_properties(bvh_core PROPERTIES EXPORT_NAME core)
 set_target_properties(bvh_cost PROPERTIES EXPORT_NAME cost)
 set_target_properties(bvh_models PROPERTIES EXPORT_NAME models)
 add_library(bvhsim::models ALIAS bvh_models)
+
+# bvh_harness: the model's own test benches and runners (HwBuilder: the
+# component with its DRAM channels; run_hw, run_subtree: one simulation and its
+# figures). Used by the command and the tests; not part of the package.
+add_library(bvh_harness STATIC
+  harness/hw_builder.cpp
+  harness/hw_run.cpp
+  harness/subtree_run.cpp
+  harness/cost_counts.cpp
+)
+target_include_directories(bvh_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bvh_harness PUBLIC bvh_models PRIVATE $<BUILD_INTERFACE:bvhsim_warnings>)
+add_library(bvhsim::harness ALIAS bvh_harness)
 
 # The builder as a package for other virtual platforms: find_package(bvhsim)
 # gives bvhsim::models (the SystemC units, BuilderComponent among them),

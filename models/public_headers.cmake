@@ -4,10 +4,10 @@
 # the primitive record and tree layout it writes and reads, and the plain-C++
 # core and cost model it checks and prices the result with. Not public: the
 # ways this project runs the model, which a consumer replaces with its own
-# platform: the test harness (upper/hw_builder.h), the runners
-# (upper/hw_run.h, subtree/subtree_run.h), the runner's cost counts
-# (upper/cost_counts.h, built from a run) and the fresh simulation context
-# the runners and tests use (sim/simcontext.h).
+# platform: everything in harness/ (the test harness hw_builder.h, the runners
+# hw_run.h and subtree_run.h, the runner's cost counts cost_counts.h, built
+# from a run) and the fresh simulation context the runners and tests use
+# (sim/simcontext.h).
 # Installed as include/bvhsim/<path> and included as <bvhsim/<path>>
 # (cmake/public_header.cmake rewrites their includes of one another).
 set(BVHSIM_PUBLIC_HEADERS
@@ -15,15 +15,15 @@ set(BVHSIM_PUBLIC_HEADERS
   core/canonical_tree.h core/prim_ref.h core/reference_builder.h core/sah.h core/sweep_builder.h
   core/tree_metrics.h
   cost/area_model.h cost/dram_energy.h cost/energy_model.h
-  sim/activity.h sim/clock_domain.h
+  sim/activity.h sim/clock_domain.h sim/quantum_keeper.h
   memory/channel_timing.h memory/ddr_controller.h memory/dram_channel.h memory/dram_timing.h
   memory/fixed_latency_timing.h memory/mem_port.h memory/prim_record.h memory/scene_placement.h
   memory/sideband.h memory/transaction_record.h memory/tree_layout.h
   subtree/binning_unit.h subtree/buffer_pair.h subtree/control_timing.h subtree/main_control.h
-  subtree/partitioning_unit.h subtree/sah_calculator.h subtree/subtree_builder.h subtree/subtree_config.h
-  subtree/tokens.h subtree/tree_writer.h
-  upper/builder_component.h upper/dram_tree_writer.h upper/handoff.h upper/hw_config.h
-  upper/upper_control.h upper/upper_partitioning_unit.h upper/work_dispatcher.h
+  subtree/node_collector.h subtree/node_schedule.h subtree/partitioning_unit.h subtree/sah_calculator.h
+  subtree/subtree_builder.h subtree/subtree_config.h subtree/tokens.h
+  upper/handoff.h upper/upper_builder.h upper/upper_control.h upper/upper_partitioning_unit.h
+  builder/builder_component.h builder/dram_tree_writer.h builder/hw_config.h builder/work_dispatcher.h
 )
 
 # The headers as consumers see them, generated into the build tree, so that a

@@ -32,7 +32,7 @@ add_library(bvh_platform STATIC
 )
 target_include_directories(bvh_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the progress line's ticker
-target_link_libraries(bvh_platform PUBLIC bvh_output bvh_core bvh_models bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(bvh_platform PUBLIC bvh_output bvh_core bvh_models bvh_harness bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
                                  PRIVATE bvhsim_warnings)
 
 add_executable(bvhsim cli/bvhsim_main.cpp cli/frame_log.cpp)

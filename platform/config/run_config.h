@@ -5,8 +5,8 @@
 #pragma once
 
 #include "scenes/gltf_loader.h"
-#include "traversal/traversal_stub.h"
-#include "upper/hw_config.h"
+#include "traversal/traversal_config.h"
+#include "builder/hw_config.h"
 
 #include <nlohmann/json.hpp>
 

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "report/format.h"
-#include "upper/hw_run.h"
+#include "harness/hw_run.h"
 
 #include <nlohmann/json.hpp>
 

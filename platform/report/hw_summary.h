@@ -3,7 +3,7 @@
 // (report/fidelity_levels.h).
 #pragma once
 
-#include "subtree/subtree_run.h"
+#include "harness/subtree_run.h"
 
 #include <nlohmann/json.hpp>
 

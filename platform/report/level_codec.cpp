@@ -14,7 +14,8 @@ namespace {
 // (the builder may change it: it elaborates fewer subtree builders than asked
 // for a small scene).
 static_assert(std::is_trivially_copyable_v<hw::HwConfig>, "HwConfig is sent as bytes");
-static_assert(sizeof(hw::HwReport) - sizeof(hw::HwConfig) == 648,
+// 640 since upper_jobs counts the four JobKinds (a hand-off is `handoffs`).
+static_assert(sizeof(hw::HwReport) - sizeof(hw::HwConfig) == 640,
               "HwReport changed: add the new field to report_fields() in level_codec.cpp, then update this size");
 
 template <class Io, class Report>

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "core/bvh.h"
-#include "upper/hw_run.h"
+#include "harness/hw_run.h"
 
 #include <string>
 

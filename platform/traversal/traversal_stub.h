@@ -11,7 +11,9 @@
 #include "core/aabb.h"
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
+#include "sim/quantum_keeper.h"
 #include "traversal/ray_query.h"
+#include "traversal/traversal_config.h"
 
 #include <systemc>
 
@@ -21,22 +23,6 @@
 #include <vector>
 
 namespace bvh::vp {
-
-struct TraversalConfig {
-    unsigned width = 32, height = 32;  // primary rays of a camera framing the scene
-    unsigned random_rays = 1024;       // rays between random points of the scene box
-    unsigned check_every = 16;         // brute-force check of every N-th ray (1: all)
-    uint64_t seed = 1;
-};
-
-struct TraversalReport {
-    uint64_t rays = 0, hits = 0, nodes_visited = 0, triangles_tested = 0;
-    uint64_t checked = 0, mismatches = 0;
-    std::string first_mismatch;
-    uint64_t bytes_read = 0, reads = 0;
-    uint64_t start_cycle = 0, end_cycle = 0;
-    double host_seconds = 0.0;  // set by the platform
-};
 
 // The stub's rays for a scene box, in order: the camera's, then the random ones
 // (deterministic: the same rays for the same box and configuration).
@@ -92,7 +78,7 @@ private:
     sc_core::sc_event m_queued;
     unsigned m_expected = 0;       // 0: one pass on m_start
     std::vector<TraversalReport> m_passes;
-    sc_core::sc_time m_offset;  // local time ahead of simulation (temporal decoupling)
+    sim::QuantumKeeper m_quantum;  // its local time ahead of simulation (temporal decoupling)
     uint32_t m_nodes = 0, m_prims = 0, m_ids_offset = 0;
     TraversalReport m_report;
     bool m_finished = false;

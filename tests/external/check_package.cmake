@@ -40,14 +40,14 @@ endforeach()
 
 # Headers: under include/bvhsim/ only, the harness and runners not among
 # them, and every include of one another written <bvhsim/...> and installed.
-if(NOT EXISTS "${prefix}/include/bvhsim/upper/builder_component.h")
-  message(FATAL_ERROR "no include/bvhsim/upper/builder_component.h in the package")
+if(NOT EXISTS "${prefix}/include/bvhsim/builder/builder_component.h")
+  message(FATAL_ERROR "no include/bvhsim/builder/builder_component.h in the package")
 endif()
 file(GLOB stray RELATIVE "${prefix}/include" "${prefix}/include/*")
 if(NOT stray STREQUAL "bvhsim")
   message(FATAL_ERROR "include/ holds more than bvhsim/: ${stray}")
 endif()
-foreach(private upper/hw_builder.h upper/hw_run.h upper/cost_counts.h subtree/subtree_run.h sim/simcontext.h)
+foreach(private harness/hw_builder.h harness/hw_run.h harness/cost_counts.h harness/subtree_run.h sim/simcontext.h)
   if(EXISTS "${prefix}/include/bvhsim/${private}")
     message(FATAL_ERROR "the package installs ${private}, which is not a public header")
   endif()

@@ -2,10 +2,10 @@
 bvhsim_add_test(test_subtree SYSTEMC
   SOURCES test_buffer_pair.cpp test_partitioning_unit.cpp test_binning_unit.cpp test_sah_calculator.cpp
           test_tree_writer.cpp
-  LIBS bvh_models)
+  LIBS bvh_models bvh_harness)
 bvhsim_add_test(test_subtree_builder SYSTEMC
   SOURCES test_subtree_builder.cpp
-  LIBS bvh_models bvh_scenes
+  LIBS bvh_models bvh_harness bvh_scenes
   DISCOVER_FILTER "-Matrix/SameTreeAsReference.*")
 # The matrix (scene x level x P x T x B, 1008 gtest cases) runs as one ctest
 # per level, P and T: a process per case would spend more time starting and

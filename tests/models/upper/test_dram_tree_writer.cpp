@@ -5,7 +5,7 @@
 #include "../harness.h"
 #include "memory/dram_channel.h"
 #include "memory/tree_layout.h"
-#include "upper/dram_tree_writer.h"
+#include "builder/dram_tree_writer.h"
 
 #include <cstring>
 

@@ -8,7 +8,8 @@
 #include "memory/tree_layout.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
-#include "upper/hw_run.h"
+#include "harness/hw_run.h"
+#include "memory/transaction_record.h"
 
 #include <gtest/gtest.h>
 
@@ -374,7 +375,7 @@ TEST(HwErrors, AFullUpperStackStopsTheBuildByName) {
     EXPECT_EQ(error_of(prims, c), "");  // the default depth holds it
     c.stack_depth = 1;
     const std::string e = error_of(prims, c);
-    EXPECT_NE(e.find("upper_control: the stack is full"), std::string::npos) << e;
+    EXPECT_NE(e.find("upper.control: the stack is full"), std::string::npos) << e;
     EXPECT_NE(e.find("depth of 1 nodes (upper.stack_depth)"), std::string::npos) << e;
 }
 
@@ -390,7 +391,7 @@ TEST(HwElaboration, OnlyWhatTheSceneNeeds) {
     EXPECT_TRUE(big.left_out.empty());
 }
 
-// --- what the cost model is given (upper/cost_counts.h) ----------------------------
+// --- what the cost model is given (harness/cost_counts.h) ----------------------------
 
 // Every primitive passing a partitioning unit is read from its buffer and
 // binned on three axes into one SAH calculator; every leaf's IDs are read once

@@ -6,17 +6,24 @@
 #include "core/bvh.h"
 #include "core/prim_ref.h"
 #include "cost/energy_model.h"
-#include "memory/dram_channel.h"
-#include "memory/transaction_record.h"
+#include "memory/channel_timing.h"
 #include "sim/activity.h"
-#include "subtree/subtree_run.h"
-#include "upper/hw_config.h"
+#include "harness/subtree_run.h"
+#include "subtree/tokens.h"
+#include "builder/hw_config.h"
 
 #include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
+namespace bvh::mem {
+class DramChannel;
+class TransactionSink;
+}  // namespace bvh::mem
+
+// Plain structs and declarations only (no SystemC), so that the reports and
+// the configuration can use the figures without a SystemC module header.
 namespace bvh::hw {
 
 // One channel during the build. "Busy" is defined once, in cycles of the DRAM's
@@ -56,7 +63,7 @@ struct HwReport {
     uint64_t tree_bytes = 0;       // the tree as written (header, nodes, ids)
     // Upper builder.
     uint64_t upper_inner_nodes = 0, handoffs = 0, upper_oversize_leaves = 0, upper_centre_fallbacks = 0;
-    uint64_t upper_jobs[5] = {};
+    uint64_t upper_jobs[kJobKinds] = {};  // by JobKind; hand-offs are `handoffs`
     uint64_t upper_idle_wait_cycles = 0, upper_sah_wait_cycles = 0, upper_dram_stall_cycles = 0;
     uint64_t upper_finish_cycle = 0;
     // Phases: the upper levels until the first hand-off, the parallel phase
@@ -81,7 +88,7 @@ struct HwReport {
     // START to interrupt of every frame of the run (--frames; the first is
     // `cycles`), set by the platform's caller; empty when not set.
     std::vector<uint64_t> frame_cycles;
-    cost::ActivityCounts activity;  // what the cost model needs (upper/cost_counts.h)
+    cost::ActivityCounts activity;  // what the cost model needs (harness/cost_counts.h)
 };
 
 struct HwResult {

@@ -1,8 +1,8 @@
-#include "subtree/subtree_run.h"
+#include "harness/subtree_run.h"
 
 #include "sim/simcontext.h"
 #include "subtree/subtree_builder.h"
-#include "subtree/tree_writer.h"
+#include "subtree/node_collector.h"
 
 #include <systemc>
 
@@ -42,7 +42,7 @@ private:
 // output FIFOs.
 struct SubtreeTop : sc_core::sc_module {
     SubtreeBuilder builder;
-    TreeWriter writer;
+    NodeCollector writer;
     Loader loader;
     sc_core::sc_fifo<NodeRec> nodes;
     std::vector<std::unique_ptr<sc_core::sc_fifo<IdTok>>> ids;
@@ -75,7 +75,7 @@ UnitActivity activity(const char* unit, const std::vector<std::unique_ptr<U>>& u
     return a;
 }
 
-SubtreeReport collect(const SubtreeBuilder& b, const TreeWriter& writer) {
+SubtreeReport collect(const SubtreeBuilder& b, const NodeCollector& writer) {
     SubtreeReport r;
     r.config = b.config();
     const auto& ctl = b.control().stats();
@@ -147,14 +147,8 @@ SubtreeResult run_subtree(const std::vector<core::PrimRef>& prims, const Subtree
     SubtreeResult out;
     {
         SubtreeTop top("top", cfg, shared);
-        try {
-            sc_core::sc_start();
-        } catch (const sc_core::sc_report& e) {
-            throw std::runtime_error(std::string("subtree builder simulation failed: ") + e.get_msg_type() + ": " + e.get_msg());
-        }
-        if (!top.writer.done())
-            throw std::runtime_error("subtree builder stopped unfinished at cycle " +
-                                     std::to_string(top.builder.clock().now()) + ":" + top.builder.control().state());
+        sim::simulate_to_end("subtree builder", top.builder.clock(), [&] { return top.writer.done(); },
+                             [&] { return top.builder.control().state(); });
         out.bvh = top.writer.take_tree();
         out.report = collect(top.builder, top.writer);
     }

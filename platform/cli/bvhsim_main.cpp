@@ -484,7 +484,7 @@ int main(int argc, char** argv) {
     hwopt->add_option("--fidelity", o.fidelity, "simulation level; both = transaction, then detailed as the reference")
         ->check(CLI::IsMember({"detailed", "transaction", "both"}))
         ->capture_default_str();
-    hwopt->add_option("--pairs", o.whole.ram_pairs, "RAM pairs R (1-8), with --builder hw")->capture_default_str();
+    hwopt->add_option("--pairs", o.whole.ram_pairs, "RAM pairs R (1-16), with --builder hw")->capture_default_str();
     hwopt->add_option("--builders", o.whole.subtree_builders, "subtree builders S (1-16), with --builder hw")
         ->capture_default_str();
     hwopt->add_option("--handoff", o.whole.handoff_threshold,

@@ -1127,65 +1127,57 @@ Scene load_impl(const unsigned char* data, std::size_t size, const std::string& 
     return scene;
 }
 
+// Runs `load`, its failures named after `source` (the path or the name given).
+template <class Load>
+auto naming_failures(const std::string& source, Load&& load) {
+    try {
+        return load();
+    } catch (const Problem& p) {
+        throw SceneError(source + ": " + p.what);
+    } catch (const std::bad_alloc&) {
+        throw SceneError(source + ": out of memory while loading");
+    }
+}
+
+// The file at `path`, read and loaded; `keep` as load_impl's.
+Scene load_file(const std::string& path, std::vector<std::string>* warnings, const LoadOptions& options,
+                gltf::LoadedModel* keep) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) fail("file not found");
+    if (fs::is_directory(path, ec)) fail("is a directory, not a glTF file");
+    std::vector<unsigned char> bytes;
+    if (!read_file(path, bytes)) fail("cannot read the file");
+    const fs::path dir = fs::absolute(fs::path(path)).lexically_normal().parent_path();
+    return load_impl(bytes.data(), bytes.size(), fs::path(path).filename().string(), dir, warnings, options, keep);
+}
+
 }  // namespace
 
 Scene load_gltf(const std::string& path, std::vector<std::string>* warnings, const LoadOptions& options) {
-    try {
-        std::error_code ec;
-        if (!fs::exists(path, ec)) fail("file not found");
-        if (fs::is_directory(path, ec)) fail("is a directory, not a glTF file");
-        std::vector<unsigned char> bytes;
-        if (!read_file(path, bytes)) fail("cannot read the file");
-        const fs::path dir = fs::absolute(fs::path(path)).lexically_normal().parent_path();
-        return load_impl(bytes.data(), bytes.size(), fs::path(path).filename().string(), dir, warnings, options);
-    } catch (const Problem& p) {
-        throw SceneError(path + ": " + p.what);
-    } catch (const std::bad_alloc&) {
-        throw SceneError(path + ": out of memory while loading");
-    }
+    return naming_failures(path, [&] { return load_file(path, warnings, options, nullptr); });
 }
 
 Scene load_gltf_from_memory(const void* data, std::size_t size, const std::string& name,
                             std::vector<std::string>* warnings, const LoadOptions& options) {
-    try {
+    return naming_failures(name, [&] {
         return load_impl(static_cast<const unsigned char*>(data), size, name, std::nullopt, warnings, options);
-    } catch (const Problem& p) {
-        throw SceneError(name + ": " + p.what);
-    } catch (const std::bad_alloc&) {
-        throw SceneError(name + ": out of memory while loading");
-    }
+    });
 }
 
 namespace gltf {
 
 LoadedModel load_model(const std::string& path, std::vector<std::string>* warnings, const LoadOptions& options) {
     LoadedModel out;
-    try {
-        std::error_code ec;
-        if (!fs::exists(path, ec)) fail("file not found");
-        if (fs::is_directory(path, ec)) fail("is a directory, not a glTF file");
-        std::vector<unsigned char> bytes;
-        if (!read_file(path, bytes)) fail("cannot read the file");
-        const fs::path dir = fs::absolute(fs::path(path)).lexically_normal().parent_path();
-        out.scene = load_impl(bytes.data(), bytes.size(), fs::path(path).filename().string(), dir, warnings, options, &out);
-    } catch (const Problem& p) {
-        throw SceneError(path + ": " + p.what);
-    } catch (const std::bad_alloc&) {
-        throw SceneError(path + ": out of memory while loading");
-    }
+    out.scene = naming_failures(path, [&] { return load_file(path, warnings, options, &out); });
     return out;
 }
 
 LoadedModel load_model_from_memory(const void* data, std::size_t size, const std::string& name,
                                    std::vector<std::string>* warnings, const LoadOptions& options) {
     LoadedModel out;
-    try {
-        out.scene = load_impl(static_cast<const unsigned char*>(data), size, name, std::nullopt, warnings, options, &out);
-    } catch (const Problem& p) {
-        throw SceneError(name + ": " + p.what);
-    } catch (const std::bad_alloc&) {
-        throw SceneError(name + ": out of memory while loading");
-    }
+    out.scene = naming_failures(name, [&] {
+        return load_impl(static_cast<const unsigned char*>(data), size, name, std::nullopt, warnings, options, &out);
+    });
     return out;
 }
 

@@ -14,8 +14,9 @@ rm -rf "$dir"
 mkdir -p "$dir"
 if [ "$mode" = same ]; then
     for f in both transaction detailed; do
+        # The summary alone (stdout): a sanitizer's notes on stderr come once per process, so twice with "both".
         "$bvhsim" default --fidelity "$f" --no-sweep --json "$dir/$f.json" --tree-out "$dir/$f.tree.json" \
-            >"$dir/$f.txt" 2>&1 || { echo "--fidelity $f failed:"; cat "$dir/$f.txt"; exit 1; }
+            >"$dir/$f.txt" 2>"$dir/$f.err" || { echo "--fidelity $f failed:"; cat "$dir/$f.txt" "$dir/$f.err"; exit 1; }
     done
     cmp "$dir/both.tree.json" "$dir/transaction.tree.json" || { echo "the trees differ"; exit 1; }
     python3 - "$dir" <<'PY' || exit 1

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace bvh::vp {
 
@@ -42,6 +43,21 @@ inline bool intersect_triangle(const Ray& r, const glm::dvec3& a, const glm::dve
     if (!(t > 1e-9 && t < t_max)) return false;
     t_out = t;
     return true;
+}
+
+// Triangle `id` of an indexed mesh against the closest hit so far: a nearer hit
+// replaces it, and of two at the same distance the lower ID wins, so the tree
+// walk and the brute force pick the same triangle whatever order they test in.
+// The triangle test takes hits below its t_max only, so it is given the next
+// double above best.t: a hit at best.t itself must reach the ID comparison.
+inline void closest_hit(const Ray& r, const std::vector<glm::vec3>& vertices, const std::vector<uint32_t>& indices,
+                        uint32_t id, Hit& best) {
+    double t;
+    if (intersect_triangle(r, glm::dvec3(vertices[indices[3 * id]]), glm::dvec3(vertices[indices[3 * id + 1]]),
+                           glm::dvec3(vertices[indices[3 * id + 2]]),
+                           std::nextafter(best.t, std::numeric_limits<double>::infinity()), t) &&
+        (t < best.t || (t == best.t && id < best.triangle)))
+        best = Hit{t, id};
 }
 
 // Slab test, conservative: the far distance is widened by a few ulps so that

@@ -24,11 +24,7 @@ SoftwareTraversal trace_in_software(const core::Bvh& tree, const std::vector<glm
                 for (uint32_t k = n.first; k < n.first + n.count; ++k) {
                     const uint32_t id = tree.prim_ids[k];
                     ++out.triangles_tested;
-                    double t;
-                    if (intersect_triangle(r, glm::dvec3(vertices[indices[3 * id]]), glm::dvec3(vertices[indices[3 * id + 1]]),
-                                           glm::dvec3(vertices[indices[3 * id + 2]]), best.t, t) &&
-                        (t < best.t || (t == best.t && id < best.triangle)))
-                        best = Hit{t, id};
+                    closest_hit(r, vertices, indices, id, best);
                 }
             } else {
                 stack.push_back(n.right);  // left first, as the stub

@@ -92,16 +92,10 @@ Hit TraversalStub::trace(const Ray& r) {
             if (uint64_t(a) + count > m_prims) continue;
             std::vector<uint32_t> ids(count);
             fetch(m_ids_offset + uint64_t(a) * 4, ids.data(), count * 4);
-            const std::vector<glm::vec3>& vs = *m_vertices;
-            const std::vector<uint32_t>& is = *m_indices;
             for (uint32_t id : ids) {
-                if (id >= is.size() / 3) continue;
+                if (id >= m_indices->size() / 3) continue;
                 ++m_report.triangles_tested;
-                double t;
-                if (intersect_triangle(r, glm::dvec3(vs[is[3 * id]]), glm::dvec3(vs[is[3 * id + 1]]),
-                                       glm::dvec3(vs[is[3 * id + 2]]), best.t, t) &&
-                    (t < best.t || (t == best.t && id < best.triangle)))
-                    best = Hit{t, id};
+                closest_hit(r, *m_vertices, *m_indices, id, best);
             }
         } else {
             stack.push_back(b);
@@ -113,16 +107,8 @@ Hit TraversalStub::trace(const Ray& r) {
 
 Hit TraversalStub::brute_force(const Ray& r) const {
     Hit best;
-    const std::vector<glm::vec3>& vs = *m_vertices;
-    const std::vector<uint32_t>& is = *m_indices;
-    const std::size_t n = is.size() / 3;
-    for (uint32_t id = 0; id < n; ++id) {
-        double t;
-        if (intersect_triangle(r, glm::dvec3(vs[is[3 * id]]), glm::dvec3(vs[is[3 * id + 1]]),
-                               glm::dvec3(vs[is[3 * id + 2]]), best.t, t) &&
-            (t < best.t || (t == best.t && id < best.triangle)))
-            best = Hit{t, id};
-    }
+    const std::size_t n = m_indices->size() / 3;
+    for (uint32_t id = 0; id < n; ++id) closest_hit(r, *m_vertices, *m_indices, id, best);
     return best;
 }
 

@@ -2,11 +2,28 @@
 
 #include "config/run_config.h"
 #include "report/format.h"
+#include "report/stat_table.h"
 
 #include <iomanip>
 #include <ostream>
 
 namespace bvh::report {
+
+namespace {
+using T = core::TreeMetrics;
+using S = core::BuildStats;
+// The JSON "tree" block: the tree's shape and cost, then the build's own counts.
+const Stat<T> kTreeShape[] = {{"nodes", member<&T::nodes>},
+                              {"inner_nodes", member<&T::inner_nodes>},
+                              {"leaves", member<&T::leaves>},
+                              {"depth", member<&T::depth>},
+                              {"max_leaf_size", member<&T::max_leaf_size>},
+                              {"mean_leaf_size", member<&T::mean_leaf_size>},
+                              {"sah_cost", member<&T::sah_cost>}};
+const Count<S> kTreeCounts[] = {{"oversize_leaves", &S::oversize_leaves},
+                                {"centre_fallbacks", &S::centre_fallbacks},
+                                {"prim_visits", &S::prim_visits}};
+}  // namespace
 
 std::optional<double> BuildReport::sah_percent_of_sweep() const {
     if (!sweep_tree || !(sweep_tree->sah_cost > 0.0)) return std::nullopt;
@@ -46,16 +63,8 @@ nlohmann::json BuildReport::to_json() const {
     config::RunConfig rc;
     rc.hw.subtree.build = params;
     j["params"] = config::group_json(rc, "build");
-    j["tree"] = {{"nodes", tree.nodes},
-                 {"inner_nodes", tree.inner_nodes},
-                 {"leaves", tree.leaves},
-                 {"depth", tree.depth},
-                 {"max_leaf_size", tree.max_leaf_size},
-                 {"mean_leaf_size", tree.mean_leaf_size},
-                 {"sah_cost", tree.sah_cost},
-                 {"oversize_leaves", stats.oversize_leaves},
-                 {"centre_fallbacks", stats.centre_fallbacks},
-                 {"prim_visits", stats.prim_visits}};
+    j["tree"] = stats_json(tree, kTreeShape);
+    add_counts(j["tree"], stats, kTreeCounts);
     j["host_build_seconds"] = host_build_seconds;
     if (sweep_tree) {
         j["sweep"] = {{"sah_cost", sweep_tree->sah_cost},

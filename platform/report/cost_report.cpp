@@ -1,6 +1,7 @@
 #include "report/cost_report.h"
 
 #include "report/format.h"
+#include "report/stat_table.h"
 #include "harness/cost_counts.h"
 
 #include <iomanip>
@@ -11,6 +12,26 @@ namespace bvh::report {
 namespace {
 double mj(double nj) { return nj * 1e-6; }
 
+using A = cost::AreaBreakdown;
+// An area breakdown's totals in its JSON block, beside the per-class and per-unit areas.
+const Stat<A> kArea[] = {{"register_files_4kb", member<&A::register_files>},
+                         {"fp_total", member<&A::fp_total_mm2>},
+                         {"registers", member<&A::registers_mm2>},
+                         {"primitive_buffers", member<&A::buffers_mm2>},
+                         {"primitive_buffer_count", member<&A::buffers>},
+                         {"control", member<&A::control_mm2>},
+                         {"wiring", member<&A::wiring_mm2>},
+                         {"total", member<&A::total_mm2>}};
+using D = cost::DramCommandCounts;
+// A channel's commands as the energy model counted (or estimated) them.
+const Stat<D> kDramCommands[] = {{"activates", member<&D::activates>},
+                                 {"precharges", member<&D::precharges>},
+                                 {"read_bursts", member<&D::read_bursts>},
+                                 {"write_bursts", member<&D::write_bursts>},
+                                 {"refreshes", member<&D::refreshes>},
+                                 {"cycles", member<&D::cycles>},
+                                 {"estimated", member<&D::estimated>}};
+
 nlohmann::json area_json(const cost::AreaBreakdown& a) {
     nlohmann::json j;
     for (unsigned i = 0; i < cost::kFpClasses; ++i) {
@@ -19,14 +40,7 @@ nlohmann::json area_json(const cost::AreaBreakdown& a) {
         j["fp_mm2"][c] = a.fp_mm2[i];
     }
     for (const auto& u : a.units) j["units"][u.unit] = {{"fp_mm2", u.fp_mm2}, {"register_mm2", u.register_mm2}};
-    j["register_files_4kb"] = a.register_files;
-    j["fp_total"] = a.fp_total_mm2;
-    j["registers"] = a.registers_mm2;
-    j["primitive_buffers"] = a.buffers_mm2;
-    j["primitive_buffer_count"] = a.buffers;
-    j["control"] = a.control_mm2;
-    j["wiring"] = a.wiring_mm2;
-    j["total"] = a.total_mm2;
+    add_stats(j, a, kArea);
     return j;
 }
 
@@ -108,14 +122,7 @@ nlohmann::json cost_json(const hw::HwReport& r) {
     en["dram"]["commands_estimated"] = e.dram_estimated;
     en["leakage"] = mj(e.leakage_nj);
     j["energy_mj"] = en;
-    for (const auto& c : r.activity.dram)
-        j["dram_commands"].push_back({{"activates", c.activates},
-                                      {"precharges", c.precharges},
-                                      {"read_bursts", c.read_bursts},
-                                      {"write_bursts", c.write_bursts},
-                                      {"refreshes", c.refreshes},
-                                      {"cycles", c.cycles},
-                                      {"estimated", c.estimated}});
+    for (const auto& c : r.activity.dram) j["dram_commands"].push_back(stats_json(c, kDramCommands));
     j["buffer_accesses"] = {{"reads", r.activity.buffer_reads}, {"writes", r.activity.buffer_writes}};
     j["seconds"] = e.seconds;
     j["average_power_w"] = e.average_power_w;

@@ -5,6 +5,7 @@
 #include "report/cost_report.h"
 #include "report/fidelity_levels.h"
 #include "report/format.h"
+#include "report/hw_summary.h"
 #include "report/stat_table.h"
 
 #include <iomanip>
@@ -42,26 +43,51 @@ const Count<R> kUpperWork[] = {{"inner_nodes", &R::upper_inner_nodes, "nodes spl
 const Count<R> kUpperStalls[] = {{"idle_wait_cycles", &R::upper_idle_wait_cycles, "cycles for an idle subtree builder"},
                                  {"sah_wait_cycles", &R::upper_sah_wait_cycles, "for splits"},
                                  {"dram_stall_cycles", &R::upper_dram_stall_cycles, "unit-cycles for DRAM data"}};
-nlohmann::json commands_json(const mem::DramCommandCounts& k) {
-    return {{"activates", k.activates},
-            {"precharges", k.precharges},
-            {"read_bursts", k.read_bursts},
-            {"write_bursts", k.write_bursts},
-            {"refreshes", k.refreshes},
-            {"row_hits", k.row_hits},
-            {"row_misses", k.row_misses},
-            {"row_conflicts", k.row_conflicts},
-            {"refresh_stall_cycles", k.refresh_stall_cycles},
-            {"queue_stall_cycles", k.queue_stall_cycles}};
-}
-}  // namespace
+using K = mem::DramCommandCounts;
+// A channel's DDR command counts, as the JSON's "commands" block holds them.
+const Count<K> kCommands[] = {{"activates", &K::activates},
+                              {"precharges", &K::precharges},
+                              {"read_bursts", &K::read_bursts},
+                              {"write_bursts", &K::write_bursts},
+                              {"refreshes", &K::refreshes},
+                              {"row_hits", &K::row_hits},
+                              {"row_misses", &K::row_misses},
+                              {"row_conflicts", &K::row_conflicts},
+                              {"refresh_stall_cycles", &K::refresh_stall_cycles},
+                              {"queue_stall_cycles", &K::queue_stall_cycles}};
+using C = hw::ChannelTraffic;
+// A channel's figures in the JSON's "channels" list (its commands beside them).
+const Stat<C> kChannel[] = {{"bytes_read", member<&C::bytes_read>},
+                            {"bytes_written", member<&C::bytes_written>},
+                            {"busy_cycles", member<&C::busy_cycles>},
+                            {"turnaround_cycles", member<&C::turnaround_cycles>},
+                            {"transactions", member<&C::transactions>},
+                            {"dram_cycles", member<&C::dram_cycles>},
+                            {"utilisation", member<&C::utilisation>}};
+// The builder's DRAM totals, the JSON "dram" block beside its lists.
+const Count<R> kDramTotals[] = {{"bytes_read", &R::bytes_read},
+                                {"bytes_written", &R::bytes_written},
+                                {"footprint_bytes", &R::footprint_bytes},
+                                {"scene_bytes", &R::scene_bytes},
+                                {"tree_bytes", &R::tree_bytes}};
+using V = vp::TraversalReport;
+const Stat<V> kTraversal[] = {{"rays", member<&V::rays>},
+                              {"hits", member<&V::hits>},
+                              {"nodes_visited", member<&V::nodes_visited>},
+                              {"triangles_tested", member<&V::triangles_tested>},
+                              {"checked", member<&V::checked>},
+                              {"mismatches", member<&V::mismatches>},
+                              {"first_mismatch", member<&V::first_mismatch>},
+                              {"bytes_read", member<&V::bytes_read>},
+                              {"reads", member<&V::reads>},
+                              {"cycles", [](const V& t) -> nlohmann::json { return t.end_cycle - t.start_cycle; }},
+                              {"host_seconds", member<&V::host_seconds>}};
 
-void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
-    if (levels.empty()) return;
-    const hw::HwReport& r = levels.front();
+// The summary's rows, one step each, in the order they print. They share the
+// stream's number format: each sets the precision its figures need.
+void print_instantiation(std::ostream& out, const hw::HwReport& r) {
     const hw::HwConfig& c = r.config;
     const double mhz = 1e3 / c.subtree.clock_period_ns;
-    out << std::fixed;
     row(out, "instantiation") << "R " << c.ram_pairs << " RAM pairs (" << c.channels() << " channels), S "
                               << c.subtree_builders << " subtree builders (P " << c.subtree.partitioning_units << ", T "
                               << c.subtree.threads << ", " << c.subtree.capacity() << " primitives), hand-off at "
@@ -69,6 +95,21 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
     for (const auto& l : r.left_out) row(out, "not elaborated") << l << '\n';
     row(out, "cycles") << r.cycles << " (" << figure(r.milliseconds, 3) << " ms at " << std::setprecision(0)
                        << mhz << " MHz; " << to_string(c.subtree.fidelity) << " level)\n";
+}
+
+// "a 0/1; b 2/3" or "a, b" : the named entries of a list that have something to show.
+template <class List, class Shown, class Print>
+void print_list(std::ostream& out, const List& list, const char* separator, Shown shown, Print print) {
+    bool first = true;
+    for (const auto& e : list) {
+        if (!shown(e)) continue;
+        out << (first ? "" : separator);
+        print(e);
+        first = false;
+    }
+}
+
+void print_dram(std::ostream& out, const hw::HwReport& r) {
     row(out, "DRAM traffic") << figure(mb(r.bytes_read), 2) << " MB read, " << figure(mb(r.bytes_written), 2)
                              << " MB written, " << figure(mb(r.bytes_read + r.bytes_written), 2) << " MB in all\n";
     for (std::size_t i = 0; i < r.channels.size(); ++i) {
@@ -78,22 +119,23 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
                                 << " MB written, bus busy " << std::setprecision(1) << 100.0 * ch.utilisation << " %";
         const auto& k = ch.commands;
         const uint64_t bursts = k.row_hits + k.row_misses + k.row_conflicts;
-        if (c.dram.model == mem::DramModel::ddr && bursts)
+        if (r.config.dram.model == mem::DramModel::ddr && bursts)
             out << ", row hits " << 100.0 * double(k.row_hits) / double(bursts) << " %";
         out << '\n';
     }
     row(out, "by initiator");
-    bool first = true;
-    for (const auto& i : r.initiators) {
-        if (!i.bytes_read && !i.bytes_written) continue;
-        out << (first ? "" : "; ") << i.name << " " << figure(mb(i.bytes_read), 2) << "/"
-            << figure(mb(i.bytes_written), 2);
-        first = false;
-    }
+    print_list(
+        out, r.initiators, "; ", [](const hw::InitiatorTraffic& i) { return i.bytes_read || i.bytes_written; },
+        [&out](const hw::InitiatorTraffic& i) {
+            out << i.name << " " << figure(mb(i.bytes_read), 2) << "/" << figure(mb(i.bytes_written), 2);
+        });
     out << " MB read/written\n";
     row(out, "DRAM footprint") << figure(mb(r.footprint_bytes), 2) << " MB peak, tree excluded ("
                                << std::setprecision(2) << (r.scene_bytes ? double(r.footprint_bytes) / r.scene_bytes : 0.0)
                                << "x the scene's " << figure(mb(r.scene_bytes), 2) << " MB); tree " << figure(mb(r.tree_bytes), 2) << " MB\n";
+}
+
+void print_upper(std::ostream& out, const hw::HwReport& r) {
     print_counts(row(out, "upper builder"), r, kUpperWork)
         << "; activity " << std::setprecision(1) << 100.0 * r.upper_pu_activity << " %; stalls: ";
     print_counts(out, r, kUpperStalls) << '\n';
@@ -103,111 +145,138 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
                        << pct(r.phase_parallel_cycles) << " %), tail " << r.phase_tail_cycles << " ("
                        << pct(r.phase_tail_cycles) << " %)\n";
     row(out, "limited by");
-    first = true;
-    for (const auto& l : r.limiters) {
-        if (!l.cycles) continue;
-        out << (first ? "" : ", ") << l.name << " " << std::setprecision(1) << 100.0 * l.share << " %";
-        first = false;
-    }
+    print_list(
+        out, r.limiters, ", ", [](const hw::Limiter& l) { return l.cycles != 0; },
+        [&out](const hw::Limiter& l) { out << l.name << " " << std::setprecision(1) << 100.0 * l.share << " %"; });
     out << " of the cycles\n";
+}
+
+void print_subtree_builders(std::ostream& out, const hw::HwReport& r) {
     row(out, "subtree builders");
     for (std::size_t k = 0; k < r.subtrees_per_builder.size(); ++k)
         out << (k ? ", " : "") << "#" << k << " " << r.subtrees_per_builder[k] << " subtrees (busy " << std::setprecision(1)
             << (r.cycles ? 100.0 * r.subtree_busy_cycles[k] / r.cycles : 0.0) << " %)";
     if (r.subtree_oversize_leaves) out << "; " << r.subtree_oversize_leaves << " oversize leaves";
     out << '\n';
-    row(out, "unit activity");
-    for (std::size_t i = 0; i < r.subtree_units.size(); ++i)
-        out << (i ? ", " : "") << r.subtree_units[i].unit << " " << std::setprecision(1)
-            << 100.0 * r.subtree_units[i].activity << " %";
+    print_unit_activity(row(out, "unit activity"), r.subtree_units);
     out << " (subtree builders)\n";
     row(out, "activity (4.6.3)");
     for (unsigned k = 0; k < cost::kFpClasses; ++k)
         out << cost::to_string(cost::FpClass(k)) << " " << std::setprecision(1) << 100.0 * r.fp_class_activity[k] << " %, ";
     out << "buffer ports: reads " << 100.0 * r.buffer_read_activity << " %, writes " << 100.0 * r.buffer_write_activity
         << " %, busiest " << 100.0 * r.busiest_buffer_port_activity << " % (paper: every FP-core class and port within 20 %)\n";
+}
+
+// Every frame compared, not only the first (issue 9 item 6): a later frame
+// overlaps the traversal of an earlier tree, so its error can differ.
+void print_frame_errors(std::ostream& out, const std::vector<hw::HwReport>& levels) {
+    const hw::HwReport* d = detailed_level(levels);
+    if (!d || frames_of(*d).size() <= 1) return;
+    for (const auto& l : levels) {
+        if (&l == d) continue;
+        const std::vector<uint64_t> f = frames_of(l), fd = frames_of(*d);
+        for (std::size_t k = 0; k < f.size() && k < fd.size(); ++k) {
+            const int64_t diff = int64_t(f[k]) - int64_t(fd[k]);
+            row(out, k ? "" : "fidelity by frame")
+                << "frame " << k + 1 << ": " << to_string(l.config.subtree.fidelity) << " " << f[k] << ", detailed "
+                << fd[k] << " cycles; error " << std::showpos << diff << std::noshowpos << " cycles ("
+                << (diff > 0 ? "+" : "") << figure(ms_of(l, f[k]) - ms_of(*d, fd[k]), 3) << " ms), "
+                << std::showpos << std::setprecision(3) << cycle_error_percent(f[k], fd[k]) << std::noshowpos << " %\n";
+        }
+    }
+}
+
+// The JSON blocks of one level, one step each.
+nlohmann::json dram_json(const hw::HwReport& r) {
+    nlohmann::json j = counts_json(r, kDramTotals);
+    for (const auto& ch : r.channels) {
+        nlohmann::json c = stats_json(ch, kChannel);
+        c["commands"] = counts_json(ch.commands, kCommands);
+        j["channels"].push_back(std::move(c));
+    }
+    for (const auto& i : r.initiators)
+        j["initiators"].push_back({{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
+    return j;
+}
+
+nlohmann::json upper_json(const hw::HwReport& r) {
+    nlohmann::json j = counts_json(r, kUpperWork);
+    add_counts(j, r, kUpperStalls);
+    j["centre_fallbacks"] = r.upper_centre_fallbacks;
+    j["activity"] = r.upper_pu_activity;
+    j["finish_cycle"] = r.upper_finish_cycle;
+    return j;
+}
+
+nlohmann::json bottleneck_json(const hw::HwReport& r) {
+    nlohmann::json j = {{"phases",
+                         {{"upper_levels_cycles", r.phase_upper_cycles},
+                          {"parallel_cycles", r.phase_parallel_cycles},
+                          {"tail_cycles", r.phase_tail_cycles}}},
+                        {"limiters", nlohmann::json::array()}};
+    for (const auto& l : r.limiters) j["limiters"].push_back({{"name", l.name}, {"cycles", l.cycles}, {"share", l.share}});
+    return j;
+}
+
+nlohmann::json subtree_builders_json(const hw::HwReport& r) {
+    nlohmann::json j = {{"subtrees", r.subtrees_per_builder},
+                        {"busy_cycles", r.subtree_busy_cycles},
+                        {"oversize_leaves", r.subtree_oversize_leaves},
+                        {"centre_fallbacks", r.subtree_centre_fallbacks}};
+    for (unsigned k = 0; k < cost::kFpClasses; ++k)
+        j["fp_class_activity"][cost::to_string(cost::FpClass(k))] = r.fp_class_activity[k];
+    j["buffer_port_activity"] = {{"reads", r.buffer_read_activity},
+                                 {"writes", r.buffer_write_activity},
+                                 {"busiest_port", r.busiest_buffer_port_activity},
+                                 {"paper", "within 20 % (4.6.3)"}};
+    if (!r.subtree_units.empty()) j["units"] = units_json(r.subtree_units);
+    return j;
+}
+
+// Every frame (START to interrupt); beside the detailed level `d`, each one's error.
+nlohmann::json frames_json(const hw::HwReport& r, const hw::HwReport* d) {
+    const std::vector<uint64_t> f = frames_of(r);
+    nlohmann::json j = nlohmann::json::array();
+    for (std::size_t k = 0; k < f.size(); ++k) {
+        nlohmann::json fj{{"frame", k + 1}, {"cycles", f[k]}, {"milliseconds", ms_of(r, f[k])}};
+        if (d && &r != d && k < frames_of(*d).size()) {
+            const uint64_t fd = frames_of(*d)[k];
+            fj["detailed_cycles"] = fd;
+            fj["detailed_milliseconds"] = ms_of(*d, fd);
+            fj["error_cycles"] = int64_t(f[k]) - int64_t(fd);
+            fj["error_milliseconds"] = ms_of(r, f[k]) - ms_of(*d, fd);
+            fj["error_percent"] = cycle_error_percent(f[k], fd);
+        }
+        j.push_back(std::move(fj));
+    }
+    return j;
+}
+}  // namespace
+
+void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
+    if (levels.empty()) return;
+    const hw::HwReport& r = levels.front();
+    out << std::fixed;
+    print_instantiation(out, r);
+    print_dram(out, r);
+    print_upper(out, r);
+    print_subtree_builders(out, r);
     print_cost(out, r);
     print_fidelity_rows(out, levels);
-    const hw::HwReport* d = detailed_level(levels);
-    // Every frame compared, not only the first (issue 9 item 6): a later frame
-    // overlaps the traversal of an earlier tree, so its error can differ.
-    if (d && frames_of(*d).size() > 1)
-        for (const auto& l : levels) {
-            if (&l == d) continue;
-            const std::vector<uint64_t> f = frames_of(l), fd = frames_of(*d);
-            for (std::size_t k = 0; k < f.size() && k < fd.size(); ++k) {
-                const int64_t diff = int64_t(f[k]) - int64_t(fd[k]);
-                row(out, k ? "" : "fidelity by frame")
-                    << "frame " << k + 1 << ": " << to_string(l.config.subtree.fidelity) << " " << f[k] << ", detailed "
-                    << fd[k] << " cycles; error " << std::showpos << diff << std::noshowpos << " cycles ("
-                    << (diff > 0 ? "+" : "") << figure(ms_of(l, f[k]) - ms_of(*d, fd[k]), 3) << " ms), "
-                    << std::showpos << std::setprecision(3) << cycle_error_percent(f[k], fd[k]) << std::noshowpos << " %\n";
-            }
-        }
+    print_frame_errors(out, levels);
     out << std::defaultfloat;
 }
 
 nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
     return levels_json(levels, [&levels](const hw::HwReport& r, nlohmann::json& j) {
         j["config"] = config_json(r.config);
-        j["dram"] = {{"bytes_read", r.bytes_read},
-                     {"bytes_written", r.bytes_written},
-                     {"footprint_bytes", r.footprint_bytes},
-                     {"scene_bytes", r.scene_bytes},
-                     {"tree_bytes", r.tree_bytes}};
-        for (const auto& ch : r.channels)
-            j["dram"]["channels"].push_back({{"bytes_read", ch.bytes_read},
-                                             {"bytes_written", ch.bytes_written},
-                                             {"busy_cycles", ch.busy_cycles},
-                                             {"turnaround_cycles", ch.turnaround_cycles},
-                                             {"transactions", ch.transactions},
-                                             {"dram_cycles", ch.dram_cycles},
-                                             {"utilisation", ch.utilisation},
-                                             {"commands", commands_json(ch.commands)}});
-        for (const auto& i : r.initiators)
-            j["dram"]["initiators"].push_back({{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
-        j["upper"] = counts_json(r, kUpperWork);
-        add_counts(j["upper"], r, kUpperStalls);
-        j["upper"]["centre_fallbacks"] = r.upper_centre_fallbacks;
-        j["upper"]["activity"] = r.upper_pu_activity;
-        j["upper"]["finish_cycle"] = r.upper_finish_cycle;
-        j["bottleneck"] = {{"phases",
-                            {{"upper_levels_cycles", r.phase_upper_cycles},
-                             {"parallel_cycles", r.phase_parallel_cycles},
-                             {"tail_cycles", r.phase_tail_cycles}}},
-                           {"limiters", nlohmann::json::array()}};
-        for (const auto& l : r.limiters)
-            j["bottleneck"]["limiters"].push_back({{"name", l.name}, {"cycles", l.cycles}, {"share", l.share}});
-        j["subtree_builders"] = {{"subtrees", r.subtrees_per_builder},
-                                 {"busy_cycles", r.subtree_busy_cycles},
-                                 {"oversize_leaves", r.subtree_oversize_leaves},
-                                 {"centre_fallbacks", r.subtree_centre_fallbacks}};
-        for (unsigned k = 0; k < cost::kFpClasses; ++k)
-            j["subtree_builders"]["fp_class_activity"][cost::to_string(cost::FpClass(k))] = r.fp_class_activity[k];
-        j["subtree_builders"]["buffer_port_activity"] = {{"reads", r.buffer_read_activity},
-                                                         {"writes", r.buffer_write_activity},
-                                                         {"busiest_port", r.busiest_buffer_port_activity},
-                                                         {"paper", "within 20 % (4.6.3)"}};
-        for (const auto& u : r.subtree_units)
-            j["subtree_builders"]["units"][u.unit] = {{"instances", u.instances}, {"busy_cycles", u.busy_cycles}, {"activity", u.activity}};
+        j["dram"] = dram_json(r);
+        j["upper"] = upper_json(r);
+        j["bottleneck"] = bottleneck_json(r);
+        j["subtree_builders"] = subtree_builders_json(r);
         j["cost"] = cost_json(r);
         j["not_elaborated"] = r.left_out;
-        const hw::HwReport* d = detailed_level(levels);
-        // Every frame (START to interrupt); beside the detailed level, each one's error.
-        const std::vector<uint64_t> f = frames_of(r);
-        j["frames"] = nlohmann::json::array();
-        for (std::size_t k = 0; k < f.size(); ++k) {
-            nlohmann::json fj{{"frame", k + 1}, {"cycles", f[k]}, {"milliseconds", ms_of(r, f[k])}};
-            if (d && &r != d && k < frames_of(*d).size()) {
-                const uint64_t fd = frames_of(*d)[k];
-                fj["detailed_cycles"] = fd;
-                fj["detailed_milliseconds"] = ms_of(*d, fd);
-                fj["error_cycles"] = int64_t(f[k]) - int64_t(fd);
-                fj["error_milliseconds"] = ms_of(r, f[k]) - ms_of(*d, fd);
-                fj["error_percent"] = cycle_error_percent(f[k], fd);
-            }
-            j["frames"].push_back(std::move(fj));
-        }
+        j["frames"] = frames_json(r, detailed_level(levels));
     });
 }
 
@@ -223,18 +292,6 @@ void print_traversal(std::ostream& out, const vp::TraversalReport& t) {
     out << std::defaultfloat;
 }
 
-nlohmann::json traversal_json(const vp::TraversalReport& t) {
-    return {{"rays", t.rays},
-            {"hits", t.hits},
-            {"nodes_visited", t.nodes_visited},
-            {"triangles_tested", t.triangles_tested},
-            {"checked", t.checked},
-            {"mismatches", t.mismatches},
-            {"first_mismatch", t.first_mismatch},
-            {"bytes_read", t.bytes_read},
-            {"reads", t.reads},
-            {"cycles", t.end_cycle - t.start_cycle},
-            {"host_seconds", t.host_seconds}};
-}
+nlohmann::json traversal_json(const vp::TraversalReport& t) { return stats_json(t, kTraversal); }
 
 }  // namespace bvh::report

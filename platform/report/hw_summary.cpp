@@ -41,7 +41,22 @@ const std::vector<std::string> kConfigKeys = {"partitioning_units",     "threads
                                               "buffer_latency_cycles",  "binning_latency_cycles",
                                               "sah_eval_latency_cycles", "thread_switch_cycles",
                                               "load_prims_per_cycle",   "fifo_depth"};
+using U = hw::UnitActivity;
+const Stat<U> kUnit[] = {{"instances", member<&U::instances>},
+                         {"busy_cycles", member<&U::busy_cycles>},
+                         {"activity", member<&U::activity>}};
 }  // namespace
+
+void print_unit_activity(std::ostream& out, const std::vector<hw::UnitActivity>& units) {
+    for (std::size_t i = 0; i < units.size(); ++i)
+        out << (i ? ", " : "") << units[i].unit << " " << std::setprecision(1) << 100.0 * units[i].activity << " %";
+}
+
+nlohmann::json units_json(const std::vector<hw::UnitActivity>& units) {
+    nlohmann::json j;
+    for (const auto& u : units) j[u.unit] = stats_json(u, kUnit);
+    return j;
+}
 
 void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& levels) {
     if (levels.empty()) return;
@@ -57,10 +72,7 @@ void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& leve
                        << to_string(c.fidelity) << " level)\n";
     row(out, "phases") << "load " << r.load_cycles << " cycles, setup split at cycle " << r.setup_done_cycle
                        << ", build " << r.cycles - r.load_cycles << " cycles\n";
-    row(out, "unit activity");
-    for (std::size_t i = 0; i < r.units.size(); ++i)
-        out << (i ? ", " : "") << r.units[i].unit << " " << std::setprecision(1) << 100.0 * r.units[i].activity
-            << " %";
+    print_unit_activity(row(out, "unit activity"), r.units);
     out << '\n';
     row(out, "SAH stalls") << r.sah_wait_cycles << " partitioning-unit cycles idle for a split ("
                            << std::setprecision(1)
@@ -83,8 +95,7 @@ nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels) {
         rc.hw.subtree = r.config;
         j["config"] = config::group_json(rc, "subtree", kConfigKeys);
         add_counts(j, r, kTopCounts);
-        for (const auto& u : r.units)
-            j["units"][u.unit] = {{"instances", u.instances}, {"busy_cycles", u.busy_cycles}, {"activity", u.activity}};
+        if (!r.units.empty()) j["units"] = units_json(r.units);
         j["threads"] = {{"mean_active", r.mean_active_threads},
                         {"max_active", r.max_active_threads},
                         {"max_stack_depth", r.max_stack_depth}};

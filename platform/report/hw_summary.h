@@ -17,4 +17,10 @@ namespace bvh::report {
 void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& levels);
 nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels);
 
+// The units' activity, as the subtree builder's block and the whole builder's
+// (its subtree builders summed) both show it: "partitioning_unit 12.9 %, ..."
+// and one JSON object per unit.
+void print_unit_activity(std::ostream& out, const std::vector<hw::UnitActivity>& units);
+nlohmann::json units_json(const std::vector<hw::UnitActivity>& units);
+
 }  // namespace bvh::report

@@ -39,4 +39,39 @@ std::ostream& print_counts(std::ostream& out, const Report& r, const Count<Repor
     return out;
 }
 
+// A figure of any JSON type (a count, a ratio, a name, or one computed from
+// several members): its key and how to read it. A block whose figures are not
+// all counts is written from a table of these, in the table's order (the JSON
+// object itself orders its keys).
+template <class Report>
+struct Stat {
+    const char* key;
+    nlohmann::json (*get)(const Report&);
+};
+
+template <class MemberPointer>
+struct MemberOf;
+template <class Class, class Type>
+struct MemberOf<Type Class::*> {
+    using type = Class;
+};
+
+// The getter of a plain member, for a Stat table: {"nodes", member<&TreeMetrics::nodes>}.
+template <auto Member>
+nlohmann::json member(const typename MemberOf<decltype(Member)>::type& r) {
+    return r.*Member;
+}
+
+template <class Report, std::size_t N>
+void add_stats(nlohmann::json& j, const Report& r, const Stat<Report> (&table)[N]) {
+    for (const auto& s : table) j[s.key] = s.get(r);
+}
+
+template <class Report, std::size_t N>
+nlohmann::json stats_json(const Report& r, const Stat<Report> (&table)[N]) {
+    nlohmann::json j = nlohmann::json::object();
+    add_stats(j, r, table);
+    return j;
+}
+
 }  // namespace bvh::report

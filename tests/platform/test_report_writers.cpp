@@ -245,3 +245,111 @@ TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
                                                                  {"activity", 0.0},
                                                                  {"finish_cycle", 0u}}));
 }
+
+// The traversal block is written from one table of the report's figures: each
+// key with its own value (the cycles are the pass's span), and no other key.
+TEST(ReportStatistics, TraversalBlockHasEveryFigureOfTheReport) {
+    vp::TraversalReport t;
+    t.rays = 1;
+    t.hits = 2;
+    t.nodes_visited = 3;
+    t.triangles_tested = 4;
+    t.checked = 5;
+    t.mismatches = 6;
+    t.first_mismatch = "ray 7";
+    t.bytes_read = 8;
+    t.reads = 9;
+    t.start_cycle = 10;
+    t.end_cycle = 21;
+    t.host_seconds = 0.5;
+    EXPECT_EQ(report::traversal_json(t), (nlohmann::json{{"rays", 1u},
+                                                          {"hits", 2u},
+                                                          {"nodes_visited", 3u},
+                                                          {"triangles_tested", 4u},
+                                                          {"checked", 5u},
+                                                          {"mismatches", 6u},
+                                                          {"first_mismatch", "ray 7"},
+                                                          {"bytes_read", 8u},
+                                                          {"reads", 9u},
+                                                          {"cycles", 11u},
+                                                          {"host_seconds", 0.5}}));
+}
+
+// The tree block: the tree's shape and cost, then the build's own counts.
+TEST(ReportStatistics, TreeBlockHasTheShapeThenTheBuildsCounts) {
+    report::BuildReport b;
+    b.tree.nodes = 9;
+    b.tree.inner_nodes = 4;
+    b.tree.leaves = 5;
+    b.tree.depth = 3;
+    b.tree.max_leaf_size = 4;
+    b.tree.mean_leaf_size = 2.5;
+    b.tree.sah_cost = 12.25;
+    b.stats.oversize_leaves = 1;
+    b.stats.centre_fallbacks = 2;
+    b.stats.prim_visits = 77;
+    b.stats.inner_nodes = 100;  // the build's own node counts are not the tree block's
+    EXPECT_EQ(b.to_json()["tree"], (nlohmann::json{{"nodes", 9u},
+                                                   {"inner_nodes", 4u},
+                                                   {"leaves", 5u},
+                                                   {"depth", 3u},
+                                                   {"max_leaf_size", 4u},
+                                                   {"mean_leaf_size", 2.5},
+                                                   {"sah_cost", 12.25},
+                                                   {"oversize_leaves", 1u},
+                                                   {"centre_fallbacks", 2u},
+                                                   {"prim_visits", 77u}}));
+}
+
+// A channel's figures and its DDR commands, each key its own member's value.
+TEST(ReportStatistics, ChannelBlockAndItsCommands) {
+    hw::HwReport r;
+    hw::ChannelTraffic ch;
+    ch.bytes_read = 1, ch.bytes_written = 2, ch.busy_cycles = 3, ch.turnaround_cycles = 4, ch.transactions = 5;
+    ch.dram_cycles = 6;
+    ch.utilisation = 0.5;
+    ch.commands.activates = 11, ch.commands.precharges = 12, ch.commands.read_bursts = 13;
+    ch.commands.write_bursts = 14, ch.commands.refreshes = 15, ch.commands.row_hits = 16;
+    ch.commands.row_misses = 17, ch.commands.row_conflicts = 18, ch.commands.refresh_stall_cycles = 19;
+    ch.commands.queue_stall_cycles = 20;
+    r.channels = {ch};
+    EXPECT_EQ(report::hw_json({r})[0]["dram"]["channels"],
+              (nlohmann::json::array({{{"bytes_read", 1u},
+                                       {"bytes_written", 2u},
+                                       {"busy_cycles", 3u},
+                                       {"turnaround_cycles", 4u},
+                                       {"transactions", 5u},
+                                       {"dram_cycles", 6u},
+                                       {"utilisation", 0.5},
+                                       {"commands",
+                                        {{"activates", 11u},
+                                         {"precharges", 12u},
+                                         {"read_bursts", 13u},
+                                         {"write_bursts", 14u},
+                                         {"refreshes", 15u},
+                                         {"row_hits", 16u},
+                                         {"row_misses", 17u},
+                                         {"row_conflicts", 18u},
+                                         {"refresh_stall_cycles", 19u},
+                                         {"queue_stall_cycles", 20u}}}}})));
+}
+
+// The units' activity: one writer for the subtree builder's block and the whole
+// builder's, the same row and the same JSON object.
+TEST(ReportStatistics, UnitActivityInBothBuildersSummaryAndJson) {
+    const std::vector<hw::UnitActivity> units = {{"partitioning_unit", 4, 100, 0.25}, {"binning_unit", 8, 50, 0.125}};
+    const nlohmann::json want = {{"partitioning_unit", {{"instances", 4u}, {"busy_cycles", 100u}, {"activity", 0.25}}},
+                                 {"binning_unit", {{"instances", 8u}, {"busy_cycles", 50u}, {"activity", 0.125}}}};
+    hw::SubtreeReport s;
+    s.units = units;
+    hw::HwReport h;
+    h.subtree_units = units;
+    EXPECT_EQ(report::subtree_json({s})[0]["units"], want);
+    EXPECT_EQ(report::hw_json({h})[0]["subtree_builders"]["units"], want);
+    EXPECT_NE(summary_of(s).find("  unit activity       partitioning_unit 25.0 %, binning_unit 12.5 %\n"),
+              std::string::npos)
+        << summary_of(s);
+    EXPECT_NE(summary_of(h).find("  unit activity       partitioning_unit 25.0 %, binning_unit 12.5 % (subtree builders)\n"),
+              std::string::npos)
+        << summary_of(h);
+}

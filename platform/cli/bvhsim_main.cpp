@@ -166,307 +166,393 @@ report::LevelOutcome run_hw_level(const scenes::Scene& scene, const Options& o, 
     return out;
 }
 
-int run(const Options& o) {
-    if (o.list_scenes) {
-        for (const auto& s : scenes::builtin_scenes())
-            std::cout << std::left << std::setw(24) << s.name << s.description << '\n';
-        for (const auto& [form, description] : scenes::sized_scene_forms())
-            std::cout << std::left << std::setw(24) << form << description << '\n';
-        return 0;
-    }
-    const auto problems = o.builder == "hw"        ? o.whole.problems(0)
-                          : o.builder == "subtree" ? o.hw.problems()
-                                                   : o.hw.build.problems();
-    if (!problems.empty()) return fail(2, "bad parameter: " + problems.front());
-    // A bad output path is found now, not after the whole run (the trace
-    // folder is checked, and made, when its writer opens before the simulation).
-    try {
-        for (const std::string* path : {&o.json_path, &o.tree_path})
-            if (!path->empty()) report::check_output_path(*path);
-    } catch (const std::exception& e) {
-        return fail(4, e.what());
-    }
+// A run that ends early: its exit code and the message fail() prints. Thrown by
+// the steps of run() and caught there, so each step reads as what it does.
+struct Stop {
+    int code;
+    std::string message;
+};
 
-    const std::unique_ptr<report::Progress> progress = make_progress();
-    g_progress = progress.get();
-    struct Forget {
-        ~Forget() { g_progress = nullptr; }
-    } forget;
-    auto phase = [&](const std::string& name, const std::string& level = {}) {
-        if (progress) progress->phase(name, level);
-    };
-    phase("loading scene");
+// What a run has gathered, handed from one step of run() to the next.
+struct RunState {
+    const Options& o;
+    std::unique_ptr<report::Progress> progress;
     scenes::Scene scene;
-    std::vector<std::string> warnings;
     std::optional<scenes::AnimatedScene> animation;
-    unsigned frame_count = o.frames;
-    try {
-        const scenes::LoadOptions load{o.cfg.max_triangles, "--max-triangles, scene.max_triangles"};
-        if (o.animation.empty()) {
-            scene = scenes::load_scene(o.scene, &warnings, load);
-        } else {
-            animation = scenes::load_animated_scene(o.scene, o.animation, &warnings, load);
-            scene = animation->at(0.0);
-            if (o.all_frames) {
-                const std::size_t n = animation->frames_to_end(o.fps);
-                if (n > kMaxAnimationFrames)
-                    return fail(2, "--all-frames: " + std::to_string(n) + " frames at " + std::to_string(o.fps) +
-                                       " fps, more than " + std::to_string(kMaxAnimationFrames));
-                frame_count = static_cast<unsigned>(n);
-            }
-        }
-    } catch (const scenes::SceneError& e) {
-        return fail(2, e.what());
-    }
-    if (progress) progress->clear();
-    for (const auto& w : warnings) std::cerr << "bvhsim: warning: " << w << '\n';
-    const std::vector<core::PrimRef> prims = core::make_prim_refs(scene.vertices, scene.indices);
-
+    unsigned frame_count = 1;
+    std::vector<core::PrimRef> prims;
     report::BuildReport rep;
-    rep.scene = scene.name;
-    rep.triangles = prims.size();
-    rep.builder = o.builder;
-    rep.params = o.hw.build;
     core::Bvh bvh;
-    std::vector<hw::SubtreeReport> levels;
-    std::vector<hw::HwReport> hw_levels;
+    std::vector<hw::SubtreeReport> levels;  // --builder subtree
+    std::vector<hw::HwReport> hw_levels;    // --builder hw
     std::optional<vp::TraversalReport> traversal;
     uint64_t host_upload_bytes = 0, host_upload_cycles = 0;
     std::vector<uint64_t> frame_cycles;
     std::vector<hw::InitiatorTraffic> platform_initiators;  // host and traversal stub, apart from the builder
     vp::PlatformResult platform;                            // the first level's, but for its build
     // Each frame's tree against the reference, refit beside it, the per-frame report.
-    cli::FrameLog frame_log(o.hw.build, o.cfg.traversal_enabled ? &o.traversal : nullptr,
-                            animation ? &*animation : nullptr, o.fps, frame_count);
-    // The requested level first; with "both", detailed (the accuracy reference)
-    // second, run at the same time in a child process (--builder hw).
+    std::optional<cli::FrameLog> frame_log;
+    // The requested level first; with "both", detailed (the accuracy reference) second.
     std::vector<hw::Fidelity> runs;
-    if (o.fidelity != "detailed") runs.push_back(hw::Fidelity::transaction);
-    if (o.fidelity != "transaction") runs.push_back(hw::Fidelity::detailed);
-    // Every level must build the tree of the first (DESIGN.md invariant 1).
-    auto same_tree = [&](const core::Bvh& other, hw::Fidelity f) -> std::string {
-        const std::string d = core::tree_difference(bvh, other);
-        if (d.empty()) return {};
-        return std::string("the ") + to_string(f) + " level built another tree: " + d;
-    };
     std::unique_ptr<trace::TraceWriter> tracer;
-    if (!o.trace_dir.empty()) {
-        if (o.builder != "hw") return fail(1, "--trace needs --builder hw (the DRAM is modelled there)");
-        try {
-            tracer = std::make_unique<trace::TraceWriter>(o.trace_dir, vp::platform_initiators(o.whole),
-                                                          o.whole.channels(), o.whole.subtree.clock_period_ns,
-                                                          o.trace_window);
-        } catch (const std::exception& e) {
-            return fail(4, e.what());
-        }
+    // Beside the paper: our figures for a scene that stands in for one of its own.
+    std::optional<report::PaperFigures> paper;
+    std::vector<std::string> not_standard;
+    double paper_ms = 0.0, paper_mb = 0.0;
+
+    explicit RunState(const Options& options) : o(options), frame_count(options.frames) {}
+    void phase(const std::string& name, const std::string& level = {}) const {
+        if (progress) progress->phase(name, level);
     }
-    if (o.builder == "hw") {
-        // With "both" the second level (detailed, the reference) runs in a child
-        // process beside the first, so the run takes the slower level's time.
-        std::unique_ptr<cli::ChildProcess> second;
-        if (runs.size() > 1) {
-            auto work = [&] { return report::encode_level(run_hw_level(scene, o, runs[1], false, nullptr, nullptr, geometry_only(frame_log.source()))); };
-            auto start = [&] {
-                second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(runs[1]) + " level", work);
-            };
+    bool per_frame() const { return !hw_levels.empty() && (frame_count > 1 || animation); }
+};
+
+void print_scene_list() {
+    for (const auto& s : scenes::builtin_scenes())
+        std::cout << std::left << std::setw(24) << s.name << s.description << '\n';
+    for (const auto& [form, description] : scenes::sized_scene_forms())
+        std::cout << std::left << std::setw(24) << form << description << '\n';
+}
+
+// The builder's parameters, and every output path, before anything runs: a bad
+// path is found now, not after the whole run (the trace folder is checked, and
+// made, when its writer opens before the simulation).
+void check_before_run(const Options& o) {
+    const auto problems = o.builder == "hw"        ? o.whole.problems(0)
+                          : o.builder == "subtree" ? o.hw.problems()
+                                                   : o.hw.build.problems();
+    if (!problems.empty()) throw Stop{2, "bad parameter: " + problems.front()};
+    try {
+        for (const std::string* path : {&o.json_path, &o.tree_path})
+            if (!path->empty()) report::check_output_path(*path);
+    } catch (const std::exception& e) {
+        throw Stop{4, e.what()};
+    }
+}
+
+void load_scene(RunState& r) {
+    const Options& o = r.o;
+    r.phase("loading scene");
+    std::vector<std::string> warnings;
+    try {
+        const scenes::LoadOptions load{o.cfg.max_triangles, "--max-triangles, scene.max_triangles"};
+        if (o.animation.empty()) {
+            r.scene = scenes::load_scene(o.scene, &warnings, load);
+        } else {
+            r.animation = scenes::load_animated_scene(o.scene, o.animation, &warnings, load);
+            r.scene = r.animation->at(0.0);
+            if (o.all_frames) {
+                const std::size_t n = r.animation->frames_to_end(o.fps);
+                if (n > kMaxAnimationFrames)
+                    throw Stop{2, "--all-frames: " + std::to_string(n) + " frames at " + std::to_string(o.fps) +
+                                      " fps, more than " + std::to_string(kMaxAnimationFrames)};
+                r.frame_count = static_cast<unsigned>(n);
+            }
+        }
+    } catch (const scenes::SceneError& e) {
+        throw Stop{2, e.what()};
+    }
+    if (r.progress) r.progress->clear();
+    for (const auto& w : warnings) std::cerr << "bvhsim: warning: " << w << '\n';
+    r.prims = core::make_prim_refs(r.scene.vertices, r.scene.indices);
+}
+
+// The report's header, the frame log, the levels to run and the trace writer.
+void prepare(RunState& r) {
+    const Options& o = r.o;
+    r.rep.scene = r.scene.name;
+    r.rep.triangles = r.prims.size();
+    r.rep.builder = o.builder;
+    r.rep.params = o.hw.build;
+    r.frame_log.emplace(o.hw.build, o.cfg.traversal_enabled ? &o.traversal : nullptr,
+                        r.animation ? &*r.animation : nullptr, o.fps, r.frame_count);
+    if (o.fidelity != "detailed") r.runs.push_back(hw::Fidelity::transaction);
+    if (o.fidelity != "transaction") r.runs.push_back(hw::Fidelity::detailed);
+    if (o.trace_dir.empty()) return;
+    if (o.builder != "hw") throw Stop{1, "--trace needs --builder hw (the DRAM is modelled there)"};
+    try {
+        r.tracer = std::make_unique<trace::TraceWriter>(o.trace_dir, vp::platform_initiators(o.whole),
+                                                        o.whole.channels(), o.whole.subtree.clock_period_ns,
+                                                        o.trace_window);
+    } catch (const std::exception& e) {
+        throw Stop{4, e.what()};
+    }
+}
+
+// Every level must build the tree of the first (DESIGN.md invariant 1).
+void check_same_tree(const RunState& r, const core::Bvh& other, hw::Fidelity f) {
+    const std::string d = core::tree_difference(r.bvh, other);
+    if (!d.empty()) throw Stop{3, std::string("the ") + to_string(f) + " level built another tree: " + d};
+}
+
+// With "both" the second level (detailed, the reference) runs in a child
+// process beside the first, so the run takes the slower level's time.
+std::unique_ptr<cli::ChildProcess> start_second_level(RunState& r) {
+    std::unique_ptr<cli::ChildProcess> second;
+    if (r.runs.size() < 2) return second;
+    auto work = [&r] {
+        return report::encode_level(
+            run_hw_level(r.scene, r.o, r.runs[1], false, nullptr, nullptr, geometry_only(r.frame_log->source())));
+    };
+    auto start = [&] {
+        second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(r.runs[1]) + " level", work);
+    };
+    try {
+        if (r.progress) r.progress->quiet(start);  // the child must not inherit a half-drawn line's lock
+        else start();
+    } catch (const std::exception& e) {
+        throw Stop{3, e.what()};
+    }
+    return second;
+}
+
+// The first level's platform figures: the host's upload, every frame, the traversal.
+void take_platform(RunState& r, hw::Fidelity f) {
+    r.frame_log->finish(r.platform, level_config(r.o, f).subtree.clock_period_ns);
+    r.host_upload_bytes = r.platform.host_bytes_written;
+    r.host_upload_cycles = r.platform.host_upload_cycles;
+    r.frame_cycles = r.platform.frame_cycles;
+    r.platform_initiators = r.platform.platform_initiators;
+    if (r.platform.traversed) r.traversal = r.platform.traversal;
+}
+
+void build_hw(RunState& r) {
+    std::unique_ptr<cli::ChildProcess> second = start_second_level(r);
+    for (hw::Fidelity f : r.runs) {
+        const bool first = r.hw_levels.empty();
+        report::LevelOutcome level;
+        if (first) {
+            level = run_hw_level(r.scene, r.o, f, true, r.tracer.get(), r.progress.get(), r.frame_log->source(),
+                                 &r.platform);
+        } else {
+            r.phase(std::string("waiting for the ") + to_string(f) + " level");
             try {
-                if (progress) progress->quiet(start);  // the child must not inherit a half-drawn line's lock
-                else start();
+                level = report::decode_level(second->wait());
             } catch (const std::exception& e) {
-                return fail(3, e.what());
+                throw Stop{3, e.what()};
             }
         }
-        for (hw::Fidelity f : runs) {
-            const bool first = hw_levels.empty();
-            report::LevelOutcome level;
-            if (first) {
-                level = run_hw_level(scene, o, f, true, tracer.get(), progress.get(), frame_log.source(), &platform);
-            } else {
-                phase(std::string("waiting for the ") + to_string(f) + " level");
-                try {
-                    level = report::decode_level(second->wait());
-                } catch (const std::exception& e) {
-                    return fail(3, e.what());
-                }
-            }
-            if (level.exit_code != 0) return fail(level.exit_code, level.error);
-            hw::HwResult& r = level.build;
-            if (first) {
-                frame_log.finish(platform, level_config(o, f).subtree.clock_period_ns);
-                host_upload_bytes = platform.host_bytes_written;
-                host_upload_cycles = platform.host_upload_cycles;
-                frame_cycles = platform.frame_cycles;
-                platform_initiators = platform.platform_initiators;
-                if (platform.traversed) traversal = platform.traversal;
-            }
-            if (hw_levels.empty()) {
-                bvh = std::move(r.bvh);
-                rep.host_build_seconds = r.report.host_seconds;
-            } else if (auto d = same_tree(r.bvh, f); !d.empty()) {
-                return fail(3, d);
-            }
-            hw_levels.push_back(r.report);
+        if (level.exit_code != 0) throw Stop{level.exit_code, level.error};
+        hw::HwResult& built = level.build;
+        if (first) {
+            take_platform(r, f);
+            r.bvh = std::move(built.bvh);
+            r.rep.host_build_seconds = built.report.host_seconds;
+        } else {
+            check_same_tree(r, built.bvh, f);
         }
-        rep.stats.leaves = hw_levels.front().leaves;
-    } else if (o.builder == "subtree") {
-        if (prims.size() > o.hw.capacity())
-            return fail(2, scene.name + " has " + std::to_string(prims.size()) +
-                               " triangles, more than the subtree builder's capacity of " +
-                               std::to_string(o.hw.capacity()) + " (--pu " +
-                               std::to_string(o.hw.partitioning_units) + " x --buffer-capacity " +
-                               std::to_string(o.hw.buffer_capacity) + ")");
-        for (hw::Fidelity f : runs) {
-            hw::SubtreeConfig cfg = o.hw;
-            cfg.fidelity = f;
-            phase("subtree build", to_string(f));
-            hw::SubtreeResult r = hw::run_subtree(prims, cfg);
-            if (levels.empty()) {
-                bvh = std::move(r.bvh);
-                rep.host_build_seconds = r.report.host_seconds;
-                rep.stats.inner_nodes = r.report.inner_nodes;
-                rep.stats.leaves = r.report.leaves;
-                rep.stats.oversize_leaves = r.report.oversize_leaves;
-                rep.stats.centre_fallbacks = r.report.centre_fallbacks;
-                rep.stats.prim_visits = r.report.prim_visits;
-            } else if (auto d = same_tree(r.bvh, f); !d.empty()) {
-                return fail(3, d);
-            }
-            levels.push_back(r.report);
-        }
-    } else {
-        phase(o.builder + " build");
-        rep.host_build_seconds = timed([&] {
-            bvh = o.builder == "sweep" ? core::build_sweep(prims, o.hw.build, &rep.stats)
-                                       : core::build_reference(prims, o.hw.build, &rep.stats);
-        });
+        r.hw_levels.push_back(built.report);
     }
+    r.rep.stats.leaves = r.hw_levels.front().leaves;
+}
+
+void build_subtree(RunState& r) {
+    const Options& o = r.o;
+    if (r.prims.size() > o.hw.capacity())
+        throw Stop{2, r.scene.name + " has " + std::to_string(r.prims.size()) +
+                          " triangles, more than the subtree builder's capacity of " + std::to_string(o.hw.capacity()) +
+                          " (--pu " + std::to_string(o.hw.partitioning_units) + " x --buffer-capacity " +
+                          std::to_string(o.hw.buffer_capacity) + ")"};
+    for (hw::Fidelity f : r.runs) {
+        hw::SubtreeConfig cfg = o.hw;
+        cfg.fidelity = f;
+        r.phase("subtree build", to_string(f));
+        hw::SubtreeResult built = hw::run_subtree(r.prims, cfg);
+        if (r.levels.empty()) {
+            r.bvh = std::move(built.bvh);
+            r.rep.host_build_seconds = built.report.host_seconds;
+            r.rep.stats.inner_nodes = built.report.inner_nodes;
+            r.rep.stats.leaves = built.report.leaves;
+            r.rep.stats.oversize_leaves = built.report.oversize_leaves;
+            r.rep.stats.centre_fallbacks = built.report.centre_fallbacks;
+            r.rep.stats.prim_visits = built.report.prim_visits;
+        } else {
+            check_same_tree(r, built.bvh, f);
+        }
+        r.levels.push_back(built.report);
+    }
+}
+
+void build_in_software(RunState& r) {
+    const Options& o = r.o;
+    r.phase(o.builder + " build");
+    r.rep.host_build_seconds = timed([&] {
+        r.bvh = o.builder == "sweep" ? core::build_sweep(r.prims, o.hw.build, &r.rep.stats)
+                                     : core::build_reference(r.prims, o.hw.build, &r.rep.stats);
+    });
+}
+
+// The tree against the reference builder's, every frame, the traversal and the
+// validator; then its metrics.
+void check_tree(RunState& r) {
+    const Options& o = r.o;
     if (o.builder == "hw" || o.builder == "subtree") {
         // The tree's own counts (oversize leaves, centre re-binnings, binning
         // work) are those of the algorithm, i.e. of the reference builder, which
         // builds the same tree: checked here (DESIGN.md invariant 1). The
         // hardware's own counters are in its block.
         core::BuildStats reference_stats;
-        const core::Bvh reference = core::build_reference(prims, o.hw.build, &reference_stats);
-        if (const std::string d = core::tree_difference(reference, bvh); !d.empty())
-            return fail(3, "the " + o.builder + " builder's tree differs from the reference builder's: " + d);
-        rep.stats = reference_stats;
+        const core::Bvh reference = core::build_reference(r.prims, o.hw.build, &reference_stats);
+        if (const std::string d = core::tree_difference(reference, r.bvh); !d.empty())
+            throw Stop{3, "the " + o.builder + " builder's tree differs from the reference builder's: " + d};
+        r.rep.stats = reference_stats;
     }
-    if (const std::string f = frame_log.failure(); o.builder == "hw" && !f.empty()) return fail(3, f);
-    if (traversal && traversal->mismatches)
-        return fail(3, "traversal stub: " + std::to_string(traversal->mismatches) + " of " +
-                           std::to_string(traversal->checked) + " checked rays disagree with brute force; " +
-                           traversal->first_mismatch);
-    const core::ValidationReport check = core::validate(bvh, prims, o.hw.build);
-    if (!check.ok()) return fail(3, "the " + o.builder + " tree is invalid: " + check.errors.front());
-    rep.tree = core::measure_tree(bvh, o.hw.build);
-    if (o.builder == "sweep") {
-        rep.sweep_tree = rep.tree;
-        rep.sweep_host_seconds = rep.host_build_seconds;
-    } else if (!o.no_sweep) {
-        phase("sweep build");
-        core::Bvh sweep;
-        rep.sweep_host_seconds = timed([&] { sweep = core::build_sweep(prims, o.hw.build); });
-        rep.sweep_tree = core::measure_tree(sweep, o.hw.build);
-    }
+    if (const std::string f = r.frame_log->failure(); o.builder == "hw" && !f.empty()) throw Stop{3, f};
+    if (r.traversal && r.traversal->mismatches)
+        throw Stop{3, "traversal stub: " + std::to_string(r.traversal->mismatches) + " of " +
+                          std::to_string(r.traversal->checked) + " checked rays disagree with brute force; " +
+                          r.traversal->first_mismatch};
+    const core::ValidationReport check = core::validate(r.bvh, r.prims, o.hw.build);
+    if (!check.ok()) throw Stop{3, "the " + o.builder + " tree is invalid: " + check.errors.front()};
+    r.rep.tree = core::measure_tree(r.bvh, o.hw.build);
+}
 
-    // Beside the paper: our figures for a scene that stands in for one of its own.
-    // Only the standard instantiation is compared; another says what differs.
-    std::optional<report::PaperFigures> paper;
-    std::vector<std::string> not_standard;
-    double paper_ms = 0.0, paper_mb = 0.0;
-    if (!hw_levels.empty()) {
-        paper = report::paper_figures_for(scene.name);
-        not_standard = report::differences_from_standard(o.whole);
-        paper_ms = hw_levels.front().milliseconds;
-        paper_mb = double(hw_levels.front().bytes_read + hw_levels.front().bytes_written) / 1e6;
+void build_sweep_tree(RunState& r) {
+    if (r.o.builder == "sweep") {
+        r.rep.sweep_tree = r.rep.tree;
+        r.rep.sweep_host_seconds = r.rep.host_build_seconds;
+    } else if (!r.o.no_sweep) {
+        r.phase("sweep build");
+        core::Bvh sweep;
+        r.rep.sweep_host_seconds = timed([&] { sweep = core::build_sweep(r.prims, r.o.hw.build); });
+        r.rep.sweep_tree = core::measure_tree(sweep, r.o.hw.build);
     }
-    phase("writing outputs");
-    // The summary is printed even when an output cannot be written (exit 4 after it).
-    std::string output_error;
+}
+
+// Only the standard instantiation is compared; another says what differs.
+void compare_with_paper(RunState& r) {
+    if (r.hw_levels.empty()) return;
+    r.paper = report::paper_figures_for(r.scene.name);
+    r.not_standard = report::differences_from_standard(r.o.whole);
+    r.paper_ms = r.hw_levels.front().milliseconds;
+    r.paper_mb = double(r.hw_levels.front().bytes_read + r.hw_levels.front().bytes_written) / 1e6;
+}
+
+nlohmann::json run_json(const RunState& r) {
+    nlohmann::json j = r.rep.to_json();
+    if (!r.levels.empty()) j["hardware"] = report::subtree_json(r.levels);
+    if (!r.hw_levels.empty()) {
+        j["hardware"] = report::hw_json(r.hw_levels);
+        // The platform's other initiators, listed apart from the builder's (which add up to its totals).
+        for (const auto& i : r.platform_initiators)
+            j["hardware"][0]["dram"]["platform_initiators"].push_back(
+                {{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
+    }
+    if (r.per_frame()) j["frames"] = r.frame_log->json();
+    if (r.traversal) j["traversal"] = report::traversal_json(*r.traversal);
+    if (r.traversal) j["traversal"]["energy_mj"] = report::traversal_cost_json(*r.traversal, r.o.whole);
+    if (!r.hw_levels.empty())
+        j["host"] = {{"upload_bytes", r.host_upload_bytes}, {"upload_cycles", r.host_upload_cycles},
+                     {"frame_cycles", r.frame_cycles}};
+    if (r.paper && r.not_standard.empty())
+        j["paper_comparison"] =
+            report::paper_comparison_json(*r.paper, r.paper_ms, r.paper_mb, r.rep.sah_percent_of_sweep());
+    else if (r.paper)
+        j["paper_comparison"] = {{"paper_scene", r.paper->paper_scene}, {"not_standard", r.not_standard}};
+    return j;
+}
+
+// The tree, the trace and the JSON; what failed, or empty. The summary is
+// printed even when an output cannot be written (exit 4 after it).
+std::string write_outputs(RunState& r) {
+    const Options& o = r.o;
+    r.phase("writing outputs");
     try {
         if (!o.tree_path.empty()) {
             report::AtomicFile f(o.tree_path);
-            report::write_tree_json(f.stream(), bvh, prims.size());
+            report::write_tree_json(f.stream(), r.bvh, r.prims.size());
             f.commit();
         }
-        if (tracer) tracer->finish();
-        if (tracer && frame_count > 1) {
+        if (r.tracer) r.tracer->finish();
+        if (r.tracer && r.frame_count > 1) {
             report::AtomicFile f((std::filesystem::path(o.trace_dir) / "frames.csv").string());
-            frame_log.write_csv(f.stream());
+            r.frame_log->write_csv(f.stream());
             f.commit();
         }
         if (!o.json_path.empty()) {
             report::AtomicFile f(o.json_path);
-            nlohmann::json j = rep.to_json();
-            if (!levels.empty()) j["hardware"] = report::subtree_json(levels);
-            if (!hw_levels.empty()) {
-                j["hardware"] = report::hw_json(hw_levels);
-                // The platform's other initiators, listed apart from the builder's (which add up to its totals).
-                for (const auto& i : platform_initiators)
-                    j["hardware"][0]["dram"]["platform_initiators"].push_back(
-                        {{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
-            }
-            if (!hw_levels.empty() && (frame_count > 1 || animation)) j["frames"] = frame_log.json();
-            if (traversal) j["traversal"] = report::traversal_json(*traversal);
-            if (traversal) j["traversal"]["energy_mj"] = report::traversal_cost_json(*traversal, o.whole);
-            if (!hw_levels.empty())
-                j["host"] = {{"upload_bytes", host_upload_bytes}, {"upload_cycles", host_upload_cycles},
-                             {"frame_cycles", frame_cycles}};
-            if (paper && not_standard.empty())
-                j["paper_comparison"] = report::paper_comparison_json(*paper, paper_ms, paper_mb, rep.sah_percent_of_sweep());
-            else if (paper)
-                j["paper_comparison"] = {{"paper_scene", paper->paper_scene}, {"not_standard", not_standard}};
-            f.stream() << j.dump(2) << '\n';
+            f.stream() << run_json(r).dump(2) << '\n';
             f.commit();
         }
     } catch (const std::exception& e) {
-        output_error = e.what();
+        return e.what();
     }
-    if (progress) progress->stop();
-    rep.print(std::cout);
-    report::print_subtree(std::cout, levels);
-    report::print_hw(std::cout, hw_levels);
-    if (!hw_levels.empty()) {
-        std::cout << "  host stub           uploaded " << report::figure(host_upload_bytes / 1e6, 2)
-                  << " MB of primitive records over TLM in " << host_upload_cycles << " cycles before START";
-        if (frame_cycles.size() > 1 && frame_cycles.size() <= 16) {  // longer runs: the per-frame summary
-            std::cout << "; frames (START to interrupt):";
-            for (uint64_t c : frame_cycles) std::cout << ' ' << c;
-            std::cout << " cycles";
-        }
-        std::cout << std::defaultfloat << '\n';
+    return {};
+}
+
+void print_host_stub(const RunState& r) {
+    std::cout << "  host stub           uploaded " << report::figure(r.host_upload_bytes / 1e6, 2)
+              << " MB of primitive records over TLM in " << r.host_upload_cycles << " cycles before START";
+    if (r.frame_cycles.size() > 1 && r.frame_cycles.size() <= 16) {  // longer runs: the per-frame summary
+        std::cout << "; frames (START to interrupt):";
+        for (uint64_t c : r.frame_cycles) std::cout << ' ' << c;
+        std::cout << " cycles";
     }
-    if (!hw_levels.empty() && (frame_count > 1 || animation)) frame_log.print(std::cout);
-    if (traversal) report::print_traversal(std::cout, *traversal);
-    if (traversal) report::print_traversal_cost(std::cout, *traversal, o.whole);
-    if (paper && not_standard.empty())
-        report::print_paper_comparison(std::cout, *paper, paper_ms, paper_mb, rep.sah_percent_of_sweep());
-    else if (paper)
-        report::print_not_compared(std::cout, *paper, not_standard);
+    std::cout << std::defaultfloat << '\n';
+}
+
+void print_summary(const RunState& r) {
+    r.rep.print(std::cout);
+    report::print_subtree(std::cout, r.levels);
+    report::print_hw(std::cout, r.hw_levels);
+    if (!r.hw_levels.empty()) print_host_stub(r);
+    if (r.per_frame()) r.frame_log->print(std::cout);
+    if (r.traversal) report::print_traversal(std::cout, *r.traversal);
+    if (r.traversal) report::print_traversal_cost(std::cout, *r.traversal, r.o.whole);
+    if (r.paper && r.not_standard.empty())
+        report::print_paper_comparison(std::cout, *r.paper, r.paper_ms, r.paper_mb, r.rep.sah_percent_of_sweep());
+    else if (r.paper)
+        report::print_not_compared(std::cout, *r.paper, r.not_standard);
+}
+
+int run(const Options& o) {
+    if (o.list_scenes) {
+        print_scene_list();
+        return 0;
+    }
+    RunState r(o);
+    struct Forget {
+        ~Forget() { g_progress = nullptr; }
+    } forget;
+    try {
+        check_before_run(o);
+        r.progress = make_progress();
+        g_progress = r.progress.get();
+        load_scene(r);
+        prepare(r);
+        if (o.builder == "hw") build_hw(r);
+        else if (o.builder == "subtree") build_subtree(r);
+        else build_in_software(r);
+        check_tree(r);
+        build_sweep_tree(r);
+        compare_with_paper(r);
+    } catch (const Stop& s) {
+        return fail(s.code, s.message);
+    }
+    const std::string output_error = write_outputs(r);
+    if (r.progress) r.progress->stop();
+    print_summary(r);
     if (!output_error.empty()) return fail(4, output_error);
     return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);  // no SystemC banner on stderr
-    report::remove_temps_on_signals();             // a killed run leaves no *.tmp* output behind
-    Options o;
-    // --config is read before the other options, which then override it.
+// --config is read before the other options, which then override it.
+std::optional<int> read_config_file(int argc, char** argv, Options& o) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--config" && i + 1 < argc) o.config_path = argv[i + 1];
         else if (a.rfind("--config=", 0) == 0) o.config_path = a.substr(9);
     }
-    if (!o.config_path.empty()) {
-        try {
-            o.cfg = config::load(o.config_path, o.cfg);
-        } catch (const config::ConfigError& e) {
-            return fail(2, e.what());
-        }
+    if (o.config_path.empty()) return std::nullopt;
+    try {
+        o.cfg = config::load(o.config_path, o.cfg);
+    } catch (const config::ConfigError& e) {
+        return fail(2, e.what());
     }
-    CLI::App app{"bvhsim: binned-SAH BVH builder model (Doyle, Fowler, Manzke 2013)"};
+    return std::nullopt;
+}
+
+void add_options(CLI::App& app, Options& o) {
     app.add_option("scene", o.scene,
                    "glTF file (.gltf/.glb) or built-in scene name (see --list-scenes)")
         ->capture_default_str();
@@ -520,23 +606,37 @@ int main(int argc, char** argv) {
     tr->add_option("--fps", o.fps, "frames per second of the animation: frame k is at t = k / fps")->capture_default_str();
     tr->add_flag("--all-frames", o.all_frames, "every frame of the animation's clip at --fps (floor(end * fps) + 1)");
     app.add_option("--trace-window", o.trace_window, "bandwidth window in cycles, with --trace")->capture_default_str();
+}
+
+// After parsing: options the run would ignore (exit 1), then values out of range (exit 2).
+std::optional<int> check_options(const CLI::App& app, Options& o) {
+    o.traversal.height = o.traversal.width;
+    if (o.no_traversal) o.cfg.traversal_enabled = false;
+    if (const std::string c = conflicts(app, o); !c.empty()) return fail(1, c);
+    const auto problems = o.cfg.problems();
+    if (!problems.empty()) return fail(2, "bad parameter: " + problems.front());
+    // Each frame keeps its record; 1000 frames of a large scene is hours already.
+    if (o.frames < 1 || o.frames > kMaxFrames)
+        return fail(2, "--frames = " + std::to_string(o.frames) + ": must be in [1, " + std::to_string(kMaxFrames) + "]");
+    if (!(o.fps > 0.0) || !std::isfinite(o.fps)) return fail(2, "--fps = " + std::to_string(o.fps) + ": must be a number > 0");
+    return std::nullopt;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);  // no SystemC banner on stderr
+    report::remove_temps_on_signals();             // a killed run leaves no *.tmp* output behind
+    Options o;
+    if (const auto rc = read_config_file(argc, argv, o)) return *rc;
+    CLI::App app{"bvhsim: binned-SAH BVH builder model (Doyle, Fowler, Manzke 2013)"};
+    add_options(app, o);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 1;
     }
-    o.traversal.height = o.traversal.width;
-    if (o.no_traversal) o.cfg.traversal_enabled = false;
-    if (const std::string c = conflicts(app, o); !c.empty()) return fail(1, c);
-    {
-        const auto problems = o.cfg.problems();
-        if (!problems.empty()) return fail(2, "bad parameter: " + problems.front());
-        // Each frame keeps its record; 1000 frames of a large scene is hours already.
-        if (o.frames < 1 || o.frames > kMaxFrames)
-            return fail(2, "--frames = " + std::to_string(o.frames) + ": must be in [1, " + std::to_string(kMaxFrames) + "]");
-        if (!(o.fps > 0.0) || !std::isfinite(o.fps))
-            return fail(2, "--fps = " + std::to_string(o.fps) + ": must be a number > 0");
-    }
+    if (const auto rc = check_options(app, o)) return *rc;
     if (o.print_config) {
         std::cout << config::to_json(o.cfg).dump(2) << '\n';
         return 0;

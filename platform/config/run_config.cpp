@@ -105,6 +105,9 @@ constexpr double kMaxChannelBytes = double(uint64_t(1) << 37);
 constexpr double kMaxCameraSide = 2048, kMaxRandomRays = double(1u << 22);
 constexpr double kMaxU32 = 4294967295.0;
 
+// Over 80 lines on purpose: the function is the table, one entry a key with its
+// bound's reason beside it; split by group it would scatter the one list the
+// README's configuration table follows.
 const std::map<std::string, Field>& fields() {
     static const std::map<std::string, Field> f = {
         {"builder", {"--builder", 0, 0, false, [](const RunConfig& c) { return json(c.builder); },

@@ -83,6 +83,8 @@ std::string as_choice(const json& v, const std::string& key, const Field& f, std
             [](RunConfig& c, const json& v, const std::string& k, const Field& f) {                       \
                 c.member = float(as_double(v, k, f));                                                      \
             }}}
+// A DDR3 timing in DRAM cycles, within the latencies' bound.
+#define DDR_TIMING(name) U("dram.ddr." #name, nullptr, 1, kMaxLatency, hw.dram.ddr.name)
 
 // Bounds. Where the paper or the model fixes a range it is used; every other
 // bound keeps a run within this kind of machine (a few GiB of host memory,
@@ -183,22 +185,12 @@ const std::map<std::string, Field>& fields() {
         U("dram.turnaround_cycles", nullptr, 0, kMaxLatency, hw.dram.turnaround_cycles),
         U64("dram.size_bytes", nullptr, 1024, kMaxChannelBytes, hw.dram.size_bytes),
         // DDR3 timings in DRAM cycles (memory/dram_timing.h checks how they relate).
-        U("dram.ddr.cl", nullptr, 1, kMaxLatency, hw.dram.ddr.cl),
-        U("dram.ddr.cwl", nullptr, 1, kMaxLatency, hw.dram.ddr.cwl),
-        U("dram.ddr.trcd", nullptr, 1, kMaxLatency, hw.dram.ddr.trcd),
-        U("dram.ddr.trp", nullptr, 1, kMaxLatency, hw.dram.ddr.trp),
-        U("dram.ddr.tras", nullptr, 1, kMaxLatency, hw.dram.ddr.tras),
-        U("dram.ddr.trc", nullptr, 1, kMaxLatency, hw.dram.ddr.trc),
-        U("dram.ddr.trrd", nullptr, 1, kMaxLatency, hw.dram.ddr.trrd),
-        U("dram.ddr.tfaw", nullptr, 1, kMaxLatency, hw.dram.ddr.tfaw),
-        U("dram.ddr.tccd", nullptr, 1, kMaxLatency, hw.dram.ddr.tccd),
-        U("dram.ddr.twr", nullptr, 1, kMaxLatency, hw.dram.ddr.twr),
-        U("dram.ddr.twtr", nullptr, 1, kMaxLatency, hw.dram.ddr.twtr),
-        U("dram.ddr.trtp", nullptr, 1, kMaxLatency, hw.dram.ddr.trtp),
-        U("dram.ddr.trtw", nullptr, 1, kMaxLatency, hw.dram.ddr.trtw),
+        DDR_TIMING(cl), DDR_TIMING(cwl), DDR_TIMING(trcd), DDR_TIMING(trp), DDR_TIMING(tras), DDR_TIMING(trc),
+        DDR_TIMING(trrd), DDR_TIMING(tfaw), DDR_TIMING(tccd), DDR_TIMING(twr), DDR_TIMING(twtr), DDR_TIMING(trtp),
+        DDR_TIMING(trtw),
         // 2^20 cycles between refreshes is 2 ms at 500 MHz, far beyond any JEDEC tREFI.
         U("dram.ddr.trefi", nullptr, 1, double(1u << 20), hw.dram.ddr.trefi),
-        U("dram.ddr.trfc", nullptr, 1, kMaxLatency, hw.dram.ddr.trfc),
+        DDR_TIMING(trfc),
         U("dram.ddr.burst_length", nullptr, 1, 64, hw.dram.ddr.burst_length),
         U("dram.ddr.banks", nullptr, 1, 64, hw.dram.ddr.banks),
         U("dram.ddr.columns", nullptr, 1, 65536, hw.dram.ddr.columns),
@@ -230,6 +222,7 @@ const std::map<std::string, Field>& fields() {
 #undef U64
 #undef D
 #undef F
+#undef DDR_TIMING
 
 // "upper" for "upper.ram_pairs": the groups a document may hold as objects.
 bool is_group(const std::string& path) {

@@ -13,15 +13,11 @@ namespace {
 using T = core::TreeMetrics;
 using S = core::BuildStats;
 // The JSON "tree" block: the tree's shape and cost, then the build's own counts.
-const Stat<T> kTreeShape[] = {{"nodes", member<&T::nodes>},
-                              {"inner_nodes", member<&T::inner_nodes>},
-                              {"leaves", member<&T::leaves>},
-                              {"depth", member<&T::depth>},
+const Stat<T> kTreeShape[] = {{"nodes", member<&T::nodes>}, {"inner_nodes", member<&T::inner_nodes>},
+                              {"leaves", member<&T::leaves>}, {"depth", member<&T::depth>},
                               {"max_leaf_size", member<&T::max_leaf_size>},
-                              {"mean_leaf_size", member<&T::mean_leaf_size>},
-                              {"sah_cost", member<&T::sah_cost>}};
-const Count<S> kTreeCounts[] = {{"oversize_leaves", &S::oversize_leaves},
-                                {"centre_fallbacks", &S::centre_fallbacks},
+                              {"mean_leaf_size", member<&T::mean_leaf_size>}, {"sah_cost", member<&T::sah_cost>}};
+const Count<S> kTreeCounts[] = {{"oversize_leaves", &S::oversize_leaves}, {"centre_fallbacks", &S::centre_fallbacks},
                                 {"prim_visits", &S::prim_visits}};
 }  // namespace
 

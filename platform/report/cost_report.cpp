@@ -14,22 +14,15 @@ double mj(double nj) { return nj * 1e-6; }
 
 using A = cost::AreaBreakdown;
 // An area breakdown's totals in its JSON block, beside the per-class and per-unit areas.
-const Stat<A> kArea[] = {{"register_files_4kb", member<&A::register_files>},
-                         {"fp_total", member<&A::fp_total_mm2>},
-                         {"registers", member<&A::registers_mm2>},
-                         {"primitive_buffers", member<&A::buffers_mm2>},
-                         {"primitive_buffer_count", member<&A::buffers>},
-                         {"control", member<&A::control_mm2>},
-                         {"wiring", member<&A::wiring_mm2>},
-                         {"total", member<&A::total_mm2>}};
+const Stat<A> kArea[] = {{"register_files_4kb", member<&A::register_files>}, {"fp_total", member<&A::fp_total_mm2>},
+                         {"registers", member<&A::registers_mm2>}, {"primitive_buffers", member<&A::buffers_mm2>},
+                         {"primitive_buffer_count", member<&A::buffers>}, {"control", member<&A::control_mm2>},
+                         {"wiring", member<&A::wiring_mm2>}, {"total", member<&A::total_mm2>}};
 using D = cost::DramCommandCounts;
 // A channel's commands as the energy model counted (or estimated) them.
-const Stat<D> kDramCommands[] = {{"activates", member<&D::activates>},
-                                 {"precharges", member<&D::precharges>},
-                                 {"read_bursts", member<&D::read_bursts>},
-                                 {"write_bursts", member<&D::write_bursts>},
-                                 {"refreshes", member<&D::refreshes>},
-                                 {"cycles", member<&D::cycles>},
+const Stat<D> kDramCommands[] = {{"activates", member<&D::activates>}, {"precharges", member<&D::precharges>},
+                                 {"read_bursts", member<&D::read_bursts>}, {"write_bursts", member<&D::write_bursts>},
+                                 {"refreshes", member<&D::refreshes>}, {"cycles", member<&D::cycles>},
                                  {"estimated", member<&D::estimated>}};
 
 nlohmann::json area_json(const cost::AreaBreakdown& a) {

@@ -45,41 +45,28 @@ const Count<R> kUpperStalls[] = {{"idle_wait_cycles", &R::upper_idle_wait_cycles
                                  {"dram_stall_cycles", &R::upper_dram_stall_cycles, "unit-cycles for DRAM data"}};
 using K = mem::DramCommandCounts;
 // A channel's DDR command counts, as the JSON's "commands" block holds them.
-const Count<K> kCommands[] = {{"activates", &K::activates},
-                              {"precharges", &K::precharges},
-                              {"read_bursts", &K::read_bursts},
-                              {"write_bursts", &K::write_bursts},
-                              {"refreshes", &K::refreshes},
-                              {"row_hits", &K::row_hits},
-                              {"row_misses", &K::row_misses},
-                              {"row_conflicts", &K::row_conflicts},
-                              {"refresh_stall_cycles", &K::refresh_stall_cycles},
+const Count<K> kCommands[] = {{"activates", &K::activates}, {"precharges", &K::precharges},
+                              {"read_bursts", &K::read_bursts}, {"write_bursts", &K::write_bursts},
+                              {"refreshes", &K::refreshes}, {"row_hits", &K::row_hits}, {"row_misses", &K::row_misses},
+                              {"row_conflicts", &K::row_conflicts}, {"refresh_stall_cycles", &K::refresh_stall_cycles},
                               {"queue_stall_cycles", &K::queue_stall_cycles}};
 using C = hw::ChannelTraffic;
 // A channel's figures in the JSON's "channels" list (its commands beside them).
-const Stat<C> kChannel[] = {{"bytes_read", member<&C::bytes_read>},
-                            {"bytes_written", member<&C::bytes_written>},
+const Stat<C> kChannel[] = {{"bytes_read", member<&C::bytes_read>}, {"bytes_written", member<&C::bytes_written>},
                             {"busy_cycles", member<&C::busy_cycles>},
                             {"turnaround_cycles", member<&C::turnaround_cycles>},
-                            {"transactions", member<&C::transactions>},
-                            {"dram_cycles", member<&C::dram_cycles>},
+                            {"transactions", member<&C::transactions>}, {"dram_cycles", member<&C::dram_cycles>},
                             {"utilisation", member<&C::utilisation>}};
 // The builder's DRAM totals, the JSON "dram" block beside its lists.
-const Count<R> kDramTotals[] = {{"bytes_read", &R::bytes_read},
-                                {"bytes_written", &R::bytes_written},
-                                {"footprint_bytes", &R::footprint_bytes},
-                                {"scene_bytes", &R::scene_bytes},
+const Count<R> kDramTotals[] = {{"bytes_read", &R::bytes_read}, {"bytes_written", &R::bytes_written},
+                                {"footprint_bytes", &R::footprint_bytes}, {"scene_bytes", &R::scene_bytes},
                                 {"tree_bytes", &R::tree_bytes}};
 using V = vp::TraversalReport;
-const Stat<V> kTraversal[] = {{"rays", member<&V::rays>},
-                              {"hits", member<&V::hits>},
+const Stat<V> kTraversal[] = {{"rays", member<&V::rays>}, {"hits", member<&V::hits>},
                               {"nodes_visited", member<&V::nodes_visited>},
-                              {"triangles_tested", member<&V::triangles_tested>},
-                              {"checked", member<&V::checked>},
-                              {"mismatches", member<&V::mismatches>},
-                              {"first_mismatch", member<&V::first_mismatch>},
-                              {"bytes_read", member<&V::bytes_read>},
-                              {"reads", member<&V::reads>},
+                              {"triangles_tested", member<&V::triangles_tested>}, {"checked", member<&V::checked>},
+                              {"mismatches", member<&V::mismatches>}, {"first_mismatch", member<&V::first_mismatch>},
+                              {"bytes_read", member<&V::bytes_read>}, {"reads", member<&V::reads>},
                               {"cycles", [](const V& t) -> nlohmann::json { return t.end_cycle - t.start_cycle; }},
                               {"host_seconds", member<&V::host_seconds>}};
 

@@ -250,55 +250,26 @@ TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
 // key with its own value (the cycles are the pass's span), and no other key.
 TEST(ReportStatistics, TraversalBlockHasEveryFigureOfTheReport) {
     vp::TraversalReport t;
-    t.rays = 1;
-    t.hits = 2;
-    t.nodes_visited = 3;
-    t.triangles_tested = 4;
-    t.checked = 5;
-    t.mismatches = 6;
+    t.rays = 1, t.hits = 2, t.nodes_visited = 3, t.triangles_tested = 4, t.checked = 5, t.mismatches = 6;
     t.first_mismatch = "ray 7";
-    t.bytes_read = 8;
-    t.reads = 9;
-    t.start_cycle = 10;
-    t.end_cycle = 21;
-    t.host_seconds = 0.5;
-    EXPECT_EQ(report::traversal_json(t), (nlohmann::json{{"rays", 1u},
-                                                          {"hits", 2u},
-                                                          {"nodes_visited", 3u},
-                                                          {"triangles_tested", 4u},
-                                                          {"checked", 5u},
-                                                          {"mismatches", 6u},
-                                                          {"first_mismatch", "ray 7"},
-                                                          {"bytes_read", 8u},
-                                                          {"reads", 9u},
-                                                          {"cycles", 11u},
-                                                          {"host_seconds", 0.5}}));
+    t.bytes_read = 8, t.reads = 9, t.start_cycle = 10, t.end_cycle = 21, t.host_seconds = 0.5;
+    EXPECT_EQ(report::traversal_json(t),
+              (nlohmann::json{{"rays", 1u}, {"hits", 2u}, {"nodes_visited", 3u}, {"triangles_tested", 4u},
+                              {"checked", 5u}, {"mismatches", 6u}, {"first_mismatch", "ray 7"}, {"bytes_read", 8u},
+                              {"reads", 9u}, {"cycles", 11u}, {"host_seconds", 0.5}}));
 }
 
 // The tree block: the tree's shape and cost, then the build's own counts.
 TEST(ReportStatistics, TreeBlockHasTheShapeThenTheBuildsCounts) {
     report::BuildReport b;
-    b.tree.nodes = 9;
-    b.tree.inner_nodes = 4;
-    b.tree.leaves = 5;
-    b.tree.depth = 3;
-    b.tree.max_leaf_size = 4;
-    b.tree.mean_leaf_size = 2.5;
-    b.tree.sah_cost = 12.25;
-    b.stats.oversize_leaves = 1;
-    b.stats.centre_fallbacks = 2;
-    b.stats.prim_visits = 77;
+    b.tree.nodes = 9, b.tree.inner_nodes = 4, b.tree.leaves = 5, b.tree.depth = 3, b.tree.max_leaf_size = 4;
+    b.tree.mean_leaf_size = 2.5, b.tree.sah_cost = 12.25;
+    b.stats.oversize_leaves = 1, b.stats.centre_fallbacks = 2, b.stats.prim_visits = 77;
     b.stats.inner_nodes = 100;  // the build's own node counts are not the tree block's
-    EXPECT_EQ(b.to_json()["tree"], (nlohmann::json{{"nodes", 9u},
-                                                   {"inner_nodes", 4u},
-                                                   {"leaves", 5u},
-                                                   {"depth", 3u},
-                                                   {"max_leaf_size", 4u},
-                                                   {"mean_leaf_size", 2.5},
-                                                   {"sah_cost", 12.25},
-                                                   {"oversize_leaves", 1u},
-                                                   {"centre_fallbacks", 2u},
-                                                   {"prim_visits", 77u}}));
+    EXPECT_EQ(b.to_json()["tree"],
+              (nlohmann::json{{"nodes", 9u}, {"inner_nodes", 4u}, {"leaves", 5u}, {"depth", 3u}, {"max_leaf_size", 4u},
+                              {"mean_leaf_size", 2.5}, {"sah_cost", 12.25}, {"oversize_leaves", 1u},
+                              {"centre_fallbacks", 2u}, {"prim_visits", 77u}}));
 }
 
 // A channel's figures and its DDR commands, each key its own member's value.
@@ -314,23 +285,13 @@ TEST(ReportStatistics, ChannelBlockAndItsCommands) {
     ch.commands.queue_stall_cycles = 20;
     r.channels = {ch};
     EXPECT_EQ(report::hw_json({r})[0]["dram"]["channels"],
-              (nlohmann::json::array({{{"bytes_read", 1u},
-                                       {"bytes_written", 2u},
-                                       {"busy_cycles", 3u},
-                                       {"turnaround_cycles", 4u},
-                                       {"transactions", 5u},
-                                       {"dram_cycles", 6u},
+              (nlohmann::json::array({{{"bytes_read", 1u}, {"bytes_written", 2u}, {"busy_cycles", 3u},
+                                       {"turnaround_cycles", 4u}, {"transactions", 5u}, {"dram_cycles", 6u},
                                        {"utilisation", 0.5},
                                        {"commands",
-                                        {{"activates", 11u},
-                                         {"precharges", 12u},
-                                         {"read_bursts", 13u},
-                                         {"write_bursts", 14u},
-                                         {"refreshes", 15u},
-                                         {"row_hits", 16u},
-                                         {"row_misses", 17u},
-                                         {"row_conflicts", 18u},
-                                         {"refresh_stall_cycles", 19u},
+                                        {{"activates", 11u}, {"precharges", 12u}, {"read_bursts", 13u},
+                                         {"write_bursts", 14u}, {"refreshes", 15u}, {"row_hits", 16u},
+                                         {"row_misses", 17u}, {"row_conflicts", 18u}, {"refresh_stall_cycles", 19u},
                                          {"queue_stall_cycles", 20u}}}}})));
 }
 

@@ -434,9 +434,8 @@ nlohmann::json run_json(const RunState& r) {
     if (!r.hw_levels.empty()) {
         j["hardware"] = report::hw_json(r.hw_levels);
         // The platform's other initiators, listed apart from the builder's (which add up to its totals).
-        for (const auto& i : r.platform_initiators)
-            j["hardware"][0]["dram"]["platform_initiators"].push_back(
-                {{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
+        if (!r.platform_initiators.empty())
+            j["hardware"][0]["dram"]["platform_initiators"] = report::initiators_json(r.platform_initiators);
     }
     if (r.per_frame()) j["frames"] = r.frame_log->json();
     if (r.traversal) j["traversal"] = report::traversal_json(*r.traversal);

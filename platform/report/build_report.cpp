@@ -17,6 +17,9 @@ const Stat<T> kTreeShape[] = {{"nodes", member<&T::nodes>}, {"inner_nodes", memb
                               {"leaves", member<&T::leaves>}, {"depth", member<&T::depth>},
                               {"max_leaf_size", member<&T::max_leaf_size>},
                               {"mean_leaf_size", member<&T::mean_leaf_size>}, {"sah_cost", member<&T::sah_cost>}};
+// The sweep tree's block: what the comparison needs of it.
+const Stat<T> kSweepShape[] = {{"sah_cost", member<&T::sah_cost>}, {"nodes", member<&T::nodes>},
+                               {"depth", member<&T::depth>}};
 const Count<S> kTreeCounts[] = {{"oversize_leaves", &S::oversize_leaves}, {"centre_fallbacks", &S::centre_fallbacks},
                                 {"prim_visits", &S::prim_visits}};
 }  // namespace
@@ -63,10 +66,8 @@ nlohmann::json BuildReport::to_json() const {
     add_counts(j["tree"], stats, kTreeCounts);
     j["host_build_seconds"] = host_build_seconds;
     if (sweep_tree) {
-        j["sweep"] = {{"sah_cost", sweep_tree->sah_cost},
-                      {"nodes", sweep_tree->nodes},
-                      {"depth", sweep_tree->depth},
-                      {"host_build_seconds", sweep_host_seconds}};
+        j["sweep"] = stats_json(*sweep_tree, kSweepShape);
+        j["sweep"]["host_build_seconds"] = sweep_host_seconds;
         if (auto pct = sah_percent_of_sweep()) j["sah_percent_of_sweep"] = *pct;
     }
     return j;

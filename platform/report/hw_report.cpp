@@ -61,6 +61,9 @@ const Stat<C> kChannel[] = {{"bytes_read", member<&C::bytes_read>}, {"bytes_writ
 const Count<R> kDramTotals[] = {{"bytes_read", &R::bytes_read}, {"bytes_written", &R::bytes_written},
                                 {"footprint_bytes", &R::footprint_bytes}, {"scene_bytes", &R::scene_bytes},
                                 {"tree_bytes", &R::tree_bytes}};
+using I = hw::InitiatorTraffic;
+const Stat<I> kInitiator[] = {{"name", member<&I::name>}, {"bytes_read", member<&I::bytes_read>},
+                              {"bytes_written", member<&I::bytes_written>}};
 using V = vp::TraversalReport;
 const Stat<V> kTraversal[] = {{"rays", member<&V::rays>}, {"hits", member<&V::hits>},
                               {"nodes_visited", member<&V::nodes_visited>},
@@ -181,8 +184,7 @@ nlohmann::json dram_json(const hw::HwReport& r) {
         c["commands"] = counts_json(ch.commands, kCommands);
         j["channels"].push_back(std::move(c));
     }
-    for (const auto& i : r.initiators)
-        j["initiators"].push_back({{"name", i.name}, {"bytes_read", i.bytes_read}, {"bytes_written", i.bytes_written}});
+    if (!r.initiators.empty()) j["initiators"] = initiators_json(r.initiators);
     return j;
 }
 
@@ -265,6 +267,12 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
         j["not_elaborated"] = r.left_out;
         j["frames"] = frames_json(r, detailed_level(levels));
     });
+}
+
+nlohmann::json initiators_json(const std::vector<hw::InitiatorTraffic>& initiators) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& i : initiators) j.push_back(stats_json(i, kInitiator));
+    return j;
 }
 
 void print_traversal(std::ostream& out, const vp::TraversalReport& t) {

@@ -14,6 +14,9 @@ namespace bvh::report {
 
 void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels);
 nlohmann::json hw_json(const std::vector<hw::HwReport>& levels);
+// DRAM traffic by initiator, one object each: the builder's in `hw_json`, the
+// platform's other initiators (host, traversal stub) beside them.
+nlohmann::json initiators_json(const std::vector<hw::InitiatorTraffic>& initiators);
 
 void print_traversal(std::ostream& out, const vp::TraversalReport& t);
 nlohmann::json traversal_json(const vp::TraversalReport& t);

@@ -41,6 +41,8 @@ const std::vector<std::string> kConfigKeys = {"partitioning_units",     "threads
                                               "buffer_latency_cycles",  "binning_latency_cycles",
                                               "sah_eval_latency_cycles", "thread_switch_cycles",
                                               "load_prims_per_cycle",   "fifo_depth"};
+// The primitive buffers' accesses, the summary's row and the JSON's buffers block.
+const Count<R> kBufferAccesses[] = {{"reads", &R::buffer_reads, "reads"}, {"writes", &R::buffer_writes, "writes"}};
 using U = hw::UnitActivity;
 const Stat<U> kUnit[] = {{"instances", member<&U::instances>},
                          {"busy_cycles", member<&U::busy_cycles>},
@@ -81,8 +83,7 @@ void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& leve
     row(out, "threads") << "mean " << std::setprecision(2) << r.mean_active_threads << " active, max "
                         << r.max_active_threads << "; ";
     print_counts(out, r, kThreadCounts) << " (deepest " << r.max_stack_depth << ")\n";
-    row(out, "primitive buffers") << r.buffer_reads << " reads, " << r.buffer_writes << " writes (busiest port "
-                                  << r.max_port_accesses << ")\n";
+    print_counts(row(out, "primitive buffers"), r, kBufferAccesses) << " (busiest port " << r.max_port_accesses << ")\n";
     print_counts(row(out, "jobs"), r, kJobs) << '\n';
     row(out, "tree output") << r.nodes << " nodes (" << r.leaves << " leaves), " << r.tree_bytes << " bytes\n";
     print_fidelity_rows(out, levels);
@@ -104,7 +105,8 @@ nlohmann::json subtree_json(const std::vector<hw::SubtreeReport>& levels) {
         nlohmann::json occ = nlohmann::json::array();
         for (const auto& [cycle, n] : r.occupancy) occ.push_back({cycle, n});
         j["thread_occupancy"] = std::move(occ);
-        j["buffers"] = {{"reads", r.buffer_reads}, {"writes", r.buffer_writes}, {"busiest_port", r.max_port_accesses}};
+        j["buffers"] = counts_json(r, kBufferAccesses);
+        j["buffers"]["busiest_port"] = r.max_port_accesses;
         j["jobs"] = counts_json(r, kJobs);
     });
 }

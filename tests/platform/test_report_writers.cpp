@@ -314,3 +314,21 @@ TEST(ReportStatistics, UnitActivityInBothBuildersSummaryAndJson) {
               std::string::npos)
         << summary_of(h);
 }
+
+// The primitive buffers' row and the JSON's buffers block, from one table.
+TEST(ReportStatistics, SubtreeBufferAccessesInTheSummaryAndTheJson) {
+    hw::SubtreeReport r;
+    r.buffer_reads = 12, r.buffer_writes = 34, r.max_port_accesses = 5;
+    EXPECT_NE(summary_of(r).find("  primitive buffers   12 reads, 34 writes (busiest port 5)\n"), std::string::npos)
+        << summary_of(r);
+    EXPECT_EQ(report::subtree_json({r})[0]["buffers"],
+              (nlohmann::json{{"reads", 12u}, {"writes", 34u}, {"busiest_port", 5u}}));
+}
+
+// Every initiator's traffic, the builder's and the platform's others alike.
+TEST(ReportStatistics, InitiatorsBlock) {
+    EXPECT_EQ(report::initiators_json({{"host", 1, 2}, {"traversal", 3, 0}}),
+              (nlohmann::json::array({{{"name", "host"}, {"bytes_read", 1u}, {"bytes_written", 2u}},
+                                      {{"name", "traversal"}, {"bytes_read", 3u}, {"bytes_written", 0u}}})));
+    EXPECT_EQ(report::initiators_json({}), nlohmann::json::array());
+}

@@ -127,11 +127,6 @@ hw::HwConfig level_config(const Options& o, hw::Fidelity f) {
     return cfg;
 }
 
-// One level of the hardware model on the platform. The first (reported) level
-// has the trace, the traversal and every frame; its platform figures go to
-// `platform` (its build is moved into the outcome). Errors come back as the
-// exit code and message the command prints, so that a level run in a child
-// process (--fidelity both) fails as it would in the parent.
 // The frames of a level whose trees are not checked (the reference level's
 // child process): the same geometry, no per-frame callback.
 vp::FrameSource geometry_only(vp::FrameSource s) {
@@ -139,6 +134,11 @@ vp::FrameSource geometry_only(vp::FrameSource s) {
     return s;
 }
 
+// One level of the hardware model on the platform. The first (reported) level
+// has the trace, the traversal and every frame; its platform figures go to
+// `platform` (its build is moved into the outcome). Errors come back as the
+// exit code and message the command prints, so that a level run in a child
+// process (--fidelity both) fails as it would in the parent.
 report::LevelOutcome run_hw_level(const scenes::Scene& scene, const Options& o, hw::Fidelity f, bool first,
                                   trace::TraceWriter* tracer, report::Progress* progress,
                                   const vp::FrameSource& frames, vp::PlatformResult* platform = nullptr) {

@@ -5,7 +5,8 @@ include(GoogleTest)
 # geometry; such tests skip when the folder is absent.
 set(BVHSIM_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes" CACHE PATH "folder of the shared .glb scenes")
 
-# bvhsim_add_test(name SOURCES ... LIBS ...): one binary, each TEST its own ctest.
+# bvhsim_add_test(name SOURCES ... LIBS ...): one binary, each TEST its own ctest; support/
+# (test_util.h, sc_fixture.h) on its include path.
 # SYSTEMC: the binary simulates; it gets support/sc_test_main.cpp instead of gtest_main, and
 # the report hook that fails a test on an unexpected SystemC warning or error.
 function(bvhsim_add_test name)
@@ -13,12 +14,12 @@ function(bvhsim_add_test name)
   if(T_SYSTEMC)
     add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support/sc_test_main.cpp
                            ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support/sc_report_hook.cpp)
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest bvhsim_warnings)
   else()
     add_executable(${name} ${T_SOURCES})
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main bvhsim_warnings)
   endif()
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   target_compile_definitions(${name} PRIVATE BVHSIM_SHARED_SCENES="${BVHSIM_SHARED_SCENES}")
   # DISCOVER_FILTER: a gtest filter of the tests that become ctests of their own
   # (the others are run in groups by the folder's CMakeLists.txt).
@@ -29,7 +30,6 @@ function(bvhsim_add_test name)
                        PROPERTIES TIMEOUT 120 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 endfunction()
 
-add_subdirectory(core)
 add_subdirectory(models)
 add_subdirectory(scenes)
 add_subdirectory(platform)

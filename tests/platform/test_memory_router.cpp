@@ -1,7 +1,7 @@
 // The platform's memory map alone: each access reaches the one target whose
 // region holds it, with the address made local and given back afterwards;
 // anything else is an address error, and overlapping regions are refused.
-#include "../models/harness.h"
+#include "sc_fixture.h"
 #include "sc_report_hook.h"
 #include "vp/memory_router.h"
 

@@ -1,4 +1,4 @@
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "memory/dram_channel.h"
 #include "memory/mem_port.h"
 
@@ -126,14 +126,9 @@ TEST_F(DramChannelTest, ErrorsNameTheUnitAndTheCause) {
         uint8_t d[24];
         x.a.read(4090, d, 24, sc_core::SC_ZERO_TIME);
     };
-    try {
-        sc_core::sc_start();
-        FAIL() << "expected an error";
-    } catch (const sc_core::sc_report& e) {
-        const std::string m = e.what();
-        EXPECT_NE(m.find("bench.a"), std::string::npos) << m;
-        EXPECT_NE(m.find("ADDRESS_ERROR"), std::string::npos) << m;
-    }
+    const std::string m = test::sc_start_error();
+    EXPECT_NE(m.find("bench.a"), std::string::npos) << m;
+    EXPECT_NE(m.find("ADDRESS_ERROR"), std::string::npos) << m;
     EXPECT_EQ(b.dram->stats().errors, 1u);
 }
 
@@ -144,12 +139,8 @@ TEST_F(DramChannelTest, LongerThanABurstIsRefused) {
         std::vector<uint8_t> d(17 * 24);
         x.a.read(0, d.data(), uint32_t(d.size()), sc_core::SC_ZERO_TIME);
     };
-    try {
-        sc_core::sc_start();
-        FAIL() << "expected an error";
-    } catch (const sc_core::sc_report& e) {
-        EXPECT_NE(std::string(e.what()).find("BURST_ERROR"), std::string::npos) << e.what();
-    }
+    const std::string m = test::sc_start_error();
+    EXPECT_NE(m.find("BURST_ERROR"), std::string::npos) << m;
 }
 
 TEST_F(DramChannelTest, NeverGrantsDmi) {

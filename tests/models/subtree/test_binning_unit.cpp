@@ -1,19 +1,17 @@
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "subtree/binning_unit.h"
 
 using namespace bvh;
 
 namespace {
 
-struct Bench : sc_core::sc_module {
-    hw::SubtreeConfig cfg;
-    sim::ClockDomain clk{2.0};
+struct Bench : test::UnitBench {
     std::unique_ptr<hw::BinningUnit> unit;
     std::vector<std::unique_ptr<sc_core::sc_fifo<hw::BinnedTok>>> outs;
     std::vector<std::unique_ptr<test::FifoSink<hw::BinnedTok>>> sinks;  // left, right of thread 0
     std::vector<hw::PrimTok> todo;
 
-    Bench(const sc_core::sc_module_name& n, unsigned axis) : sc_core::sc_module(n) {
+    Bench(const sc_core::sc_module_name& n, unsigned axis) : test::UnitBench(n) {
         cfg.threads = 1;
         cfg.build.bins = 16;
         cfg.buffer_capacity = 64;
@@ -24,10 +22,8 @@ struct Bench : sc_core::sc_module {
             unit->out_binned[c].bind(*outs.back());
             sinks.back()->in.bind(*outs.back());
         }
-        SC_HAS_PROCESS(Bench);
-        SC_THREAD(drive);
     }
-    void drive() {
+    void drive() override {
         for (const auto& t : todo) unit->in_prims->write(t);
     }
 };

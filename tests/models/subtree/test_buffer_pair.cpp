@@ -1,4 +1,4 @@
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "subtree/buffer_pair.h"
 
 using namespace bvh;

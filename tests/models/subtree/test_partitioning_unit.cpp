@@ -1,4 +1,4 @@
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "subtree/partitioning_unit.h"
 
 using namespace bvh;
@@ -7,9 +7,7 @@ namespace {
 
 // One partitioning unit on its buffer pair; the driver issues `jobs` one after
 // the other and records when each is done.
-struct Bench : sc_core::sc_module {
-    hw::SubtreeConfig cfg;
-    sim::ClockDomain clk{2.0};
+struct Bench : test::UnitBench {
     hw::BufferPair buffers{"buffers", 16};
     std::unique_ptr<hw::PartitioningUnit> pu;
     sc_core::sc_fifo<hw::PuJob> jobs{"jobs", 4};
@@ -21,7 +19,7 @@ struct Bench : sc_core::sc_module {
     std::vector<hw::ThreadJob> todo;
     std::vector<std::pair<hw::PuDone, uint64_t>> finished;
 
-    Bench(const sc_core::sc_module_name& n, hw::Fidelity f) : sc_core::sc_module(n) {
+    Bench(const sc_core::sc_module_name& n, hw::Fidelity f) : test::UnitBench(n) {
         cfg.fidelity = f;
         cfg.partitioning_units = 1;
         cfg.threads = 1;
@@ -40,10 +38,8 @@ struct Bench : sc_core::sc_module {
         // Eight unit boxes along x with centres 0.5 .. 7.5 at addresses 0..7 of buffer 0.
         for (uint32_t i = 0; i < 8; ++i)
             buffers.write(0, i, core::PrimRef{core::Aabb{{float(i), 0, 0}, {float(i + 1), 1, 1}}, 100 + i});
-        SC_HAS_PROCESS(Bench);
-        SC_THREAD(drive);
     }
-    void drive() {
+    void drive() override {
         for (hw::ThreadJob& j : todo) {
             jobs.write(hw::PuJob{0, &j});
             const hw::PuDone d = done.read();

@@ -1,5 +1,5 @@
-#include "../../core/test_util.h"
-#include "../harness.h"
+#include "test_util.h"
+#include "sc_fixture.h"
 #include "subtree/sah_calculator.h"
 
 using namespace bvh;
@@ -7,24 +7,20 @@ using namespace bvh;
 namespace {
 
 // A left calculator of thread 0 fed by the binning units of P = 2 partitioning units.
-struct Bench : sc_core::sc_module {
-    hw::SubtreeConfig cfg;
-    sim::ClockDomain clk{2.0};
+struct Bench : test::UnitBench {
     std::unique_ptr<hw::SahCalculator> calc;
     sc_core::sc_fifo<hw::SplitTok> out{"out", 4};
     test::FifoSink<hw::SplitTok> sink{"sink", clk};
     std::vector<std::pair<unsigned, hw::BinnedTok>> todo;  // (input, token)
 
-    explicit Bench(const sc_core::sc_module_name& n) : sc_core::sc_module(n) {
+    explicit Bench(const sc_core::sc_module_name& n) : test::UnitBench(n) {
         cfg.partitioning_units = 2;
         cfg.threads = 1;
         calc = std::make_unique<hw::SahCalculator>("calc", 0, false, cfg, clk);
         calc->out_split.bind(out);
         sink.in.bind(out);
-        SC_HAS_PROCESS(Bench);
-        SC_THREAD(drive);
     }
-    void drive() {
+    void drive() override {
         for (const auto& [i, t] : todo) calc->in_binned[i]->write(t);
     }
 };

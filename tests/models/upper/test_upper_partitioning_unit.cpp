@@ -1,4 +1,4 @@
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "memory/dram_channel.h"
 #include "memory/prim_record.h"
 #include "upper/upper_partitioning_unit.h"

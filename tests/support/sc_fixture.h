@@ -9,6 +9,7 @@
 #include "memory/transaction_record.h"
 #include "sim/clock_domain.h"
 #include "sim/simcontext.h"
+#include "subtree/subtree_config.h"
 #include "sc_report_hook.h"
 
 #include <gtest/gtest.h>
@@ -59,6 +60,33 @@ protected:
 
 private:
     std::array<sc_core::sc_actions, sc_core::SC_MAX_SEVERITY> m_saved{};
+};
+
+// Runs the simulation and returns the message of the SystemC error it stops
+// with (the test names its type with expect_sc_reports); fails the test when
+// the simulation ends without one.
+inline std::string sc_start_error() {
+    try {
+        sc_core::sc_start();
+    } catch (const sc_core::sc_report& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "the simulation ended without an error";
+    return {};
+}
+
+// What every bench of one subtree-builder unit has: the configuration (set it
+// before making the unit), a 500 MHz clock, and drive(), the process that feeds
+// the unit its tokens.
+struct UnitBench : sc_core::sc_module {
+    hw::SubtreeConfig cfg;
+    sim::ClockDomain clk{2.0};
+
+    explicit UnitBench(const sc_core::sc_module_name& n) : sc_core::sc_module(n) {
+        SC_HAS_PROCESS(UnitBench);
+        SC_THREAD(drive);
+    }
+    virtual void drive() = 0;
 };
 
 // Keeps every DRAM transaction a channel reports.

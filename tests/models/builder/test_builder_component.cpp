@@ -1,6 +1,6 @@
 // The builder component's register interface, driven over TLM as a host would.
-#include "../../core/test_util.h"
-#include "../harness.h"
+#include "test_util.h"
+#include "sc_fixture.h"
 #include "memory/dram_channel.h"
 #include "memory/mem_port.h"
 #include "memory/prim_record.h"
@@ -228,13 +228,8 @@ TEST_F(BuilderRegisterTest, UnevenCountsOverAPairsShareAreRefusedAtStart) {
     };
     // 3000 primitives interleaved over 2 pairs in blocks of 16: 94 blocks to pair 0.
     EXPECT_EQ(b.builder->pair_capacity(), 1504u);
-    try {
-        sc_core::sc_start();
-        FAIL() << "START was accepted";
-    } catch (const sc_core::sc_report& e) {
-        const std::string m = e.what();
-        EXPECT_NE(m.find("COUNT 2000 on RAM pair 0"), std::string::npos) << m;
-        EXPECT_NE(m.find("at most 1504"), std::string::npos) << m;
-    }
+    const std::string m = test::sc_start_error();  // START refused
+    EXPECT_NE(m.find("COUNT 2000 on RAM pair 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("at most 1504"), std::string::npos) << m;
     EXPECT_FALSE(b.builder->busy());
 }

@@ -1,6 +1,6 @@
 // The work dispatcher alone (paper Fig. 1a, §4.3): runs go to the builder they
 // name, in order, and a load is closed once, after every RAM pair's part.
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "builder/work_dispatcher.h"
 
 using namespace bvh;

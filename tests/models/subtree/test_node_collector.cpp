@@ -1,20 +1,18 @@
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "subtree/node_collector.h"
 
 using namespace bvh;
 
 namespace {
 
-struct Bench : sc_core::sc_module {
-    hw::SubtreeConfig cfg;
-    sim::ClockDomain clk{2.0};
+struct Bench : test::UnitBench {
     std::unique_ptr<hw::NodeCollector> writer;
     sc_core::sc_fifo<hw::NodeRec> nodes{"nodes", 16};
     std::vector<std::unique_ptr<sc_core::sc_fifo<hw::IdTok>>> ids;
     std::vector<hw::NodeRec> node_todo;
     std::vector<std::pair<unsigned, hw::IdTok>> id_todo;
 
-    explicit Bench(const sc_core::sc_module_name& n) : sc_core::sc_module(n) {
+    explicit Bench(const sc_core::sc_module_name& n) : test::UnitBench(n) {
         cfg.partitioning_units = 2;
         writer = std::make_unique<hw::NodeCollector>("writer", cfg, clk);
         writer->in_node.bind(nodes);
@@ -22,21 +20,19 @@ struct Bench : sc_core::sc_module {
             ids.push_back(std::make_unique<sc_core::sc_fifo<hw::IdTok>>(16));
             writer->in_ids[p].bind(*ids.back());
         }
-        SC_HAS_PROCESS(Bench);
-        SC_THREAD(drive);
     }
-    void drive() {
+    void drive() override {
         for (const auto& [p, t] : id_todo) ids[p]->write(t);
         for (const auto& r : node_todo) nodes.write(r);
     }
 };
 
-using TreeWriterTest = test::ScTest;
+using NodeCollectorTest = test::ScTest;
 
 
 }  // namespace
 
-TEST_F(TreeWriterTest, AssemblesNodesAndIdsFromEveryUnit) {
+TEST_F(NodeCollectorTest, AssemblesNodesAndIdsFromEveryUnit) {
     Bench b("bench");
     const core::Aabb box{glm::vec3(0), glm::vec3(1)};
     b.node_todo = {{0, box, 1, 2, 0}, {1, box, 0, 0, 3}, {2, box, 0, 0, 1}, {hw::NodeRec::kEnd, {}, 0, 0, 4}};
@@ -60,7 +56,7 @@ TEST_F(TreeWriterTest, AssemblesNodesAndIdsFromEveryUnit) {
 // A leaf's IDs cost the words they fill, whether they come one per token (the
 // detailed level) or eight per token (the transaction level): 4096 IDs are
 // 683 words either way, not 4096 (issue 9 item 6: the levels disagreed by 49 %).
-TEST_F(TreeWriterTest, LeafIdsCostTheSameWhateverTheirTokens) {
+TEST_F(NodeCollectorTest, LeafIdsCostTheSameWhateverTheirTokens) {
     uint64_t cycles[2] = {};
     for (uint32_t per_token : {1u, hw::IdTok::kIds}) {
         sim::fresh_simcontext();
@@ -80,7 +76,7 @@ TEST_F(TreeWriterTest, LeafIdsCostTheSameWhateverTheirTokens) {
     EXPECT_EQ(cycles[1], cycles[0]);
 }
 
-TEST_F(TreeWriterTest, WaitsForMissingIds) {
+TEST_F(NodeCollectorTest, WaitsForMissingIds) {
     Bench b("bench");
     b.node_todo = {{0, core::Aabb{}, 0, 0, 2}, {hw::NodeRec::kEnd, {}, 0, 0, 2}};
     b.id_todo = {{0, {0, 1, {3}}}};
@@ -88,7 +84,7 @@ TEST_F(TreeWriterTest, WaitsForMissingIds) {
     EXPECT_FALSE(b.writer->done());
 }
 
-TEST_F(TreeWriterTest, LeafWithTheWrongNumberOfIdsIsAnError) {
+TEST_F(NodeCollectorTest, LeafWithTheWrongNumberOfIdsIsAnError) {
     Bench b("bench");
     b.node_todo = {{0, core::Aabb{}, 0, 0, 2}, {hw::NodeRec::kEnd, {}, 0, 0, 3}};
     b.id_todo = {{0, {0, 3, {3, 0, 2}}}};

@@ -2,7 +2,7 @@
 // upper builder and of a subtree builder numbered in order of first mention,
 // a subtree's root put at the node the upper builder handed off, every record
 // at its byte offset of memory/tree_layout.h.
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "memory/dram_channel.h"
 #include "memory/tree_layout.h"
 #include "builder/dram_tree_writer.h"

@@ -1,8 +1,8 @@
-# The subtree builder's units alone,
+# The subtree builder's units alone (the main control among them, through its ports),
 # then the whole subtree builder.
 bvhsim_add_test(test_subtree SYSTEMC
   SOURCES test_buffer_pair.cpp test_partitioning_unit.cpp test_binning_unit.cpp test_sah_calculator.cpp
-          test_node_collector.cpp
+          test_node_collector.cpp test_main_control.cpp
   LIBS bvh_models bvh_harness)
 bvhsim_add_test(test_subtree_builder SYSTEMC
   SOURCES test_subtree_builder.cpp

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <systemc>
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -87,6 +88,42 @@ struct UnitBench : sc_core::sc_module {
         SC_THREAD(drive);
     }
     virtual void drive() = 0;
+};
+
+// Items that fall due at given cycles, for a stub that answers each when it is
+// due: pop_due() (from a thread process) waits for the earliest and returns
+// it; items due at the same cycle come in the order they were pushed.
+template <class T>
+class DueQueue {
+public:
+    explicit DueQueue(const sim::ClockDomain& clk) : m_clk(clk) {}
+
+    void push(uint64_t due, const T& item) {
+        m_items.push_back({due, item});
+        m_pushed.notify(sc_core::SC_ZERO_TIME);
+    }
+    T pop_due() {
+        for (;;) {
+            if (m_items.empty()) {
+                sc_core::wait(m_pushed);
+                continue;
+            }
+            auto next = std::min_element(m_items.begin(), m_items.end(),
+                                         [](const auto& a, const auto& b) { return a.first < b.first; });
+            if (next->first > m_clk.now()) {
+                sc_core::wait(m_clk.cycles(next->first - m_clk.now()), m_pushed);
+                continue;
+            }
+            const T item = next->second;
+            m_items.erase(next);
+            return item;
+        }
+    }
+
+private:
+    const sim::ClockDomain& m_clk;
+    std::vector<std::pair<uint64_t, T>> m_items;
+    sc_core::sc_event m_pushed;
 };
 
 // Keeps every DRAM transaction a channel reports.

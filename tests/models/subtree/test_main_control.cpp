@@ -107,13 +107,11 @@ struct Bench : test::UnitBench {
 
 private:
     struct Pending {
-        uint64_t due;
         uint16_t thread;
         JobKind kind;
         uint32_t node;
     };
-    std::vector<Pending> m_pending;
-    sc_core::sc_event m_queued;
+    test::DueQueue<Pending> m_pending{clk};
 
     void drive() override {  // the loads
         for (const auto& [run, at] : loads) {
@@ -134,24 +132,12 @@ private:
             issued.push_back({j.thread, *j.job, clk.now()});
             const auto a = answers.find({j.job->kind, j.job->node});
             const unsigned latency = a == answers.end() ? Answer{}.latency : a->second.latency;
-            m_pending.push_back({clk.now() + latency, j.thread, j.job->kind, j.job->node});
-            m_queued.notify(sc_core::SC_ZERO_TIME);
+            m_pending.push(clk.now() + latency, {j.thread, j.job->kind, j.job->node});
         }
     }
     void answer_jobs() {
         for (;;) {
-            if (m_pending.empty()) {
-                sc_core::wait(m_queued);
-                continue;
-            }
-            auto next = std::min_element(m_pending.begin(), m_pending.end(),
-                                         [](const Pending& a, const Pending& b) { return a.due < b.due; });
-            if (next->due > clk.now()) {
-                sc_core::wait(clk.cycles(next->due - clk.now()), m_queued);
-                continue;
-            }
-            const Pending p = *next;
-            m_pending.erase(next);
+            const Pending p = m_pending.pop_due();
             const auto a = answers.find({p.kind, p.node});
             const bool bins = p.kind != JobKind::leaf;
             if (bins && a == answers.end()) ADD_FAILURE() << "no answer scripted for node " << p.node;

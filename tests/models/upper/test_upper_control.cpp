@@ -80,8 +80,7 @@ struct Bench : sc_core::sc_module {
     }
 
 private:
-    std::vector<std::pair<uint64_t, unsigned>> m_building;  // (cycle it ends, subtree builder)
-    sc_core::sc_event m_handed;
+    test::DueQueue<unsigned> m_building{clk};  // subtree builders, due when their subtree ends
 
     // One job at a time (the control waits for each): take it from every pair,
     // answer after kLatency.
@@ -107,25 +106,15 @@ private:
             if (bins)
                 for (int s = 0; s < 2; ++s) splits[s]->write(ans.result[s]);
             if (!j.handoff) continue;
-            m_building.push_back({clk.now() + subtree_cycles[j.builder], j.builder});
-            m_handed.notify(sc_core::SC_ZERO_TIME);
+            m_building.push(clk.now() + subtree_cycles[j.builder], j.builder);
         }
     }
     // A subtree builder is busy from the end of a hand-off to it until its
     // subtree is built, then reports idle (the tag is not what this test checks).
     void subtree_builders() {
         for (;;) {
-            if (m_building.empty()) {
-                sc_core::wait(m_handed);
-                continue;
-            }
-            auto next = std::min_element(m_building.begin(), m_building.end());
-            if (next->first > clk.now()) {
-                sc_core::wait(clk.cycles(next->first - clk.now()), m_handed);
-                continue;
-            }
-            idles[next->second]->write(next->second);
-            m_building.erase(next);
+            const unsigned k = m_building.pop_due();
+            idles[k]->write(k);
         }
     }
 };

@@ -94,6 +94,12 @@ std::string summary_of(const hw::HwReport& r) {
     report::print_hw(out, {r});
     return out.str();
 }
+// The summary of `r` holds `text` exactly as printed.
+template <class Report>
+void expect_in_summary(const Report& r, const std::string& text) {
+    const std::string summary = summary_of(r);
+    EXPECT_NE(summary.find(text), std::string::npos) << summary;
+}
 
 // A configuration unlike the default in every group the reports write.
 config::RunConfig unusual_config() {
@@ -187,9 +193,7 @@ TEST(ReportStatistics, SubtreeJobsInTheSummaryAndTheJson) {
     for (const char* k : {"load_cycles", "setup_done_cycle", "sah_wait_cycles", "switch_cycles", "nodes", "leaves",
                           "oversize_leaves", "centre_fallbacks", "prim_visits", "tree_bytes"})
         EXPECT_EQ(j[k], 0u) << k;
-    const std::string text = summary_of(r);
-    EXPECT_NE(text.find("  jobs                5 partition, 3 leaf, 1 setup, 2 re-bin\n"), std::string::npos)
-        << text;
+    expect_in_summary(r, "  jobs                5 partition, 3 leaf, 1 setup, 2 re-bin\n");
 }
 
 // The threads row's counts and the JSON's threads block.
@@ -198,8 +202,7 @@ TEST(ReportStatistics, SubtreeThreadsInTheSummaryAndTheJson) {
     r.threads_spawned = 6;
     r.stack_pushes = 4;
     r.max_stack_depth = 2;
-    const std::string text = summary_of(r);
-    EXPECT_NE(text.find("; 6 spawned, 4 stack pushes (deepest 2)\n"), std::string::npos) << text;
+    expect_in_summary(r, "; 6 spawned, 4 stack pushes (deepest 2)\n");
     const nlohmann::json threads = report::subtree_json({r})[0]["threads"];
     EXPECT_EQ(threads["spawned"], 6u);
     EXPECT_EQ(threads["stack_pushes"], 4u);
@@ -215,10 +218,7 @@ TEST(ReportStatistics, UpperBuilderWorkInTheSummaryAndTheJson) {
     r.upper_inner_nodes = 7;
     r.handoffs = 8;
     r.upper_oversize_leaves = 1;
-    const std::string text = summary_of(r);
-    EXPECT_NE(text.find("  upper builder       7 nodes split, 8 subtrees handed off, 1 oversize leaves; "),
-              std::string::npos)
-        << text;
+    expect_in_summary(r, "  upper builder       7 nodes split, 8 subtrees handed off, 1 oversize leaves; ");
     const nlohmann::json upper = report::hw_json({r})[0]["upper"];
     EXPECT_EQ(upper["inner_nodes"], 7u);
     EXPECT_EQ(upper["handoffs"], 8u);
@@ -230,11 +230,8 @@ TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
     r.upper_idle_wait_cycles = 30;
     r.upper_sah_wait_cycles = 40;
     r.upper_dram_stall_cycles = 50;
-    const std::string text = summary_of(r);
-    EXPECT_NE(text.find("; activity 0.0 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
-                             "50 unit-cycles for DRAM data\n"),
-              std::string::npos)
-        << text;
+    expect_in_summary(r, "; activity 0.0 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
+                         "50 unit-cycles for DRAM data\n");
     EXPECT_EQ(report::hw_json({r})[0]["upper"], (nlohmann::json{{"inner_nodes", 0u},
                                                                  {"handoffs", 0u},
                                                                  {"oversize_leaves", 0u},

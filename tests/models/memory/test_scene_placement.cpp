@@ -21,23 +21,40 @@ void expect_dense_and_complete(const mem::ScenePlacement& p, uint64_t n, unsigne
     }
     for (unsigned r = 0; r < R; ++r) {
         EXPECT_EQ(seen[r].size(), p.count(r));
-        if (!seen[r].empty()) EXPECT_EQ(*seen[r].rbegin(), p.count(r) - 1);  // no gaps
+        if (!seen[r].empty()) {
+            EXPECT_EQ(*seen[r].rbegin(), p.count(r) - 1);  // no gaps
+        }
         total += p.count(r);
     }
     EXPECT_EQ(total, n);
 }
 
+// A placement, held to being dense and complete before a test looks closer.
+mem::ScenePlacement checked(uint64_t n, unsigned R, unsigned block, mem::PairSplit split) {
+    const mem::ScenePlacement p(n, R, block, split);
+    expect_dense_and_complete(p, n, R);
+    return p;
+}
+
+struct Place {
+    uint64_t prim;
+    unsigned pair;
+    uint64_t position;
+};
+// Each primitive's pair and its position in that pair.
+void expect_places(const mem::ScenePlacement& p, std::initializer_list<Place> places) {
+    for (const Place& x : places) {
+        EXPECT_EQ(p.pair_of(x.prim), x.pair) << "primitive " << x.prim;
+        EXPECT_EQ(p.index_of(x.prim), x.position) << "primitive " << x.prim;
+    }
+}
+
 }  // namespace
 
 TEST(ScenePlacement, InterleavedGoesRoundRobinInBlocks) {
-    const mem::ScenePlacement p(100, 2, 16, mem::PairSplit::interleaved);
-    expect_dense_and_complete(p, 100, 2);
-    EXPECT_EQ(p.pair_of(0), 0u);
-    EXPECT_EQ(p.pair_of(15), 0u);
-    EXPECT_EQ(p.pair_of(16), 1u);
-    EXPECT_EQ(p.pair_of(32), 0u);
-    EXPECT_EQ(p.index_of(32), 16u);  // the second block of pair 0
-    EXPECT_EQ(p.index_of(17), 1u);
+    const mem::ScenePlacement p = checked(100, 2, 16, mem::PairSplit::interleaved);
+    // 32: the second block of pair 0.
+    expect_places(p, {{0, 0, 0}, {15, 0, 15}, {16, 1, 0}, {17, 1, 1}, {32, 0, 16}});
     // Blocks 0, 2, 4, 6 (the last of 4) to pair 0; 1, 3, 5 to pair 1.
     EXPECT_EQ(p.count(0), 52u);
     EXPECT_EQ(p.count(1), 48u);
@@ -45,13 +62,10 @@ TEST(ScenePlacement, InterleavedGoesRoundRobinInBlocks) {
 }
 
 TEST(ScenePlacement, ContiguousGivesEachPairOneRun) {
-    const mem::ScenePlacement p(100, 3, 16, mem::PairSplit::contiguous);
-    expect_dense_and_complete(p, 100, 3);
+    const mem::ScenePlacement p = checked(100, 3, 16, mem::PairSplit::contiguous);
     EXPECT_EQ(p.count(0), 34u);
     EXPECT_EQ(p.count(2), 32u);
-    EXPECT_EQ(p.pair_of(33), 0u);
-    EXPECT_EQ(p.pair_of(34), 1u);
-    EXPECT_EQ(p.index_of(34), 0u);
+    expect_places(p, {{33, 0, 33}, {34, 1, 0}});
 }
 
 TEST(ScenePlacement, EveryShapeIsDenseAndComplete) {

@@ -1,24 +1,28 @@
+# The tests of platform/, in subfolders named for its source folders (cli/,
+# config/, report/, trace/, vp/; vp/test_platform.cpp also runs the traversal
+# stub on the whole platform); the command's own tests (cli.*) below, with the
+# scripts they run beside this file.
 # bvh_output only: this binary has no sc_main, so nothing in it may link SystemC.
 bvhsim_add_test(test_report
-  SOURCES test_tree_json.cpp test_atomic_file.cpp test_format.cpp test_child_process.cpp
+  SOURCES report/test_tree_json.cpp report/test_atomic_file.cpp report/test_format.cpp cli/test_child_process.cpp
   LIBS bvh_output)
 bvhsim_add_test(test_trace SYSTEMC
-  SOURCES test_trace.cpp
+  SOURCES trace/test_trace.cpp
   LIBS bvh_platform bvh_models bvh_scenes)
 bvhsim_add_test(test_config SYSTEMC
-  SOURCES test_config.cpp
+  SOURCES config/test_config.cpp
   LIBS bvh_platform)
 target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The platform's units alone (vp/).
 bvhsim_add_test(test_vp SYSTEMC
-  SOURCES test_memory_router.cpp
+  SOURCES vp/test_memory_router.cpp
   LIBS bvh_platform)
 # The report writers (report/): SYSTEMC for the sc_main bvh_platform's link needs.
 bvhsim_add_test(test_report_writers SYSTEMC
-  SOURCES test_report_writers.cpp
+  SOURCES report/test_report_writers.cpp
   LIBS bvh_platform)
 bvhsim_add_test(test_platform SYSTEMC
-  SOURCES test_platform.cpp test_level_codec.cpp
+  SOURCES vp/test_platform.cpp report/test_level_codec.cpp
   LIBS bvh_platform bvh_models bvh_scenes)
 
 # The command itself, through cli_check.cmake: exit code, message, files.

@@ -26,7 +26,7 @@ gtest_discover_tests(test_scenes PROPERTIES TIMEOUT 60)
 
 # The animation evaluation (scenes/animation): small glTF files written by the
 # tests, and the shared animated scenes.
-add_executable(test_animation test_animation.cpp)
+add_executable(test_animation animation/test_animation.cpp)
 target_link_libraries(test_animation PRIVATE bvh_scenes GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
                                              bvhsim_warnings)
 target_compile_definitions(test_animation PRIVATE BVHSIM_SHARED_SCENES="${_shared_scenes}")

@@ -1,9 +1,8 @@
-// The cost model (models/cost/): paper Tables 3 and 4 for the standard
-// instantiation, how area scales with the parameters, TN-41-01's DRAM
-// energies on hand-computed cases, the energy model's sums.
+// The area model (models/cost/area_model): paper Tables 3 and 4 for the
+// standard instantiation, how the counts and the area scale with the
+// parameters, the upper builder near the paper's 5 mm2.
 #include "cost/area_model.h"
-#include "cost/dram_energy.h"
-#include "cost/energy_model.h"
+#include "fp_cores_check.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 using namespace bvh::cost;
+using bvh::test::expect_cores;
 
 namespace {
 
@@ -20,14 +20,6 @@ const UnitResources& unit(const BuilderResources& r, const std::string& name) {
     for (const auto& u : r.units)
         if (u.unit == name) return u;
     throw std::runtime_error("no unit " + name);
-}
-
-void expect_cores(const FpCores& c, uint64_t add, uint64_t sub, uint64_t mul, uint64_t inv, uint64_t cmp) {
-    EXPECT_EQ(c[FpClass::add], add);
-    EXPECT_EQ(c[FpClass::sub], sub);
-    EXPECT_EQ(c[FpClass::mul], mul);
-    EXPECT_EQ(c[FpClass::inv], inv);
-    EXPECT_EQ(c[FpClass::cmp], cmp);
 }
 
 }  // namespace
@@ -157,91 +149,4 @@ TEST(AreaModel, RefusesAnImpossibleInstantiationNamingTheParameter) {
     in = Instantiation{};
     in.bins = 1;
     EXPECT_THROW(instantiation_area(in), std::invalid_argument);
-}
-
-// TN-41-01 with the MT41J64M16 -187E figures, worked by hand: six x16
-// devices make a 96-bit beat (24 bytes per 500 MHz clock).
-TEST(DramEnergy, Tn4101PerCommandEnergies) {
-    const DramRank r = dram_rank_for(24, 2.0);
-    EXPECT_EQ(r.devices, 6u);
-    EXPECT_EQ(r.burst_bytes(), 96u);
-    EXPECT_EQ(r.row_bytes(), 12288u);
-    // ACT: (75 - (45 x 37.52 + 35 x 13.13) / 50.65) mA x 1.5 V x 50.65 ns = 2.4762 nJ per device.
-    EXPECT_NEAR(activate_energy_nj(r), 6 * 2.4762, 6e-3);
-    EXPECT_NEAR(read_burst_energy_nj(r), 6 * 0.095 * 1.5 * 8.0, 1e-9);   // (140 - 45) mA, 4 clocks of 2 ns
-    EXPECT_NEAR(write_burst_energy_nj(r), 6 * 0.110 * 1.5 * 8.0, 1e-9);  // (155 - 45) mA
-    EXPECT_NEAR(refresh_energy_nj(r), 6 * 0.115 * 1.5 * 110.7, 1e-9);   // (160 - 45) mA for tRFC
-    EXPECT_NEAR(background_power_w(r), 6 * 0.045 * 1.5, 1e-12);
-}
-
-TEST(DramEnergy, EstimateFromBytesAndSum) {
-    const DramRank r = dram_rank_for(24, 2.0);
-    const DramCommandCounts c = estimate_dram_commands(960, 97, 10000, r);
-    EXPECT_TRUE(c.estimated);
-    EXPECT_EQ(c.read_bursts, 10u);
-    EXPECT_EQ(c.write_bursts, 2u);  // 97 bytes take two bursts
-    EXPECT_EQ(c.activates, 1u);
-    EXPECT_EQ(c.refreshes, 2u);  // 20 us / 7.804 us
-    const DramEnergy e = dram_energy(c, r);
-    EXPECT_NEAR(e.read_nj, 10 * read_burst_energy_nj(r), 1e-9);
-    EXPECT_NEAR(e.write_nj, 2 * write_burst_energy_nj(r), 1e-9);
-    EXPECT_NEAR(e.background_nj, background_power_w(r) * 20000.0, 1e-6);
-    EXPECT_NEAR(e.total_nj(), e.activate_nj + e.read_nj + e.write_nj + e.refresh_nj + e.background_nj, 1e-9);
-    const DramCommandCounts t = estimate_random_reads(100, 3200, 0, r);
-    EXPECT_EQ(t.activates, 100u);
-    EXPECT_EQ(t.read_bursts, 100u);
-}
-
-// One evaluation at P = 4, B = 16, counted by hand: per axis 30 sweep steps
-// (6 CMP, 3 SUB, 4 MUL, 2 ADD each), 15 side sums (ADD) and 15 minimum
-// compares, 48 merge unions (6 CMP); two global compares.
-TEST(EnergyModel, OperationsPerSahEvaluation) {
-    expect_cores(ops_per_sah_evaluation(4, 16), 3 * (60 + 15), 3 * 90, 3 * 120, 0, 3 * (6 * (48 + 30) + 15) + 2);
-    expect_cores(ops_per_sah_evaluation(1, 2), 3 * 5, 3 * 6, 3 * 8, 0, 3 * (6 * 2 + 1) + 2);
-}
-
-TEST(EnergyModel, SramAccessFromHorowitzScaledTo65nm) {
-    const EnergyLibrary lib;
-    EXPECT_NEAR(lib.sram_access_pj(8192, 64), 10.0 * lib.scale_45_to_65, 1e-9);
-    EXPECT_NEAR(lib.sram_access_pj(1 << 20, 64), 100.0 * lib.scale_45_to_65, 0.1);
-    EXPECT_NEAR(lib.sram_access_pj(32768, 64) / lib.scale_45_to_65, 20.0, 0.8);
-    EXPECT_NEAR(lib.sram_access_pj(55296, 216), 180.2, 0.1);
-    EXPECT_NEAR(lib.fp_pj(FpClass::mul), 3.7 * 2.1578, 1e-3);
-}
-
-TEST(EnergyModel, SumsLinearlyAndDividesByTimeAndTriangles) {
-    const Instantiation in;
-    const DramRank r = dram_rank_for(24, 2.0);
-    ActivityCounts c;
-    c.pu_prims = 1500;
-    c.pu_partitioned = 1000;
-    c.pu_jobs = 10;
-    c.binning_prims = 3000;
-    c.sah_prims = 1000;
-    c.sah_evaluations = 5;
-    c.buffer_reads = 1000;
-    c.buffer_writes = 1200;
-    c.dram = {estimate_dram_commands(28000, 0, 2000, r), estimate_dram_commands(0, 3200, 2000, r)};
-    c.cycles = 2000;
-    c.primitives = 250;
-    const EnergyBreakdown a = energy_of(c, in, 31.88, r);
-    EXPECT_TRUE(a.dram_estimated);
-    EXPECT_NEAR(a.buffers_nj, 2200 * 180.2e-3, 0.3);
-    EXPECT_NEAR(a.seconds, 4e-6, 1e-15);
-    EXPECT_NEAR(a.leakage_nj, 0.015 * 31.88 * 4e-6 * 1e9, 1e-6);
-    EXPECT_NEAR(a.total_nj, a.fp_nj_total + a.buffers_nj + a.dram.total_nj() + a.leakage_nj, 1e-9);
-    EXPECT_NEAR(a.average_power_w, a.total_nj * 1e-9 / 4e-6, 1e-12);
-    EXPECT_NEAR(a.nj_per_triangle, a.total_nj / 250, 1e-12);
-    double sum = 0;
-    for (double x : a.fp_nj) sum += x;
-    EXPECT_NEAR(sum, a.fp_nj_total, 1e-9);
-    EXPECT_EQ(a.ops[FpClass::add], 1000 + 3000 + 5 * ops_per_sah_evaluation(4, 16)[FpClass::add]);
-    EXPECT_EQ(a.ops[FpClass::inv], 10 + 30u);
-    EXPECT_EQ(a.ops[FpClass::cmp], 18 * 1000 + 5 * ops_per_sah_evaluation(4, 16)[FpClass::cmp]);
-    // Twice the work doubles the operations' energy.
-    ActivityCounts d = c;
-    d.pu_partitioned *= 2, d.pu_jobs *= 2, d.binning_prims *= 2, d.sah_prims *= 2, d.sah_evaluations *= 2;
-    EXPECT_NEAR(energy_of(d, in, 31.88, r).fp_nj_total, 2 * a.fp_nj_total, 1e-9);
-    // Off-chip bytes cost more than on-chip ones, by more than an order of magnitude.
-    EXPECT_GT(a.dram_pj_per_byte_dynamic, 10 * a.buffer_pj_per_byte);
 }

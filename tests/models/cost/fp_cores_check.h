@@ -9,8 +9,7 @@
 
 namespace bvh::test {
 
-inline void expect_cores(const cost::FpCores& c, uint64_t add, uint64_t sub, uint64_t mul, uint64_t inv,
-                         uint64_t cmp) {
+inline void expect_cores(const cost::FpCores& c, uint64_t add, uint64_t sub, uint64_t mul, uint64_t inv, uint64_t cmp) {
     EXPECT_EQ(c[cost::FpClass::add], add);
     EXPECT_EQ(c[cost::FpClass::sub], sub);
     EXPECT_EQ(c[cost::FpClass::mul], mul);

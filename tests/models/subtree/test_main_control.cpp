@@ -45,15 +45,15 @@ struct Bench : test::UnitBench {
     test::FifoSink<hw::NodeRec> node_sink{"node_sink", clk};
     test::FifoSink<uint32_t> idle_sink{"idle_sink", clk};
 
-    std::vector<std::pair<hw::LoadRun, uint64_t>> loads;  // (run, cycle to send it at)
+    std::vector<std::pair<hw::LoadRun, uint64_t>> loads;     // (run, cycle to send it at)
     std::map<std::pair<JobKind, uint32_t>, Answer> answers;  // by (kind, node)
     std::vector<Issued> issued;
 
     Bench(const sc_core::sc_module_name& n, const hw::SubtreeConfig& c) : test::UnitBench(n) {
         cfg = c;
         for (unsigned p = 0; p < cfg.partitioning_units; ++p)
-            buffers.push_back(std::make_unique<hw::BufferPair>(("buffers" + std::to_string(p)).c_str(),
-                                                               cfg.buffer_capacity));
+            buffers.push_back(
+                std::make_unique<hw::BufferPair>(("buffers" + std::to_string(p)).c_str(), cfg.buffer_capacity));
         control = std::make_unique<hw::MainControl>("control", cfg, clk, buffers);
         control->in_load.bind(load);
         for (unsigned p = 0; p < cfg.partitioning_units; ++p) {
@@ -191,7 +191,8 @@ void script_ten(Bench& b) {
     b.answers[{JobKind::setup, 0}] = {{}, {test::split_at(6, 4, test::slab(0, 10), 6, 9, B), {}}};
     b.answers[{JobKind::partition, 0}] = {
         {3, 3}, {test::split_at(3, 3, test::slab(0, 6), 3, 8, B), test::no_split(4, test::slab(6, 10))}};
-    b.answers[{JobKind::partition, 1}] = {{2, 1}, {test::no_split(3, test::slab(0, 3)), test::no_split(3, test::slab(3, 6))}};
+    b.answers[{JobKind::partition, 1}] = {{2, 1},
+                                          {test::no_split(3, test::slab(0, 3)), test::no_split(3, test::slab(3, 6))}};
 }
 
 using MainControlTest = test::ScTest;
@@ -294,8 +295,8 @@ TEST_F(MainControlTest, ChargesTheControlTimingOfEveryOperation) {
     ASSERT_EQ(b.issued.size(), 6u);
     const uint64_t L = Answer{}.latency, cl = t.context_load, sr = t.split_result, nw = t.node_write,
                    push = t.stack_push, pop = t.stack_pop;
-    const uint64_t setup = 3 + cl;                          // after the load's three cycles
-    const uint64_t root = setup + L + sr + cl;              // the setup's result, then a context
+    const uint64_t setup = 3 + cl;                           // after the load's three cycles
+    const uint64_t root = setup + L + sr + cl;               // the setup's result, then a context
     const uint64_t n1 = root + L + 2 * sr + nw + push + cl;  // both results, the node, the right child
     const uint64_t n2 = n1 + cl + nw;                        // thread 1's context and its leaf record
     // Node 1's partition was back at n1 + L < n2, but the sequencer took it only after issuing node 2.
@@ -348,7 +349,8 @@ TEST_F(MainControlTest, RoundRobinWaitsForTheThreadWhoseTurnItIs) {
         {8}, {test::split_at(4, 4, test::slab(0, 8), 4, 8, B), test::split_at(4, 4, test::slab(8, 16), 12, 8, B)}};
     Answer slow{{4}, {test::no_split(4, test::slab(0, 4)), test::no_split(4, test::slab(4, 8))}, 200};
     b.answers[{JobKind::partition, 1}] = slow;
-    b.answers[{JobKind::partition, 2}] = {{4}, {test::no_split(4, test::slab(8, 12)), test::no_split(4, test::slab(12, 16))}};
+    b.answers[{JobKind::partition, 2}] = {
+        {4}, {test::no_split(4, test::slab(8, 12)), test::no_split(4, test::slab(12, 16))}};
     sc_core::sc_start();
     ASSERT_EQ(b.issued.size(), 8u);
     EXPECT_EQ(b.job_threads(), (std::vector<uint16_t>{0, 0, 0, 1, 0, 1, 0, 1}));
@@ -382,10 +384,11 @@ TEST_F(MainControlTest, NoBoundaryRebinsIntoTheCentreBounds) {
     const core::Aabb centres{{1.0f, 0.5f, 0.5f}, {2.0f, 0.5f, 0.5f}};
     b.answers[{JobKind::setup, 0}] = {{}, {test::no_split(6, test::slab(0, 6), true, centres), {}}};
     b.answers[{JobKind::rebin, 0}] = {{}, {test::split_at(3, 3, test::slab(0, 6), 3, 8, B), {}}};
-    b.answers[{JobKind::partition, 0}] = {{3}, {test::no_split(3, test::slab(0, 3)), test::no_split(3, test::slab(3, 6))}};
+    b.answers[{JobKind::partition, 0}] = {{3},
+                                          {test::no_split(3, test::slab(0, 3)), test::no_split(3, test::slab(3, 6))}};
     sc_core::sc_start();
-    ASSERT_EQ(b.kinds(), (std::vector<JobKind>{JobKind::setup, JobKind::rebin, JobKind::partition, JobKind::leaf,
-                                               JobKind::leaf}));
+    ASSERT_EQ(b.kinds(),
+              (std::vector<JobKind>{JobKind::setup, JobKind::rebin, JobKind::partition, JobKind::leaf, JobKind::leaf}));
     test::expect_same_mapping(b.issued[1].job.map[0], core::BinMapping::of_centres(centres, B));
     EXPECT_TRUE(b.issued[2].job.split.centre_fallback);
     EXPECT_EQ(b.control->stats().centre_fallbacks, 1u);

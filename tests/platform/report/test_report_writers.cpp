@@ -94,6 +94,10 @@ std::string summary_of(const hw::HwReport& r) {
     report::print_hw(out, {r});
     return out.str();
 }
+// Each of `counts` in the JSON block, with its value.
+void expect_counts(const nlohmann::json& block, std::initializer_list<std::pair<const char*, uint64_t>> counts) {
+    for (const auto& [key, value] : counts) EXPECT_EQ(block[key], value) << key;
+}
 // The summary of `r` holds `text` exactly as printed.
 template <class Report>
 void expect_in_summary(const Report& r, const std::string& text) {
@@ -196,18 +200,16 @@ TEST(ReportStatistics, SubtreeJobsInTheSummaryAndTheJson) {
     expect_in_summary(r, "  jobs                5 partition, 3 leaf, 1 setup, 2 re-bin\n");
 }
 
-// The threads row's counts and the JSON's threads block.
+// The threads row's counts and the JSON's threads block (the pops only there).
 TEST(ReportStatistics, SubtreeThreadsInTheSummaryAndTheJson) {
     hw::SubtreeReport r;
     r.threads_spawned = 6;
     r.stack_pushes = 4;
+    r.stack_pops = 3;
     r.max_stack_depth = 2;
     expect_in_summary(r, "; 6 spawned, 4 stack pushes (deepest 2)\n");
     const nlohmann::json threads = report::subtree_json({r})[0]["threads"];
-    EXPECT_EQ(threads["spawned"], 6u);
-    EXPECT_EQ(threads["stack_pushes"], 4u);
-    EXPECT_EQ(threads["stack_pops"], 0u);
-    EXPECT_EQ(threads["max_stack_depth"], 2u);
+    expect_counts(threads, {{"spawned", 6}, {"stack_pushes", 4}, {"stack_pops", 3}, {"max_stack_depth", 2}});
     EXPECT_EQ(threads.size(), 8u);
 }
 
@@ -219,10 +221,7 @@ TEST(ReportStatistics, UpperBuilderWorkInTheSummaryAndTheJson) {
     r.handoffs = 8;
     r.upper_oversize_leaves = 1;
     expect_in_summary(r, "  upper builder       7 nodes split, 8 subtrees handed off, 1 oversize leaves; ");
-    const nlohmann::json upper = report::hw_json({r})[0]["upper"];
-    EXPECT_EQ(upper["inner_nodes"], 7u);
-    EXPECT_EQ(upper["handoffs"], 8u);
-    EXPECT_EQ(upper["oversize_leaves"], 1u);
+    expect_counts(report::hw_json({r})[0]["upper"], {{"inner_nodes", 7}, {"handoffs", 8}, {"oversize_leaves", 1}});
 }
 
 TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {

@@ -309,36 +309,35 @@ TEST(Refuse, BadSkinWeightsAndJoints) {
     expect_refused(ibm, "skin 0 inverseBindMatrices accessor 0 is not a float MAT4");
 }
 
+// A file whose one animation has one channel on `node` (the cases below break it).
+Gltf one_channel(int node, const std::string& path, const std::vector<float>& times, const std::vector<float>& values,
+                 const std::string& type, const std::string& interpolation = "LINEAR") {
+    Gltf g;
+    g.animate(node, path, times, values, type, interpolation);
+    return g;
+}
+
 TEST(Refuse, BadSamplers) {
-    Gltf order;
-    order.animate(0, "translation", {0, 2, 1}, {0, 0, 0, 1, 0, 0, 2, 0, 0}, "VEC3");
-    expect_refused(order, "animation 0 sampler 0: input times not strictly increasing at keyframe 2");
-    Gltf count;
-    count.animate(0, "translation", {0, 1, 2}, {0, 0, 0, 1, 0, 0}, "VEC3");
-    expect_refused(count, "output has 2 keyframes of 3 values for 3 input times");
-    Gltf cubic;
-    cubic.animate(0, "translation", {0, 1}, {0, 0, 0, 1, 0, 0}, "VEC3", "CUBICSPLINE");
-    expect_refused(cubic, "CUBICSPLINE needs 3 per time");
-    Gltf missing;
-    missing.animate(0, "translation", {0, 1}, {0, 0, 0, 1, 0, 0}, "VEC3");
+    const std::vector<float> two_keys{0, 0, 0, 1, 0, 0};  // two VEC3 keyframes
+    expect_refused(one_channel(0, "translation", {0, 2, 1}, {0, 0, 0, 1, 0, 0, 2, 0, 0}, "VEC3"),
+                   "animation 0 sampler 0: input times not strictly increasing at keyframe 2");
+    expect_refused(one_channel(0, "translation", {0, 1, 2}, two_keys, "VEC3"),
+                   "output has 2 keyframes of 3 values for 3 input times");
+    expect_refused(one_channel(0, "translation", {0, 1}, two_keys, "VEC3", "CUBICSPLINE"),
+                   "CUBICSPLINE needs 3 per time");
+    expect_refused(one_channel(0, "rotation", {0, 1}, two_keys, "VEC3"),
+                   "output accessor 2 has the wrong type for rotation");
+    expect_refused(one_channel(0, "translation", {0, 1}, two_keys, "VEC3", "SMOOTH"),
+                   "unknown interpolation 'SMOOTH'");
+    expect_refused(one_channel(7, "translation", {0, 1}, two_keys, "VEC3"),
+                   "channel 0 targets node 7, which does not exist");
+    expect_refused(one_channel(0, "weights", {0, 1}, {0, 1}, "SCALAR"), "which has no morph targets");
+    Gltf missing = one_channel(0, "translation", {0, 1}, two_keys, "VEC3");
     missing.doc["animations"][0]["samplers"][0]["output"] = 42;
     expect_refused(missing, "animation 0 sampler 0 output accessor 42 does not exist");
-    Gltf typed;
-    typed.animate(0, "rotation", {0, 1}, {0, 0, 0, 1, 0, 0}, "VEC3");
-    expect_refused(typed, "output accessor 2 has the wrong type for rotation");
-    Gltf input;
-    input.animate(0, "translation", {0, 1}, {0, 0, 0, 1, 0, 0}, "VEC3");
+    Gltf input = one_channel(0, "translation", {0, 1}, two_keys, "VEC3");
     input.doc["animations"][0]["samplers"][0]["input"] = 0;  // the positions, VEC3
     expect_refused(input, "input accessor 0 is not a float SCALAR");
-    Gltf interp;
-    interp.animate(0, "translation", {0, 1}, {0, 0, 0, 1, 0, 0}, "VEC3", "SMOOTH");
-    expect_refused(interp, "unknown interpolation 'SMOOTH'");
-    Gltf node;
-    node.animate(7, "translation", {0, 1}, {0, 0, 0, 1, 0, 0}, "VEC3");
-    expect_refused(node, "channel 0 targets node 7, which does not exist");
-    Gltf weights;
-    weights.animate(0, "weights", {0, 1}, {0, 1}, "SCALAR");
-    expect_refused(weights, "which has no morph targets");
 }
 
 TEST(Refuse, MorphTargetOfTheWrongCount) {

@@ -10,7 +10,7 @@
 # them). Not one process per binary: SystemC switches its threads' stacks
 # (coroutines) without telling ASan, so after many simulations in one process
 # stale redzones on the main stack give false stack-buffer-overflow reports
-# (seen in test_units, now test_subtree, test_memory and test_upper, run whole;
+# (seen in test_units, now test_subtree, test_memory, test_upper and test_builder, run whole;
 # each of its tests alone is clean). The order
 # of tests is checked by scripts/shuffle_tests.sh on the Release build.
 set -euo pipefail

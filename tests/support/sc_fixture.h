@@ -9,11 +9,13 @@
 #include "memory/transaction_record.h"
 #include "sim/clock_domain.h"
 #include "sim/simcontext.h"
+#include "subtree/subtree_config.h"
 #include "sc_report_hook.h"
 
 #include <gtest/gtest.h>
 #include <systemc>
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -59,6 +61,69 @@ protected:
 
 private:
     std::array<sc_core::sc_actions, sc_core::SC_MAX_SEVERITY> m_saved{};
+};
+
+// Runs the simulation and returns the message of the SystemC error it stops
+// with (the test names its type with expect_sc_reports); fails the test when
+// the simulation ends without one.
+inline std::string sc_start_error() {
+    try {
+        sc_core::sc_start();
+    } catch (const sc_core::sc_report& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "the simulation ended without an error";
+    return {};
+}
+
+// What every bench of one subtree-builder unit has: the configuration (set it
+// before making the unit), a 500 MHz clock, and drive(), the process that feeds
+// the unit its tokens.
+struct UnitBench : sc_core::sc_module {
+    hw::SubtreeConfig cfg;
+    sim::ClockDomain clk{2.0};
+
+    explicit UnitBench(const sc_core::sc_module_name& n) : sc_core::sc_module(n) {
+        SC_HAS_PROCESS(UnitBench);
+        SC_THREAD(drive);
+    }
+    virtual void drive() = 0;
+};
+
+// Items that fall due at given cycles, for a stub that answers each when it is
+// due: pop_due() (from a thread process) waits for the earliest and returns
+// it; items due at the same cycle come in the order they were pushed.
+template <class T>
+class DueQueue {
+public:
+    explicit DueQueue(const sim::ClockDomain& clk) : m_clk(clk) {}
+
+    void push(uint64_t due, const T& item) {
+        m_items.push_back({due, item});
+        m_pushed.notify(sc_core::SC_ZERO_TIME);
+    }
+    T pop_due() {
+        for (;;) {
+            if (m_items.empty()) {
+                sc_core::wait(m_pushed);
+                continue;
+            }
+            auto next = std::min_element(m_items.begin(), m_items.end(),
+                                         [](const auto& a, const auto& b) { return a.first < b.first; });
+            if (next->first > m_clk.now()) {
+                sc_core::wait(m_clk.cycles(next->first - m_clk.now()), m_pushed);
+                continue;
+            }
+            const T item = next->second;
+            m_items.erase(next);
+            return item;
+        }
+    }
+
+private:
+    const sim::ClockDomain& m_clk;
+    std::vector<std::pair<uint64_t, T>> m_items;
+    sc_core::sc_event m_pushed;
 };
 
 // Keeps every DRAM transaction a channel reports.

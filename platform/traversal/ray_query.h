@@ -24,7 +24,8 @@ struct Hit {
     bool hit() const { return triangle != ~0u; }
 };
 
-// Möller-Trumbore in double; t in (1e-9, t_max).
+// Möller-Trumbore in double; t in (1e-9, t_max], closed above so that a hit at
+// the closest distance so far still reaches closest_hit's ID comparison.
 inline bool intersect_triangle(const Ray& r, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                                double t_max, double& t_out) {
     const glm::dvec3 e1 = b - a, e2 = c - a;
@@ -40,22 +41,21 @@ inline bool intersect_triangle(const Ray& r, const glm::dvec3& a, const glm::dve
     const double v = (r.dir.x * q.x + r.dir.y * q.y + r.dir.z * q.z) * inv;
     if (v < 0.0 || u + v > 1.0) return false;
     const double t = (e2.x * q.x + e2.y * q.y + e2.z * q.z) * inv;
-    if (!(t > 1e-9 && t < t_max)) return false;
+    if (!(t > 1e-9 && t <= t_max) || !std::isfinite(t)) return false;
     t_out = t;
     return true;
 }
 
 // Triangle `id` of an indexed mesh against the closest hit so far: a nearer hit
 // replaces it, and of two at the same distance the lower ID wins, so the tree
-// walk and the brute force pick the same triangle whatever order they test in.
-// The triangle test takes hits below its t_max only, so it is given the next
-// double above best.t: a hit at best.t itself must reach the ID comparison.
+// walk and the brute force pick the same triangle of those they both test,
+// whatever order they test in (a walk may still cull a tied triangle in another
+// leaf whose box rounding puts just beyond best.t).
 inline void closest_hit(const Ray& r, const std::vector<glm::vec3>& vertices, const std::vector<uint32_t>& indices,
                         uint32_t id, Hit& best) {
     double t;
     if (intersect_triangle(r, glm::dvec3(vertices[indices[3 * id]]), glm::dvec3(vertices[indices[3 * id + 1]]),
-                           glm::dvec3(vertices[indices[3 * id + 2]]),
-                           std::nextafter(best.t, std::numeric_limits<double>::infinity()), t) &&
+                           glm::dvec3(vertices[indices[3 * id + 2]]), best.t, t) &&
         (t < best.t || (t == best.t && id < best.triangle)))
         best = Hit{t, id};
 }

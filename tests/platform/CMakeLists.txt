@@ -1,5 +1,5 @@
 # The tests of platform/, in subfolders named for its source folders (cli/,
-# config/, report/, trace/, vp/; vp/test_platform.cpp also runs the traversal
+# config/, report/, trace/, traversal/, vp/; vp/test_platform.cpp also runs the traversal
 # stub on the whole platform); the command's own tests (cli.*) below, with the
 # scripts they run beside this file.
 # bvh_output only: this binary has no sc_main, so nothing in it may link SystemC.
@@ -13,6 +13,10 @@ bvhsim_add_test(test_config SYSTEMC
   SOURCES config/test_config.cpp
   LIBS bvh_platform)
 target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The ray queries the traversal's walks share (traversal/): header-only, no SystemC.
+bvhsim_add_test(test_traversal
+  SOURCES traversal/test_ray_query.cpp
+  LIBS bvh_output)
 # The platform's units alone (vp/).
 bvhsim_add_test(test_vp SYSTEMC
   SOURCES vp/test_memory_router.cpp

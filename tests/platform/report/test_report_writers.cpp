@@ -303,20 +303,15 @@ TEST(ReportStatistics, UnitActivityInBothBuildersSummaryAndJson) {
     h.subtree_units = units;
     EXPECT_EQ(report::subtree_json({s})[0]["units"], want);
     EXPECT_EQ(report::hw_json({h})[0]["subtree_builders"]["units"], want);
-    EXPECT_NE(summary_of(s).find("  unit activity       partitioning_unit 25.0 %, binning_unit 12.5 %\n"),
-              std::string::npos)
-        << summary_of(s);
-    EXPECT_NE(summary_of(h).find("  unit activity       partitioning_unit 25.0 %, binning_unit 12.5 % (subtree builders)\n"),
-              std::string::npos)
-        << summary_of(h);
+    expect_in_summary(s, "  unit activity       partitioning_unit 25.0 %, binning_unit 12.5 %\n");
+    expect_in_summary(h, "  unit activity       partitioning_unit 25.0 %, binning_unit 12.5 % (subtree builders)\n");
 }
 
 // The primitive buffers' row and the JSON's buffers block, from one table.
 TEST(ReportStatistics, SubtreeBufferAccessesInTheSummaryAndTheJson) {
     hw::SubtreeReport r;
     r.buffer_reads = 12, r.buffer_writes = 34, r.max_port_accesses = 5;
-    EXPECT_NE(summary_of(r).find("  primitive buffers   12 reads, 34 writes (busiest port 5)\n"), std::string::npos)
-        << summary_of(r);
+    expect_in_summary(r, "  primitive buffers   12 reads, 34 writes (busiest port 5)\n");
     EXPECT_EQ(report::subtree_json({r})[0]["buffers"],
               (nlohmann::json{{"reads", 12u}, {"writes", 34u}, {"busiest_port", 5u}}));
 }

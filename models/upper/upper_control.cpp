@@ -42,10 +42,15 @@ void UpperControl::run_job(const Node& n, JobKind kind, bool handoff, unsigned b
     for (unsigned r = 0; r < m_cfg.ram_pairs; ++r) {
         const PuDone d = in_done[r]->read();
         m_left_count[d.pu] = d.left_count;
+        // The last to finish sets the job's length: a pair whose answer waited
+        // (time moved on while reading it) finished after those read before it;
+        // one already there did not (of pairs done in the same cycle, the first).
+        if (r == 0 || m_clk.now() > last_done) {
+            critical_pair = d.pu;
+            critical_stall = d.dram_stall;
+            critical_write_stall = d.dram_write_stall;
+        }
         last_done = m_clk.now();
-        critical_pair = d.pu;  // the last to finish sets the job's length
-        critical_stall = d.dram_stall;
-        critical_write_stall = d.dram_write_stall;
     }
     const bool bins_children = !handoff && kind != JobKind::leaf;
     if (bins_children) {

@@ -9,6 +9,7 @@
 #include "split_results.h"
 #include "upper/upper_control.h"
 
+#include <algorithm>
 #include <map>
 
 using namespace bvh;
@@ -19,12 +20,12 @@ namespace {
 constexpr unsigned kLatency = 5;  // cycles from a job's arrival to its answer
 
 // The pairs' answer to one job of a node: each pair's left count (a
-// partition), the SAH pair's two results (the kinds that bin), and the DRAM
-// stalls each pair reports.
+// partition), the SAH pair's two results (the kinds that bin), the DRAM
+// stalls each pair reports, and how many cycles after kLatency each answers.
 struct Answer {
     std::vector<uint32_t> left_count;
     hw::SplitTok result[2];
-    std::vector<uint32_t> read_stall, write_stall;
+    std::vector<uint32_t> read_stall, write_stall, late;
 };
 
 struct Issued {
@@ -98,10 +99,18 @@ private:
             if (bins && a == answers.end()) ADD_FAILURE() << "no answer scripted for node " << j.job->node;
             const Answer ans = a == answers.end() ? Answer{} : a->second;
             clk.wait_cycles(kLatency);
-            for (unsigned r = 0; r < dones.size(); ++r) {
-                auto at = [r](const std::vector<uint32_t>& v) { return r < v.size() ? v[r] : 0u; };
-                const uint32_t left = j.job->kind == JobKind::partition && !j.handoff ? at(ans.left_count) : 0;
-                dones[r]->write(hw::PuDone{0, uint8_t(r), left, at(ans.read_stall), at(ans.write_stall)});
+            // The pairs answer in the order they are due, each at its cycle.
+            std::vector<unsigned> order(dones.size());
+            for (unsigned r = 0; r < order.size(); ++r) order[r] = r;
+            auto at = [](const std::vector<uint32_t>& v, unsigned r) { return r < v.size() ? v[r] : 0u; };
+            std::stable_sort(order.begin(), order.end(),
+                             [&](unsigned a, unsigned c) { return at(ans.late, a) < at(ans.late, c); });
+            uint32_t waited = 0;
+            for (unsigned r : order) {
+                clk.wait_cycles(at(ans.late, r) - waited);
+                waited = at(ans.late, r);
+                const uint32_t left = j.job->kind == JobKind::partition && !j.handoff ? at(ans.left_count, r) : 0;
+                dones[r]->write(hw::PuDone{0, uint8_t(r), left, at(ans.read_stall, r), at(ans.write_stall, r)});
             }
             if (bins)
                 for (int s = 0; s < 2; ++s) splits[s]->write(ans.result[s]);
@@ -251,10 +260,12 @@ TEST_F(UpperControlTest, OneSubtreeBuilderTakesEveryHandOffInTurn) {
 }
 
 // The pair that finishes a job last sets its length: its read stall is
-// charged to the channel it reads (side 0: RAM A), its write stall to the other.
+// charged to the channel it reads (side 0: RAM A), its write stall to the
+// other. Here pair 1 answers two cycles after pair 0.
 TEST_F(UpperControlTest, DramStallsAreChargedToTheCriticalPairsChannels) {
     Bench b("bench", config(2));
     script_twelve(b);
+    b.answers[{JobKind::partition, 0}].late = {0, 2};
     b.answers[{JobKind::partition, 0}].read_stall = {1, 3};
     b.answers[{JobKind::partition, 0}].write_stall = {0, 1};
     sc_core::sc_start();
@@ -263,7 +274,37 @@ TEST_F(UpperControlTest, DramStallsAreChargedToTheCriticalPairsChannels) {
     EXPECT_EQ(s.limited_by_channel[2], 3u);  // pair 1's RAM A
     EXPECT_EQ(s.limited_by_channel[3], 1u);  // pair 1's RAM B
     EXPECT_EQ(s.limited_by_channel[0] + s.limited_by_channel[1], 0u);
-    EXPECT_EQ(s.limited_by_upper, 6 * kLatency - 4);
+    EXPECT_EQ(s.limited_by_upper, 6 * kLatency + 2 - 4);
+}
+
+// Pair 0 answers two cycles after pair 1: pair 0 sets the job's length and its
+// stalls are the ones charged, though the control reads it first.
+TEST_F(UpperControlTest, TheLastPairToAnswerIsTheCriticalOneWhateverItsIndex) {
+    Bench b("bench", config(2));
+    script_twelve(b);
+    b.answers[{JobKind::partition, 0}].late = {2, 0};
+    b.answers[{JobKind::partition, 0}].read_stall = {3, 5};
+    b.answers[{JobKind::partition, 0}].write_stall = {1, 2};
+    sc_core::sc_start();
+    const auto& s = b.control->stats();
+    ASSERT_EQ(s.limited_by_channel.size(), 4u);
+    EXPECT_EQ(s.limited_by_channel[0], 3u);  // pair 0's RAM A
+    EXPECT_EQ(s.limited_by_channel[1], 1u);  // pair 0's RAM B
+    EXPECT_EQ(s.limited_by_channel[2] + s.limited_by_channel[3], 0u);
+    EXPECT_EQ(s.limited_by_upper, 6 * kLatency + 2 - 4);
+}
+
+// Of pairs that answer in the same cycle, the first (pair 0) is taken.
+TEST_F(UpperControlTest, OfPairsDoneInTheSameCycleTheFirstIsCritical) {
+    Bench b("bench", config(2));
+    script_twelve(b);
+    b.answers[{JobKind::partition, 0}].read_stall = {1, 3};
+    b.answers[{JobKind::partition, 0}].write_stall = {0, 1};
+    sc_core::sc_start();
+    const auto& s = b.control->stats();
+    EXPECT_EQ(s.limited_by_channel[0], 1u);
+    EXPECT_EQ(s.limited_by_channel[1] + s.limited_by_channel[2] + s.limited_by_channel[3], 0u);
+    EXPECT_EQ(s.limited_by_upper, 6 * kLatency - 1);
 }
 
 TEST_F(UpperControlTest, ARootWithinTheThresholdIsHandedOffAtOnce) {

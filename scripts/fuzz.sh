@@ -32,6 +32,8 @@ mkdir -p "$corpus" "$findings"
 cp tests/fuzz/seeds/*.gltf tests/fuzz/seeds/*.glb scenes/data/default.glb "$corpus"/
 if [ -d ../shared/scenes ]; then
   find ../shared/scenes -maxdepth 1 -name '*.glb' -size -300k -exec cp {} "$corpus"/ \;
+  # the animated ones too (the target also runs the animated loader)
+  find ../shared/scenes/animated -maxdepth 1 -name '*.glb' -size -300k -exec cp {} "$corpus"/ \; 2>/dev/null || true
 fi
 
 report() {  # a finding: save, print, fail

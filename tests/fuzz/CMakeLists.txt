@@ -1,9 +1,10 @@
 # The glTF loader's libFuzzer target, a project of its own (clang, not the
 # main build's compiler), built by scripts/fuzz.sh:
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz
-# It compiles only what the loader needs: scenes/gltf_loader.cpp,
-# scenes/printable_text.cpp and tinygltf's implementation from the Debian
-# header, so the parser is instrumented too (no SystemC, no other library).
+# It compiles only what the loaders need: scenes/gltf_loader.cpp,
+# scenes/printable_text.cpp, the glTF animation (scenes/animation/ but the
+# built-in cloth) and tinygltf's implementation from the Debian header, so the
+# parser is instrumented too (no SystemC, no other library).
 cmake_minimum_required(VERSION 3.16)
 project(bvhsim_fuzz LANGUAGES CXX)
 
@@ -26,7 +27,13 @@ add_executable(fuzz_gltf_loader
   fuzz_gltf_loader.cpp
   tinygltf_implementation.cpp
   ${_root}/scenes/gltf_loader.cpp
-  ${_root}/scenes/printable_text.cpp)
+  ${_root}/scenes/printable_text.cpp
+  ${_root}/scenes/animation/animated_scene.cpp
+  ${_root}/scenes/animation/animation_clip.cpp
+  ${_root}/scenes/animation/animation_sampler.cpp
+  ${_root}/scenes/animation/morphing.cpp
+  ${_root}/scenes/animation/node_transforms.cpp
+  ${_root}/scenes/animation/skinning.cpp)
 target_include_directories(fuzz_gltf_loader PRIVATE ${_root} ${TINYGLTF_INCLUDE_DIR})
 # Without stb (not a dependency of the project): the same definitions in every
 # translation unit, so tinygltf's classes are one definition throughout. The

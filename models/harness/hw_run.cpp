@@ -82,6 +82,7 @@ void add_upper(const BuilderComponent& b, HwReport& r) {
     r.handoffs = u.handoffs;
     r.upper_oversize_leaves = u.oversize_leaves;
     r.upper_centre_fallbacks = u.centre_fallbacks;
+    r.upper_max_stack_depth = u.max_stack_depth;
     std::copy(std::begin(u.jobs), std::end(u.jobs), r.upper_jobs);
     r.upper_idle_wait_cycles = u.idle_wait_cycles;
     r.upper_sah_wait_cycles = u.sah_wait_cycles;
@@ -117,6 +118,7 @@ void add_subtree_builders(const BuilderComponent& b, HwReport& r) {
         r.leaves += sb->control().stats().leaves;
         r.subtree_oversize_leaves += sb->control().stats().oversize_leaves;
         r.subtree_centre_fallbacks += sb->control().stats().centre_fallbacks;
+        r.subtree_max_stack_depth = std::max<uint64_t>(r.subtree_max_stack_depth, sb->control().stats().max_stack_depth);
         r.nodes += sb->control().stats().inner_nodes + sb->control().stats().leaves;
         for (const auto& x : sb->partitioning_units()) pus.busy_cycles += x->stats().busy_cycles, ++pus.instances;
         for (const auto& x : sb->binning_units()) bins.busy_cycles += x->stats().busy_cycles, ++bins.instances;

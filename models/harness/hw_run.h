@@ -66,6 +66,10 @@ struct HwReport {
     uint64_t upper_jobs[kJobKinds] = {};  // by JobKind; hand-offs are `handoffs`
     uint64_t upper_idle_wait_cycles = 0, upper_sah_wait_cycles = 0, upper_dram_stall_cycles = 0;
     uint64_t upper_finish_cycle = 0;
+    // The deepest the upper control's stack and any subtree builder thread's
+    // wide stack grew (against upper.stack_depth and subtree.stack_depth: what
+    // the stacks' RAM must hold for this scene).
+    uint64_t upper_max_stack_depth = 0, subtree_max_stack_depth = 0;
     // Phases: the upper levels until the first hand-off, the parallel phase
     // until the last hand-off is streamed, the tail; and the limiters.
     uint64_t phase_upper_cycles = 0, phase_parallel_cycles = 0, phase_tail_cycles = 0;

@@ -127,7 +127,7 @@ void print_dram(std::ostream& out, const hw::HwReport& r) {
 
 void print_upper(std::ostream& out, const hw::HwReport& r) {
     print_counts(row(out, "upper builder"), r, kUpperWork)
-        << "; activity " << std::setprecision(1) << 100.0 * r.upper_pu_activity << " %; stalls: ";
+        << "; deepest stack " << r.upper_max_stack_depth << " of " << r.config.stack_depth << "; activity " << std::setprecision(1) << 100.0 * r.upper_pu_activity << " %; stalls: ";
     print_counts(out, r, kUpperStalls) << '\n';
     const auto pct = [&r](uint64_t c) { return r.cycles ? 100.0 * double(c) / double(r.cycles) : 0.0; };
     row(out, "phases") << "upper levels " << r.phase_upper_cycles << " cycles (" << std::setprecision(1)
@@ -147,7 +147,7 @@ void print_subtree_builders(std::ostream& out, const hw::HwReport& r) {
         out << (k ? ", " : "") << "#" << k << " " << r.subtrees_per_builder[k] << " subtrees (busy " << std::setprecision(1)
             << (r.cycles ? 100.0 * r.subtree_busy_cycles[k] / r.cycles : 0.0) << " %)";
     if (r.subtree_oversize_leaves) out << "; " << r.subtree_oversize_leaves << " oversize leaves";
-    out << '\n';
+    out << "; deepest stack " << r.subtree_max_stack_depth << " of " << r.config.subtree.stack_depth << '\n';
     print_unit_activity(row(out, "unit activity"), r.subtree_units);
     out << " (subtree builders)\n";
     row(out, "activity (4.6.3)");
@@ -192,6 +192,7 @@ nlohmann::json upper_json(const hw::HwReport& r) {
     nlohmann::json j = counts_json(r, kUpperWork);
     add_counts(j, r, kUpperStalls);
     j["centre_fallbacks"] = r.upper_centre_fallbacks;
+    j["max_stack_depth"] = r.upper_max_stack_depth;
     j["activity"] = r.upper_pu_activity;
     j["finish_cycle"] = r.upper_finish_cycle;
     return j;
@@ -211,7 +212,8 @@ nlohmann::json subtree_builders_json(const hw::HwReport& r) {
     nlohmann::json j = {{"subtrees", r.subtrees_per_builder},
                         {"busy_cycles", r.subtree_busy_cycles},
                         {"oversize_leaves", r.subtree_oversize_leaves},
-                        {"centre_fallbacks", r.subtree_centre_fallbacks}};
+                        {"centre_fallbacks", r.subtree_centre_fallbacks},
+                        {"max_stack_depth", r.subtree_max_stack_depth}};
     for (unsigned k = 0; k < cost::kFpClasses; ++k)
         j["fp_class_activity"][cost::to_string(cost::FpClass(k))] = r.fp_class_activity[k];
     j["buffer_port_activity"] = {{"reads", r.buffer_read_activity},

@@ -14,8 +14,8 @@ namespace {
 // (the builder may change it: it elaborates fewer subtree builders than asked
 // for a small scene).
 static_assert(std::is_trivially_copyable_v<hw::HwConfig>, "HwConfig is sent as bytes");
-// 640 since upper_jobs counts the four JobKinds (a hand-off is `handoffs`).
-static_assert(sizeof(hw::HwReport) - sizeof(hw::HwConfig) == 640,
+// 656 since the stacks' deepest (640 since upper_jobs counts the four JobKinds (a hand-off is `handoffs`).
+static_assert(sizeof(hw::HwReport) - sizeof(hw::HwConfig) == 656,
               "HwReport changed: add the new field to report_fields() in level_codec.cpp, then update this size");
 
 template <class Io, class Report>
@@ -24,6 +24,7 @@ void report_fields(Io& io, Report& r) {
     io(r.initiators), io(r.bytes_read), io(r.bytes_written), io(r.scene_bytes), io(r.footprint_bytes), io(r.tree_bytes);
     io(r.upper_inner_nodes), io(r.handoffs), io(r.upper_oversize_leaves), io(r.upper_centre_fallbacks), io(r.upper_jobs);
     io(r.upper_idle_wait_cycles), io(r.upper_sah_wait_cycles), io(r.upper_dram_stall_cycles), io(r.upper_finish_cycle);
+    io(r.upper_max_stack_depth), io(r.subtree_max_stack_depth);
     io(r.phase_upper_cycles), io(r.phase_parallel_cycles), io(r.phase_tail_cycles), io(r.limiters);
     io(r.upper_pu_activity), io(r.fp_class_activity), io(r.buffer_read_activity), io(r.buffer_write_activity);
     io(r.busiest_buffer_port_activity), io(r.subtrees_per_builder), io(r.subtree_busy_cycles);

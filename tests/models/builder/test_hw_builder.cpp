@@ -379,6 +379,24 @@ TEST(HwErrors, AFullUpperStackStopsTheBuildByName) {
     EXPECT_NE(e.find("depth of 1 nodes (upper.stack_depth)"), std::string::npos) << e;
 }
 
+// The report's deepest stacks are the controls' own: the upper stack needs as
+// many elements as the upper levels are deep, so a stack of exactly that depth
+// holds the build and one less stops it.
+TEST(HwStacks, DeepestStacksReportedAreWhatTheBuildNeeds) {
+    test::expect_sc_reports("bvh/upper_control");
+    const auto prims = prims_of("random-soup");
+    hw::HwConfig c = config(2, 2, hw::Fidelity::transaction);
+    c.handoff_threshold = 256;
+    const hw::HwReport r = hw::run_hw(prims, c).report;
+    EXPECT_GT(r.upper_max_stack_depth, 1u);
+    EXPECT_GT(r.subtree_max_stack_depth, 1u);
+    EXPECT_LE(r.subtree_max_stack_depth, c.subtree.stack_depth);
+    c.stack_depth = unsigned(r.upper_max_stack_depth);
+    EXPECT_EQ(error_of(prims, c), "");
+    c.stack_depth = unsigned(r.upper_max_stack_depth) - 1;
+    EXPECT_NE(error_of(prims, c).find("upper.control: the stack is full"), std::string::npos);
+}
+
 TEST(HwElaboration, OnlyWhatTheSceneNeeds) {
     const auto small = prims_of("few-prims");
     const hw::HwReport r = hw::run_hw(small, config(4, 2, hw::Fidelity::transaction)).report;

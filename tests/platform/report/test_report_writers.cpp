@@ -238,8 +238,26 @@ TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
                                                                  {"idle_wait_cycles", 30u},
                                                                  {"sah_wait_cycles", 40u},
                                                                  {"dram_stall_cycles", 50u},
+                                                                 {"max_stack_depth", 0u},
                                                                  {"activity", 0.0},
                                                                  {"finish_cycle", 0u}}));
+}
+
+// How deep the stacks grew, against the depth configured, in the summary's
+// upper and subtree builder rows and in the JSON.
+TEST(ReportStatistics, DeepestStacksInTheSummaryAndTheJson) {
+    hw::HwReport r;
+    r.config.stack_depth = 40;
+    r.config.subtree.stack_depth = 50;
+    r.upper_max_stack_depth = 7;
+    r.subtree_max_stack_depth = 11;
+    r.subtrees_per_builder = {3};
+    r.subtree_busy_cycles = {0};
+    expect_in_summary(r, " oversize leaves; deepest stack 7 of 40; activity");
+    expect_in_summary(r, "#0 3 subtrees (busy 0.0 %); deepest stack 11 of 50\n");
+    const nlohmann::json j = report::hw_json({r})[0];
+    EXPECT_EQ(j["upper"]["max_stack_depth"], 7u);
+    EXPECT_EQ(j["subtree_builders"]["max_stack_depth"], 11u);
 }
 
 // The traversal block is written from one table of the report's figures: each

@@ -39,6 +39,8 @@ std::vector<std::string> Instantiation::problems() const {
     range("buffer_capacity", buffer_capacity, 1, ~0u);
     range("subtree_builders", subtree_builders, 1, 16);
     range("ram_pairs", ram_pairs, 1, 16);  // HwConfig::kMaxRamPairs
+    range("stack_depth", stack_depth, 1, 1u << 24);              // run_config's bounds
+    range("upper_stack_depth", upper_stack_depth, 1, 1u << 24);
     return out;
 }
 
@@ -79,8 +81,10 @@ FpCores sah_calculator_cores(unsigned blocks) { return fp_cores(9, 9, 12, 0, 36u
 //    lower and upper address registers is the thread contexts with their wide
 //    stacks (§3.2.1, §3.2.3: ranges per buffer, split, stack and pointer,
 //    axis, AABB). Assumption: the 80 KB are those, so they scale with T:
-//    10 KB per thread per partitioning unit. (The wide stack's ranges are
-//    per buffer pair, so the total grows with P through the unit count.)
+//    10 KB per thread per partitioning unit, and with the stack's depth
+//    (10 KB holds kStackDepthOf10KB elements and the context). (The wide
+//    stack's ranges are per buffer pair, so the total grows with P through
+//    the unit count.)
 //  - Binning set: pipeline registers and the child bounds it multiplexes in
 //    (§3.2.2). Assumption: independent of the parameters.
 //  - SAH calculator: a buffer/accumulator is B bins of a 24-byte AABB and a
@@ -89,7 +93,10 @@ FpCores sah_calculator_cores(unsigned blocks) { return fp_cores(9, 9, 12, 0, 36u
 //    vectors, the evaluators' sweep state) scales with the bins: 88 bytes per
 //    bin per axis. 3B(26P + 88) = 9216 at P = 4, B = 16.
 constexpr uint64_t kKB = 1024;
-uint64_t partitioning_unit_register_bytes(unsigned threads) { return 10 * kKB * threads; }
+uint64_t partitioning_unit_register_bytes(unsigned threads, unsigned stack_depth) {
+    const uint64_t elements = uint64_t(stack_depth) + 1, of_10kb = kStackDepthOf10KB + 1;
+    return (10 * kKB * threads * elements + of_10kb - 1) / of_10kb;
+}
 uint64_t binning_set_register_bytes() { return 4 * kKB; }
 uint64_t sah_calculator_register_bytes(unsigned blocks, unsigned bins) { return 3ull * bins * (26ull * blocks + 88); }
 uint64_t primitive_buffer_bytes(unsigned capacity) { return uint64_t(capacity) * kPrimitiveWordBytes; }
@@ -119,7 +126,7 @@ BuilderResources subtree_builder_resources(const Instantiation& in) {
     check(in);
     const unsigned p = in.partitioning_units;
     BuilderResources r;
-    r.units.push_back({"partitioning_unit", p, partitioning_unit_cores(), partitioning_unit_register_bytes(in.threads)});
+    r.units.push_back({"partitioning_unit", p, partitioning_unit_cores(), partitioning_unit_register_bytes(in.threads, in.stack_depth)});
     r.units.push_back({"binning_units", p, binning_set_cores(), binning_set_register_bytes()});
     r.units.push_back({"sah_calculator", 2 * in.threads, sah_calculator_cores(p), sah_calculator_register_bytes(p, in.bins)});
     r.buffers = 2 * p;
@@ -129,14 +136,15 @@ BuilderResources subtree_builder_resources(const Instantiation& in) {
 
 // The paper's "about another 5mm2" for R = 2 by "a similar analysis": the same
 // units, "only modified slightly" (§3.2.4), one thread context (T = 1 for the
-// partitioning units' registers), one SAH pair over R blocks. Its read-ahead
+// partitioning units' registers, its stack the upper builder's), one SAH pair
+// over R blocks. Its read-ahead
 // and write-combining buffers are left out (a few bursts: 1.5 KB at the
 // standard read-ahead, within the rounding of the register estimate).
 BuilderResources upper_builder_resources(const Instantiation& in) {
     check(in);
     const unsigned r = in.ram_pairs;
     BuilderResources b;
-    b.units.push_back({"partitioning_unit", r, partitioning_unit_cores(), partitioning_unit_register_bytes(1)});
+    b.units.push_back({"partitioning_unit", r, partitioning_unit_cores(), partitioning_unit_register_bytes(1, in.upper_stack_depth)});
     b.units.push_back({"binning_units", r, binning_set_cores(), binning_set_register_bytes()});
     b.units.push_back({"sah_calculator", 2, sah_calculator_cores(r), sah_calculator_register_bytes(r, in.bins)});
     return b;

@@ -27,6 +27,11 @@ struct FpCores {
 };
 FpCores fp_cores(uint64_t add, uint64_t sub, uint64_t mul, uint64_t inv, uint64_t cmp);
 
+// The stack depth Table 3's 10 KB of thread registers per partitioning unit
+// hold beside the context (subtree/subtree_config.h derives it: 462 elements of
+// 707 bits and one element's worth of context in 40 KB per thread at P = 4).
+constexpr unsigned kStackDepthOf10KB = 462;
+
 // What the area depends on; defaults are the standard instantiation (§4).
 struct Instantiation {
     unsigned partitioning_units = 4;  // P
@@ -35,6 +40,10 @@ struct Instantiation {
     unsigned buffer_capacity = 2048;  // primitives per buffer
     unsigned subtree_builders = 2;    // S
     unsigned ram_pairs = 2;           // R (the upper builder's partitioning units)
+    // Elements of a subtree builder thread's wide stack and of the upper
+    // builder's stack (subtree.stack_depth, upper.stack_depth): the thread
+    // registers hold them, so they scale the partitioning units' registers.
+    unsigned stack_depth = kStackDepthOf10KB, upper_stack_depth = kStackDepthOf10KB;
     std::vector<std::string> problems() const;  // each naming the parameter
 };
 
@@ -43,7 +52,9 @@ struct Instantiation {
 FpCores partitioning_unit_cores();
 FpCores binning_set_cores();
 FpCores sah_calculator_cores(unsigned blocks);  // blocks: partitioning units it listens to
-uint64_t partitioning_unit_register_bytes(unsigned threads);
+// 10 KB per thread at a stack of kStackDepthOf10KB elements, in proportion to
+// the stack and its context (stack_depth + 1) otherwise, rounded up.
+uint64_t partitioning_unit_register_bytes(unsigned threads, unsigned stack_depth = kStackDepthOf10KB);
 uint64_t binning_set_register_bytes();
 uint64_t sah_calculator_register_bytes(unsigned blocks, unsigned bins);
 // One primitive buffer: capacity x 27-byte words (§4: a 216-bit word, an AABB and an ID).

@@ -14,6 +14,8 @@ cost::Instantiation cost_instantiation(const HwConfig& cfg) {
     in.buffer_capacity = cfg.subtree.buffer_capacity;
     in.subtree_builders = cfg.subtree_builders;
     in.ram_pairs = cfg.ram_pairs;
+    in.stack_depth = cfg.subtree.stack_depth;
+    in.upper_stack_depth = cfg.stack_depth;
     return in;
 }
 

@@ -8,6 +8,7 @@
 #include "memory/tree_layout.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
+#include "harness/cost_counts.h"
 #include "harness/hw_run.h"
 #include "memory/transaction_record.h"
 
@@ -395,6 +396,18 @@ TEST(HwStacks, DeepestStacksReportedAreWhatTheBuildNeeds) {
     EXPECT_EQ(error_of(prims, c), "");
     c.stack_depth = unsigned(r.upper_max_stack_depth) - 1;
     EXPECT_NE(error_of(prims, c).find("upper.control: the stack is full"), std::string::npos);
+}
+
+// The area model prices the stacks the builder is configured with, and its
+// thread registers were sized for the default depth.
+TEST(HwCostCounts, AreaModelTakesTheConfiguredStackDepths) {
+    hw::HwConfig c;
+    EXPECT_EQ(hw::cost_instantiation(c).stack_depth, cost::kStackDepthOf10KB);
+    EXPECT_EQ(hw::cost_instantiation(c).upper_stack_depth, cost::kStackDepthOf10KB);
+    c.subtree.stack_depth = 40;
+    c.stack_depth = 12;
+    EXPECT_EQ(hw::cost_instantiation(c).stack_depth, 40u);
+    EXPECT_EQ(hw::cost_instantiation(c).upper_stack_depth, 12u);
 }
 
 TEST(HwElaboration, OnlyWhatTheSceneNeeds) {

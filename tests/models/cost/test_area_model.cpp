@@ -109,6 +109,30 @@ TEST(AreaModel, DoublingTDoublesTheSahCalculatorsAndThreadState) {
     EXPECT_EQ(b.total_cores()[FpClass::cmp], 2 * a.total_cores()[FpClass::cmp]);
 }
 
+// The thread registers hold the wide stack: 10 KB per thread at the depth they
+// were sized for, in proportion to the elements (depth + 1 with the context)
+// at any other, rounded up; the upper builder's by its own stack.
+TEST(AreaModel, ThreadRegistersFollowTheStackDepth) {
+    EXPECT_EQ(partitioning_unit_register_bytes(8), 8 * 10240u);
+    EXPECT_EQ(partitioning_unit_register_bytes(8, kStackDepthOf10KB), 8 * 10240u);
+    EXPECT_EQ(partitioning_unit_register_bytes(1, 2 * kStackDepthOf10KB + 1), 2 * 10240u);
+    EXPECT_EQ(partitioning_unit_register_bytes(1, 40), (41 * 10240u + 462) / 463);  // 907 bytes
+    Instantiation in;
+    const AreaBreakdown standard = area_of(subtree_builder_resources(in));
+    const InstantiationArea whole = instantiation_area(in);
+    in.stack_depth = 40;
+    const AreaBreakdown shallow = area_of(subtree_builder_resources(in));
+    EXPECT_LT(shallow.registers_mm2, standard.registers_mm2);
+    EXPECT_DOUBLE_EQ(shallow.fp_total_mm2, standard.fp_total_mm2);
+    EXPECT_DOUBLE_EQ(shallow.buffers_mm2, standard.buffers_mm2);
+    EXPECT_EQ(unit(upper_builder_resources(in), "partitioning_unit").register_bytes_each, 10240u);
+    in.upper_stack_depth = 40;
+    EXPECT_EQ(unit(upper_builder_resources(in), "partitioning_unit").register_bytes_each, 907u);
+    EXPECT_LT(instantiation_area(in).total_mm2, whole.total_mm2);
+    in.stack_depth = 0;
+    EXPECT_THROW(subtree_builder_resources(in), std::invalid_argument);
+}
+
 TEST(AreaModel, BuffersLinearInBitsAndBinsOnlyInRegisters) {
     Instantiation in;
     const AreaBreakdown a = area_of(subtree_builder_resources(in));

@@ -285,7 +285,9 @@ TEST_F(MainControlTest, SpawnsAThreadThenPushesOntoTheWideStack) {
 }
 
 // Every cycle from ControlTiming: the sequencer books each operation and a job
-// leaves once it is free; the stub answers L cycles after a job arrives.
+// leaves once it is free; the stub answers L cycles after a job arrives. (A context
+// load, a stack push and a pop each move one stack element, so their costs
+// are equal: this checks how many transfers each step books, not which kind.)
 TEST_F(MainControlTest, ChargesTheControlTimingOfEveryOperation) {
     Bench b("bench", config(2, 2));
     script_ten(b);

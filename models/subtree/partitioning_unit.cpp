@@ -9,7 +9,11 @@ PartitioningUnit::PartitioningUnit(const sc_core::sc_module_name& name, unsigned
                                    BufferPair& buffers)
     : sc_core::sc_module(name), m_index(index), m_cfg(cfg), m_clk(clk), m_buf(buffers) {
     SC_HAS_PROCESS(PartitioningUnit);
-    SC_THREAD(run);
+    if (m_cfg.fidelity == Fidelity::detailed) {
+        SC_THREAD(run);
+    } else {
+        SC_METHOD(step);  // starts at once and waits for the first job, as the thread would
+    }
 }
 
 void PartitioningUnit::work(uint64_t cycles) {
@@ -19,6 +23,104 @@ void PartitioningUnit::work(uint64_t cycles) {
 
 void PartitioningUnit::send(const PrimTok& t) {
     for (auto& out : out_prims) out->write(t);
+}
+
+void PartitioningUnit::step() {
+    // Each case is one stretch of the thread's loop in run(); a wait ends the
+    // activation with next_trigger and the next one resumes at the next case.
+    for (;;) {
+        switch (m_step) {
+            case Step::idle: {
+                if (!in_job->nb_read(m_job)) {
+                    sc_core::next_trigger(in_job->data_written_event());
+                    return;
+                }
+                if (m_stats.jobs) m_stats.wait_cycles += m_clk.now() - m_idle_from;
+                ++m_stats.jobs;
+                m_stats.switch_cycles += m_cfg.thread_switch_cycles;
+                m_step = Step::switching;
+                if (m_cfg.thread_switch_cycles) {
+                    sc_core::next_trigger(m_clk.cycles(m_cfg.thread_switch_cycles));
+                    return;
+                }
+                break;
+            }
+            case Step::switching: {
+                const ThreadJob& job = *m_job.job;
+                const uint32_t lo = job.lo[m_index], n = job.hi[m_index] - lo;
+                m_done = PuDone{m_job.thread, static_cast<uint8_t>(m_index), 0};
+                uint64_t cycles = 0;
+                switch (job.kind) {
+                    case JobKind::setup:
+                    case JobKind::rebin:
+                        cycles = stream(m_job, job.side, lo, n);
+                        m_done.left_count = n;
+                        break;
+                    case JobKind::partition:
+                        cycles = partition(m_job, &m_done.left_count);
+                        break;
+                    case JobKind::leaf:
+                        m_stats.ids_written += n;
+                        m_ids_from = m_clk.now();
+                        m_ids_next = 0;
+                        m_step = Step::ids;
+                        continue;
+                }
+                m_stats.busy_cycles += cycles;
+                m_step = Step::finishing;
+                if (cycles) {
+                    sc_core::next_trigger(m_clk.cycles(cycles));
+                    return;
+                }
+                break;
+            }
+            case Step::ids: {
+                if (!write_ids_step()) return;  // waiting for room in the ID FIFO
+                const ThreadJob& job = *m_job.job;
+                const uint32_t n = job.hi[m_index] - job.lo[m_index];
+                // The one-ID-per-cycle work overlaps the waits for a full output
+                // FIFO, as at the detailed level, so the unit is done n cycles
+                // after it began or when its last token got in, whichever is
+                // later; not both one after the other (a 4096-primitive leaf took
+                // 12 % too long).
+                m_stats.busy_cycles += n;
+                m_step = Step::finishing;
+                if (m_ids_from + n > m_clk.now()) {
+                    sc_core::next_trigger(m_clk.cycles(m_ids_from + n - m_clk.now()));
+                    return;
+                }
+                break;
+            }
+            case Step::finishing: {
+                if (!out_done->nb_write(m_done)) {
+                    sc_core::next_trigger(out_done->data_read_event());
+                    return;
+                }
+                m_idle_from = m_clk.now();
+                m_step = Step::idle;
+                break;
+            }
+        }
+    }
+}
+
+bool PartitioningUnit::write_ids_step() {
+    const ThreadJob& job = *m_job.job;
+    const uint32_t lo = job.lo[m_index], n = job.hi[m_index] - lo;
+    for (; m_ids_next < n; m_ids_next += IdTok::kIds) {
+        // A token read from the buffer once, kept while the FIFO is full.
+        if (!m_ids_held) {
+            m_ids_tok = IdTok{job.node, std::min(IdTok::kIds, n - m_ids_next), {}, job.subtree};
+            for (uint32_t k = 0; k < m_ids_tok.count; ++k)
+                m_ids_tok.ids[k] = m_buf.read(job.side, lo + m_ids_next + k).id;
+        }
+        m_ids_held = !out_ids->nb_write(m_ids_tok);
+        if (m_ids_held) {
+            sc_core::next_trigger(out_ids->data_read_event());
+            return false;
+        }
+    }
+    return true;
 }
 
 void PartitioningUnit::run() {
@@ -42,7 +144,7 @@ void PartitioningUnit::run() {
                 done.left_count = n;
                 break;
             case JobKind::partition:
-                done.left_count = partition(j);
+                partition(j, &done.left_count);
                 break;
             case JobKind::leaf:
                 write_ids(j);
@@ -52,7 +154,7 @@ void PartitioningUnit::run() {
     }
 }
 
-void PartitioningUnit::stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n) {
+uint64_t PartitioningUnit::stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n) {
     const uint32_t cap = m_buf.capacity();
     m_stats.prims_binned_only += n;
     if (m_cfg.fidelity == Fidelity::detailed) {
@@ -62,14 +164,14 @@ void PartitioningUnit::stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_
             work(1);
         }
         send(PrimTok{j.thread, true, {}, j.job});
-    } else {
-        const core::PrimRef* p = m_buf.read_run(side, lo, n);
-        send(PrimTok{j.thread, true, {{p, n, side * cap + lo}, {}}, j.job});
-        work(n);
+        return 0;
     }
+    const core::PrimRef* p = m_buf.read_run(side, lo, n);
+    send(PrimTok{j.thread, true, {{p, n, side * cap + lo}, {}}, j.job});
+    return n;
 }
 
-uint32_t PartitioningUnit::partition(const PuJob& j) {
+uint64_t PartitioningUnit::partition(const PuJob& j, uint32_t* left_count) {
     const ThreadJob& job = *j.job;
     const unsigned src = job.side, dst = 1 - job.side, bins = m_cfg.build.bins;
     const uint32_t cap = m_buf.capacity();
@@ -88,40 +190,29 @@ uint32_t PartitioningUnit::partition(const PuJob& j) {
             work(1);
         }
         send(PrimTok{j.thread, true, {}, j.job});
-    } else {
-        const core::PrimRef* in = m_buf.read_run(src, lo, hi - lo);
-        core::PrimRef* out = m_buf.write_run(dst, lo, hi - lo);
-        for (uint32_t i = 0; i < hi - lo; ++i) {
-            const bool left = job.split.goes_left(in[i], bins);
-            out[(left ? lower++ : --upper) - lo] = in[i];
-        }
-        send(PrimTok{j.thread, true, {{lower > lo ? m_buf.at(dst, lo) : nullptr, lower - lo, dst * cap + lo},
-                                      {hi > upper ? m_buf.at(dst, upper) : nullptr, hi - upper, dst * cap + upper}},
-                     j.job});
-        work(hi - lo);
+        *left_count = lower - lo;
+        return 0;
     }
-    return lower - lo;
+    const core::PrimRef* in = m_buf.read_run(src, lo, hi - lo);
+    core::PrimRef* out = m_buf.write_run(dst, lo, hi - lo);
+    for (uint32_t i = 0; i < hi - lo; ++i) {
+        const bool left = job.split.goes_left(in[i], bins);
+        out[(left ? lower++ : --upper) - lo] = in[i];
+    }
+    send(PrimTok{j.thread, true, {{lower > lo ? m_buf.at(dst, lo) : nullptr, lower - lo, dst * cap + lo},
+                                  {hi > upper ? m_buf.at(dst, upper) : nullptr, hi - upper, dst * cap + upper}},
+                 j.job});
+    *left_count = lower - lo;
+    return hi - lo;
 }
 
 void PartitioningUnit::write_ids(const PuJob& j) {
     const ThreadJob& job = *j.job;
     const uint32_t lo = job.lo[m_index], n = job.hi[m_index] - lo;
     m_stats.ids_written += n;
-    const uint32_t per_token = m_cfg.fidelity == Fidelity::detailed ? 1 : IdTok::kIds;
-    const uint64_t from = m_clk.now();
-    for (uint32_t i = 0; i < n; i += per_token) {
-        IdTok t{job.node, std::min(per_token, n - i), {}, job.subtree};
-        for (uint32_t k = 0; k < t.count; ++k) t.ids[k] = m_buf.read(job.side, lo + i + k).id;
-        out_ids->write(t);
-        if (m_cfg.fidelity == Fidelity::detailed) work(1);
-    }
-    // Transaction level: the one-ID-per-cycle work overlaps the waits for a
-    // full output FIFO, as at the detailed level, so the unit is done n cycles
-    // after it began or when its last token got in, whichever is later; not
-    // both one after the other (a 4096-primitive leaf took 12 % too long).
-    if (m_cfg.fidelity == Fidelity::transaction) {
-        m_stats.busy_cycles += n;
-        m_clk.wait_until(from + n);
+    for (uint32_t i = 0; i < n; ++i) {
+        out_ids->write(IdTok{job.node, 1, {m_buf.read(job.side, lo + i).id}, job.subtree});
+        work(1);
     }
 }
 

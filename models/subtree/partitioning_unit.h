@@ -3,6 +3,12 @@
 // the opposite buffer through a lower and an upper address register, feeding
 // every primitive to its three binning units on the way. For a leaf it writes the
 // primitive IDs to its output FIFO instead. One primitive per cycle.
+//
+// At the detailed level an SC_THREAD streams one primitive per cycle. At the
+// transaction level a job is one token per binning unit, so the unit is an
+// SC_METHOD stepping through the same waits with next_trigger (job arrival,
+// thread switch, the job's cycles, a full ID FIFO): the same cycles without a
+// thread's context switch at each of them.
 #pragma once
 
 #include "sim/clock_domain.h"
@@ -34,10 +40,18 @@ public:
     const Stats& stats() const { return m_stats; }
 
 private:
-    void run();
-    void stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n);  // setup / rebin
-    uint32_t partition(const PuJob& j);                                   // returns the left count
-    void write_ids(const PuJob& j);
+    // Where the transaction-level method is in its job (the thread's waits).
+    enum class Step : uint8_t { idle, switching, ids, finishing };
+
+    void run();   // the detailed-level thread
+    void step();  // the transaction-level method
+    // Setup / rebin and partition: the detailed level streams the primitives
+    // one per cycle and returns 0; the transaction level sends each binning
+    // unit one token and returns the cycles the job still takes.
+    uint64_t stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n);
+    uint64_t partition(const PuJob& j, uint32_t* left_count);
+    void write_ids(const PuJob& j);  // detailed level: one ID per cycle
+    bool write_ids_step();           // transaction level: true once every ID is in the FIFO
     void send(const PrimTok& t);
     void work(uint64_t cycles);
 
@@ -46,6 +60,14 @@ private:
     const sim::ClockDomain& m_clk;
     BufferPair& m_buf;
     Stats m_stats;
+    // Transaction-level method state: the job in progress and its done token.
+    Step m_step = Step::idle;
+    PuJob m_job;
+    PuDone m_done;
+    uint64_t m_idle_from = 0, m_ids_from = 0;
+    uint32_t m_ids_next = 0;  // next ID of a leaf job to write
+    IdTok m_ids_tok;          // its token, held while the ID FIFO is full
+    bool m_ids_held = false;
 };
 
 }  // namespace bvh::hw

@@ -23,19 +23,6 @@ SahScale SahScale::of(const Aabb& node_box) {
     return s;
 }
 
-float SahScale::measure(const Aabb& box) const {
-    const glm::vec3 n = box.half_extent() * scale;
-    if (perimeter) return n.x + n.y + n.z;
-    return n.x * n.y + n.y * n.z + n.z * n.x;
-}
-
-float sah_cost(const BuildParams& p, const SahScale& node, const Aabb& left, uint32_t n_left,
-               const Aabb& right, uint32_t n_right) {
-    const float weighted = node.measure(left) * static_cast<float>(n_left) +
-                           node.measure(right) * static_cast<float>(n_right);
-    return p.k_t + p.k_i * (weighted * node.inv_measure);
-}
-
 double surface_area(const Aabb& box) {
     const double x = double(box.hi.x) - double(box.lo.x);
     const double y = double(box.hi.y) - double(box.lo.y);

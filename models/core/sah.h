@@ -24,11 +24,22 @@ struct SahScale {
     float inv_measure = 0.0f;  // 1 / measure(node); 0 when the node is a point
     static SahScale of(const Aabb& node_box);
     // Area (or half perimeter) of a box inside the node, normalised.
-    float measure(const Aabb& box) const;
+    float measure(const Aabb& box) const {
+        const glm::vec3 n = box.half_extent() * scale;
+        if (perimeter) return n.x + n.y + n.z;
+        return n.x * n.y + n.y * n.z + n.z * n.x;
+    }
 };
 
-float sah_cost(const BuildParams& p, const SahScale& node, const Aabb& left, uint32_t n_left,
-               const Aabb& right, uint32_t n_right);
+// Inline: best_split evaluates it 3 (B - 1) times per node, in both the
+// reference builder and the SAH calculators (a call each cost as much as the
+// arithmetic).
+inline float sah_cost(const BuildParams& p, const SahScale& node, const Aabb& left, uint32_t n_left,
+                      const Aabb& right, uint32_t n_right) {
+    const float weighted = node.measure(left) * static_cast<float>(n_left) +
+                           node.measure(right) * static_cast<float>(n_right);
+    return p.k_t + p.k_i * (weighted * node.inv_measure);
+}
 
 // Surface area in double, for reports (tree cost); never used for a decision.
 double surface_area(const Aabb& box);

@@ -31,7 +31,7 @@ uint64_t BinningUnit::bin(const PrimTok& t) {
         }
     }
     // A run starts when it arrives or when the unit is through with the last one.
-    uint64_t end = std::max(m_clk.now(), m_busy_until);
+    uint64_t end = std::max(t.at ? t.at : m_clk.now(), m_busy_until);
     if (const uint32_t n = t.count()) {
         m_stats.prims += n;
         m_stats.busy_cycles += n;

@@ -37,39 +37,37 @@ void PartitioningUnit::step() {
                 }
                 if (m_stats.jobs) m_stats.wait_cycles += m_clk.now() - m_idle_from;
                 ++m_stats.jobs;
-                m_stats.switch_cycles += m_cfg.thread_switch_cycles;
-                m_step = Step::switching;
-                if (m_cfg.thread_switch_cycles) {
-                    sc_core::next_trigger(m_clk.cycles(m_cfg.thread_switch_cycles));
-                    return;
-                }
-                break;
-            }
-            case Step::switching: {
+                const unsigned sw = m_cfg.thread_switch_cycles;
+                m_stats.switch_cycles += sw;
                 const ThreadJob& job = *m_job.job;
                 const uint32_t lo = job.lo[m_index], n = job.hi[m_index] - lo;
                 m_done = PuDone{m_job.thread, static_cast<uint8_t>(m_index), 0};
-                uint64_t cycles = 0;
-                switch (job.kind) {
-                    case JobKind::setup:
-                    case JobKind::rebin:
-                        cycles = stream(m_job, job.side, lo, n);
-                        m_done.left_count = n;
-                        break;
-                    case JobKind::partition:
-                        cycles = partition(m_job, &m_done.left_count);
-                        break;
-                    case JobKind::leaf:
-                        m_stats.ids_written += n;
-                        m_ids_from = m_clk.now();
-                        m_ids_next = 0;
-                        m_step = Step::ids;
-                        continue;
+                if (job.kind == JobKind::leaf) {
+                    // The IDs go into a FIFO the tree writer reads: they leave
+                    // after the switch, so the method waits it out first.
+                    m_stats.ids_written += n;
+                    m_ids_next = 0;
+                    m_step = Step::ids;
+                    if (sw) {
+                        m_ids_from = m_clk.now() + sw;
+                        sc_core::next_trigger(m_clk.cycles(sw));
+                        return;
+                    }
+                    m_ids_from = m_clk.now();
+                    break;
                 }
+                // Setup, rebin, partition: the buffer pair is this unit's alone
+                // and the binning units take a run stamped with the cycle it
+                // enters them, so the job is done now as it would be after the
+                // switch, and one wait covers the switch and the job.
+                const uint64_t at = m_clk.now() + sw;
+                const uint64_t cycles = job.kind == JobKind::partition ? partition(m_job, &m_done.left_count, at)
+                                                                       : stream(m_job, job.side, lo, n, at);
+                if (job.kind != JobKind::partition) m_done.left_count = n;
                 m_stats.busy_cycles += cycles;
                 m_step = Step::finishing;
-                if (cycles) {
-                    sc_core::next_trigger(m_clk.cycles(cycles));
+                if (sw + cycles) {
+                    sc_core::next_trigger(m_clk.cycles(sw + cycles));
                     return;
                 }
                 break;
@@ -140,11 +138,11 @@ void PartitioningUnit::run() {
         switch (job.kind) {
             case JobKind::setup:
             case JobKind::rebin:
-                stream(j, job.side, lo, n);
+                stream(j, job.side, lo, n, 0);
                 done.left_count = n;
                 break;
             case JobKind::partition:
-                partition(j, &done.left_count);
+                partition(j, &done.left_count, 0);
                 break;
             case JobKind::leaf:
                 write_ids(j);
@@ -154,7 +152,7 @@ void PartitioningUnit::run() {
     }
 }
 
-uint64_t PartitioningUnit::stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n) {
+uint64_t PartitioningUnit::stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n, uint64_t at) {
     const uint32_t cap = m_buf.capacity();
     m_stats.prims_binned_only += n;
     if (m_cfg.fidelity == Fidelity::detailed) {
@@ -167,11 +165,11 @@ uint64_t PartitioningUnit::stream(const PuJob& j, uint8_t side, uint32_t lo, uin
         return 0;
     }
     const core::PrimRef* p = m_buf.read_run(side, lo, n);
-    send(PrimTok{j.thread, true, {{p, n, side * cap + lo}, {}}, j.job});
+    send(PrimTok{j.thread, true, {{p, n, side * cap + lo}, {}}, j.job, 0, at});
     return n;
 }
 
-uint64_t PartitioningUnit::partition(const PuJob& j, uint32_t* left_count) {
+uint64_t PartitioningUnit::partition(const PuJob& j, uint32_t* left_count, uint64_t at) {
     const ThreadJob& job = *j.job;
     const unsigned src = job.side, dst = 1 - job.side, bins = m_cfg.build.bins;
     const uint32_t cap = m_buf.capacity();
@@ -201,7 +199,7 @@ uint64_t PartitioningUnit::partition(const PuJob& j, uint32_t* left_count) {
     }
     send(PrimTok{j.thread, true, {{lower > lo ? m_buf.at(dst, lo) : nullptr, lower - lo, dst * cap + lo},
                                   {hi > upper ? m_buf.at(dst, upper) : nullptr, hi - upper, dst * cap + upper}},
-                 j.job});
+                 j.job, 0, at});
     *left_count = lower - lo;
     return hi - lo;
 }

@@ -7,8 +7,8 @@
 // At the detailed level an SC_THREAD streams one primitive per cycle. At the
 // transaction level a job is one token per binning unit, so the unit is an
 // SC_METHOD stepping through the same waits with next_trigger (job arrival,
-// thread switch, the job's cycles, a full ID FIFO): the same cycles without a
-// thread's context switch at each of them.
+// the thread switch and the job's cycles in one, a full ID FIFO): the same
+// cycles without a thread's context switch at each of them.
 #pragma once
 
 #include "sim/clock_domain.h"
@@ -41,15 +41,16 @@ public:
 
 private:
     // Where the transaction-level method is in its job (the thread's waits).
-    enum class Step : uint8_t { idle, switching, ids, finishing };
+    enum class Step : uint8_t { idle, ids, finishing };
 
     void run();   // the detailed-level thread
     void step();  // the transaction-level method
     // Setup / rebin and partition: the detailed level streams the primitives
     // one per cycle and returns 0; the transaction level sends each binning
-    // unit one token and returns the cycles the job still takes.
-    uint64_t stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n);
-    uint64_t partition(const PuJob& j, uint32_t* left_count);
+    // unit one token, stamped with the cycle `at` it enters the unit, and
+    // returns the cycles the job takes from then.
+    uint64_t stream(const PuJob& j, uint8_t side, uint32_t lo, uint32_t n, uint64_t at);
+    uint64_t partition(const PuJob& j, uint32_t* left_count, uint64_t at);
     void write_ids(const PuJob& j);  // detailed level: one ID per cycle
     bool write_ids_step();           // transaction level: true once every ID is in the FIFO
     void send(const PrimTok& t);

@@ -75,6 +75,10 @@ struct PrimTok {
     // Cycle the run's last primitive left its producer, which paced the run at no
     // more than one per cycle; 0: the run arrives at once and the binning unit paces it.
     uint64_t produced = 0;
+    // Cycle the run enters the binning unit when its producer sent it ahead of
+    // that time (a transaction-level partitioning unit sends a job's runs when
+    // the job arrives, not after its thread switch); 0: now.
+    uint64_t at = 0;
     uint32_t count() const { return run[0].count + run[1].count; }
 };
 

@@ -39,8 +39,8 @@ void UpperPartitioningUnit::sync(uint64_t cycle) {
 }
 
 void UpperPartitioningUnit::append(Records& r, const core::PrimRef& p) const {
-    r.data.resize(r.data.size() + m_rec);
-    r.band.resize(r.band.size() + m_band);
+    if (r.data.size() < std::size_t(r.count + 1) * m_rec) r.data.resize(std::size_t(r.count + 1) * m_rec);
+    if (r.band.size() < std::size_t(r.count + 1) * m_band) r.band.resize(std::size_t(r.count + 1) * m_band);
     mem::encode_prim(p, r.data.data() + std::size_t(r.count) * m_rec, m_rec, r.band.data() + std::size_t(r.count) * m_band);
     ++r.count;
 }
@@ -60,7 +60,7 @@ uint64_t UpperPartitioningUnit::write_burst(uint8_t side, uint32_t first, const 
         at = free_at;
     }
     const sc_core::sc_time done =
-        port(side).write(uint64_t(first) * m_rec, recs.data.data(), static_cast<uint32_t>(recs.data.size()),
+        port(side).write(uint64_t(first) * m_rec, recs.data.data(), recs.count * m_rec,
                          offset(at), m_band ? recs.band.data() : nullptr);
     const uint64_t done_at = m_clk.now() + (done.value() + m_clk.period().value() - 1) / m_clk.period().value();
     m_writes.insert(std::upper_bound(m_writes.begin(), m_writes.end(), done_at), done_at);

@@ -77,11 +77,14 @@ private:
     uint64_t hand_off(const UpperJob& job, const Share& share);
     uint64_t write_ids(const ThreadJob& job, const Share& share);  // an oversize leaf
     void send(const PrimTok& tok);  // to the three binning units
-    // Records on their way to or from DRAM: the data and its side-band bytes.
+    // Records on their way to or from DRAM: the data and its side-band bytes,
+    // `count` records of them in use. Cleared by count alone: the bytes stay
+    // allocated and zeroed where encode_prim never writes (a record's padding),
+    // so the next records are encoded in place without growing the vectors.
     struct Records {
         std::vector<uint8_t> data, band;
         uint32_t count = 0;
-        void clear() { data.clear(), band.clear(), count = 0; }
+        void clear() { count = 0; }
     };
     void append(Records& r, const core::PrimRef& p) const;
     uint64_t write_burst(uint8_t side, uint32_t first, const Records& recs, uint64_t at);

@@ -105,23 +105,27 @@ void DramTreeWriter::ids(Source* s, const IdTok& t) {
 
 bool DramTreeWriter::take_ids(sc_core::sc_fifo_in<IdTok>& in, std::optional<IdTok>& next, Source* s) {
     bool took = false;
-    for (;;) {
-        if (!next) {
-            IdTok t;
-            if (!in->nb_read(t)) break;
-            next = t;
-        }
-        // A token waits while it is of the builder's next subtree, or while its
-        // leaf's record is still in the node FIFO (read after the IDs when the
-        // writer waited for DRAM in between).
-        if (s && (!s->tagged || next->subtree != s->tag)) break;
-        if (!leaf_placed(s, next->node)) break;
-        ids(s, *next);
-        if (s) s->ids += next->count;
-        m_build_ids += next->count;
-        next.reset();
+    // A token waits (held in `next`) while it is of the builder's next subtree,
+    // or while its leaf's record is still in the node FIFO (read after the IDs
+    // when the writer waited for DRAM in between).
+    auto place = [&](const IdTok& t) {
+        if (s && (!s->tagged || t.subtree != s->tag)) return false;
+        if (!leaf_placed(s, t.node)) return false;
+        ids(s, t);
+        if (s) s->ids += t.count;
+        m_build_ids += t.count;
         took = true;
+        return true;
+    };
+    if (next) {
+        if (!place(*next)) return false;
+        next.reset();
     }
+    sim::drain(in, [&](const IdTok& t) {
+        if (place(t)) return true;
+        next = t;
+        return false;
+    });
     return took;
 }
 
@@ -154,11 +158,7 @@ void DramTreeWriter::run() {
 }
 
 void DramTreeWriter::write_one_tree() {
-    sc_core::sc_event_or_list any;
-    any |= in_upper_node->data_written_event();
-    for (auto& in : in_upper_ids) any |= in->data_written_event();
-    for (auto& in : in_node) any |= in->data_written_event();
-    for (auto& in : in_ids) any |= in->data_written_event();
+    if (m_inputs.empty()) m_inputs << in_upper_node << in_upper_ids << in_node << in_ids;
     const unsigned P = m_cfg.subtree.partitioning_units;
     m_next_ids.assign(in_ids.size(), std::nullopt);
     m_next_upper_ids.assign(in_upper_ids.size(), std::nullopt);
@@ -166,30 +166,31 @@ void DramTreeWriter::write_one_tree() {
     uint64_t subtrees_expected = 0;
     for (;;) {
         bool got = false;
-        NodeRec r;
-        while (!upper_ended && in_upper_node->nb_read(r)) {
-            got = true;
-            if (r.id == NodeRec::kEnd) {
-                upper_ended = true;
-                subtrees_expected = r.left;
-            } else {
-                node(nullptr, r);
-            }
-        }
+        if (!upper_ended)
+            got = sim::drain(in_upper_node, [&](const NodeRec& r) {
+                if (r.id == NodeRec::kEnd) {
+                    upper_ended = true;
+                    subtrees_expected = r.left;
+                } else {
+                    node(nullptr, r);
+                }
+                return !upper_ended;
+            });
         for (std::size_t r = 0; r < in_upper_ids.size(); ++r) got |= take_ids(in_upper_ids[r], m_next_upper_ids[r], nullptr);
         for (unsigned k = 0; k < m_src.size(); ++k) {
             Source& s = m_src[k];
             // Nodes first (a leaf's record precedes its IDs); the next subtree's
             // records wait until this one's IDs are all in.
-            while (!s.ended && in_node[k]->nb_read(r)) {
-                got = true;
-                if (r.id == NodeRec::kEnd) {
-                    s.ended = true;
-                    s.expected_ids = r.count;
-                } else {
-                    node(&s, r);
-                }
-            }
+            if (!s.ended)
+                got |= sim::drain(in_node[k], [&](const NodeRec& r) {
+                    if (r.id == NodeRec::kEnd) {
+                        s.ended = true;
+                        s.expected_ids = r.count;
+                    } else {
+                        node(&s, r);
+                    }
+                    return !s.ended;
+                });
             for (unsigned p = 0; p < P; ++p) got |= take_ids(in_ids[k * P + p], m_next_ids[k * P + p], &s);
             if (s.ended && s.ids >= s.expected_ids) {
                 got = true;  // the next subtree's records may be waiting already
@@ -201,7 +202,7 @@ void DramTreeWriter::write_one_tree() {
         if (upper_ended && m_build_subtrees == subtrees_expected && m_build_ids == m_prims) break;
         // A write that waited for the buffer let time pass: what arrived then
         // raised no event this loop waits for, so look again first.
-        if (!got && !m_waited) sc_core::wait(any);
+        if (!got && !m_waited) m_inputs.wait();
         m_waited = false;
     }
     flush(m_nodes);

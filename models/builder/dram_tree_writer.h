@@ -7,6 +7,7 @@
 
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
+#include "sim/fifo_inputs.h"
 #include "subtree/tokens.h"
 #include "builder/hw_config.h"
 
@@ -84,6 +85,7 @@ private:
     // One token read ahead per ID FIFO: a token of a builder's next subtree
     // waits there until the current subtree is complete.
     std::vector<std::optional<IdTok>> m_next_ids, m_next_upper_ids;
+    sim::InputWait m_inputs;  // every input, filled at the first tree
     bool m_waited = false;  // a write waited for the buffer in this pass
     bool m_done = false, m_pending = false;
     sc_core::sc_event m_done_event, m_start_event;

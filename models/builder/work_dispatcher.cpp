@@ -1,5 +1,7 @@
 #include "builder/work_dispatcher.h"
 
+#include "sim/fifo_inputs.h"
+
 namespace bvh::hw {
 
 WorkDispatcher::WorkDispatcher(const sc_core::sc_module_name& name, unsigned pairs, unsigned builders)
@@ -9,26 +11,23 @@ WorkDispatcher::WorkDispatcher(const sc_core::sc_module_name& name, unsigned pai
 }
 
 void WorkDispatcher::run() {
-    sc_core::sc_event_or_list any;
-    for (auto& in : in_runs) any |= in->data_written_event();
+    sim::InputWait inputs;
+    inputs << in_runs;
     for (;;) {
         bool got = false;
-        for (auto& in : in_runs) {
-            HandoffRun h;
-            while (in->nb_read(h)) {
-                got = true;
+        for (auto& in : in_runs)
+            got |= sim::drain(in, [&](const HandoffRun& h) {
                 if (!h.run.last) {
                     out_load[h.builder]->write(h.run);
-                    continue;
+                    return;
                 }
                 if (++m_parts_done[h.builder] == in_runs.size()) {
                     m_parts_done[h.builder] = 0;
                     ++m_handoffs;
                     out_load[h.builder]->write(LoadRun{nullptr, 0, 0, true, h.run.subtree, h.run.produced});
                 }
-            }
-        }
-        if (!got) sc_core::wait(any);
+            });
+        if (!got) inputs.wait();
     }
 }
 

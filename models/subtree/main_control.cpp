@@ -90,6 +90,7 @@ void MainControl::set_active(unsigned t, bool on) {
 void MainControl::run() {
     // A subtree builder asks for work when idle (§4.3): it builds whatever
     // arrives at its loading port, one subtree after the other.
+    m_results << in_done << in_split;
     for (;;) {
         for (Thread& th : m_threads) th = Thread{};
         m_active = 0;
@@ -111,9 +112,6 @@ void MainControl::build_one() {
         SC_REPORT_ERROR(kMsg, (std::string(name()) + ": no primitives loaded").c_str());
         return;
     }
-    sc_core::sc_event_or_list any;
-    for (auto& d : in_done) any |= d->data_written_event();
-    for (auto& s : in_split) any |= s->data_written_event();
     unsigned rr = 0;  // the thread the partitioning units turn to next
     while (m_active) {
         // Issue in strict round-robin order: a thread whose previous job is still
@@ -125,27 +123,21 @@ void MainControl::build_one() {
             rr = (rr + 1) % m_cfg.threads;
         }
         bool got = false;
-        for (auto& d : in_done) {
-            PuDone x;
-            while (d->nb_read(x)) {
-                got = true;
+        for (auto& d : in_done)
+            got |= sim::drain(d, [&](const PuDone& x) {
                 Thread& th = m_threads[x.thread];
                 th.left_count[x.pu] = x.left_count;
                 --th.dones;
                 if (!th.dones && !th.splits) complete(x.thread);
-            }
-        }
-        for (auto& s : in_split) {
-            SplitTok x;
-            while (s->nb_read(x)) {
-                got = true;
+            });
+        for (auto& s : in_split)
+            got |= sim::drain(s, [&](const SplitTok& x) {
                 Thread& th = m_threads[x.thread];
                 th.result[x.right] = x;
                 --th.splits;
                 if (!th.dones && !th.splits) complete(x.thread);
-            }
-        }
-        if (!got && m_active) sc_core::wait(any);
+            });
+        if (!got && m_active) m_results.wait();
     }
     m_stats.finish_cycle = m_clk.now();
     out_node->write(NodeRec{NodeRec::kEnd, {}, 0, 0, m_prims, m_tag});  // end of the subtree

@@ -7,6 +7,7 @@
 
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
+#include "sim/fifo_inputs.h"
 #include "subtree/buffer_pair.h"
 #include "subtree/control_timing.h"
 #include "subtree/node_schedule.h"
@@ -109,6 +110,7 @@ private:
     uint64_t m_build_start = 0, m_load_start = 0;
     Stats m_stats;
     sim::ActivitySink* m_activity = nullptr;
+    sim::InputWait m_results;  // in_done and in_split
 };
 
 }  // namespace bvh::hw

@@ -1,5 +1,7 @@
 #include "subtree/node_collector.h"
 
+#include "sim/fifo_inputs.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -13,9 +15,8 @@ NodeCollector::NodeCollector(const sc_core::sc_module_name& name, const SubtreeC
 }
 
 void NodeCollector::run() {
-    sc_core::sc_event_or_list any;
-    any |= in_node->data_written_event();
-    for (auto& in : in_ids) any |= in->data_written_event();
+    sim::InputWait inputs;
+    inputs << in_node << in_ids;
     bool ended = false;
     uint64_t expected_ids = 0, free_at = 0;
     auto words = [](uint64_t bytes) { return (bytes + kBytesPerCycle - 1) / kBytesPerCycle; };
@@ -25,14 +26,11 @@ void NodeCollector::run() {
         free_at = std::max(free_at, m_clk.now()) + cycles;
     };
     while (!ended || m_stats.ids < expected_ids) {
-        bool got = false;
-        NodeRec r;
-        while (in_node->nb_read(r)) {
-            got = true;
+        bool got = sim::drain(in_node, [&](const NodeRec& r) {
             if (r.id == NodeRec::kEnd) {
                 ended = true;
                 expected_ids = r.count;
-                continue;
+                return;
             }
             if (r.id >= m_nodes.size()) {
                 m_nodes.resize(r.id + 1);
@@ -48,11 +46,9 @@ void NodeCollector::run() {
             }
             ++m_stats.nodes;
             account(kNodeBytes, words(kNodeBytes));
-        }
+        });
         for (auto& in : in_ids) {
-            IdTok t;
-            while (in->nb_read(t)) {
-                got = true;
+            got |= sim::drain(in, [&](const IdTok& t) {
                 if (t.node >= m_leaf_ids.size()) {
                     m_nodes.resize(t.node + 1);
                     m_leaf_ids.resize(t.node + 1);
@@ -65,9 +61,9 @@ void NodeCollector::run() {
                 m_stats.ids += t.count;
                 account(uint64_t(t.count) * kIdBytes,
                         words((before + t.count) * kIdBytes) - words(before * kIdBytes));
-            }
+            });
         }
-        if (!got && (!ended || m_stats.ids < expected_ids)) sc_core::wait(any);
+        if (!got && (!ended || m_stats.ids < expected_ids)) inputs.wait();
     }
     m_clk.wait_until(free_at);
     m_stats.done_cycle = m_clk.now();

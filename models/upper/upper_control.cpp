@@ -78,22 +78,21 @@ unsigned UpperControl::wait_for_idle_builder() {
                 m_waiting = "nothing";
                 return k;
             }
-        sc_core::wait(m_any_idle);
+        m_any_idle.wait();
     }
 }
 
 void UpperControl::take_idle() {
     for (unsigned k = 0; k < m_cfg.subtree_builders; ++k) {
-        uint32_t tag;
-        while (in_idle[k]->nb_read(tag)) {
+        sim::drain(in_idle[k], [&](uint32_t) {
             m_idle[k] = true;
             --m_busy_builders;
-        }
+        });
     }
 }
 
 void UpperControl::run() {
-    for (auto& in : in_idle) m_any_idle |= in->data_written_event();
+    m_any_idle << in_idle;
     for (;;) {
         while (!m_pending) sc_core::wait(m_start_event);
         m_pending = false;
@@ -122,7 +121,7 @@ void UpperControl::build() {
     }
     // Done once every subtree builder is idle again.
     m_waiting = "the subtree builders to finish";
-    for (take_idle(); m_busy_builders; take_idle()) sc_core::wait(m_any_idle);
+    for (take_idle(); m_busy_builders; take_idle()) m_any_idle.wait();
     m_stats.finish_cycle = m_clk.now();
     m_stats.limited_by_subtrees += m_stats.finish_cycle - m_last_job_end;  // the tail
     m_finished = true;

@@ -7,6 +7,7 @@
 #include "core/aabb.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
+#include "sim/fifo_inputs.h"
 #include "subtree/node_schedule.h"
 #include "subtree/tokens.h"
 #include "upper/handoff.h"
@@ -89,7 +90,7 @@ private:
     bool m_finished = false, m_pending = false;
     uint64_t m_last_job_end = 0;
     sc_core::sc_event m_start_event;
-    sc_core::sc_event_or_list m_any_idle;  // a subtree builder became idle
+    sim::InputWait m_any_idle;  // in_idle: a subtree builder became idle
     std::string m_waiting = "not started";
     Stats m_stats;
     sim::ActivitySink* m_activity = nullptr;

@@ -2,6 +2,7 @@
 
 #include "memory/prim_record.h"
 #include "memory/tree_layout.h"
+#include "sim/lazy_fifo.h"
 
 #include <cstring>
 
@@ -45,7 +46,7 @@ std::vector<std::string> initiator_names(const HwConfig& cfg) {
 
 template <class T>
 sc_core::sc_fifo<T>& BuilderComponent::fifo(Fifos<T>& v, const std::string& n, unsigned depth) {
-    v.push_back(std::make_unique<sc_core::sc_fifo<T>>(n.c_str(), static_cast<int>(depth)));
+    v.push_back(std::make_unique<sim::LazyFifo<T>>(n.c_str(), static_cast<int>(depth)));
     return *v.back();
 }
 

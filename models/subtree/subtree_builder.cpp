@@ -1,5 +1,7 @@
 #include "subtree/subtree_builder.h"
 
+#include "sim/lazy_fifo.h"
+
 #include <string>
 
 namespace bvh::hw {
@@ -16,7 +18,7 @@ const SubtreeConfig& checked(const SubtreeConfig& cfg) {
 }
 template <class T>
 std::unique_ptr<sc_core::sc_fifo<T>> fifo(const std::string& name, unsigned depth) {
-    return std::make_unique<sc_core::sc_fifo<T>>(name.c_str(), static_cast<int>(depth));
+    return std::make_unique<sim::LazyFifo<T>>(name.c_str(), static_cast<int>(depth));
 }
 }  // namespace
 

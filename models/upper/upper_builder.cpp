@@ -1,5 +1,7 @@
 #include "upper/upper_builder.h"
 
+#include "sim/lazy_fifo.h"
+
 namespace bvh::hw {
 
 namespace {
@@ -11,7 +13,7 @@ SubtreeConfig unit_config(const HwConfig& cfg) {
 }
 template <class T>
 sc_core::sc_fifo<T>& fifo(std::vector<std::unique_ptr<sc_core::sc_fifo<T>>>& v, const std::string& n, unsigned depth) {
-    v.push_back(std::make_unique<sc_core::sc_fifo<T>>(n.c_str(), static_cast<int>(depth)));
+    v.push_back(std::make_unique<sim::LazyFifo<T>>(n.c_str(), static_cast<int>(depth)));
     return *v.back();
 }
 }  // namespace

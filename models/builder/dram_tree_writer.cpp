@@ -24,6 +24,11 @@ DramTreeWriter::DramTreeWriter(const sc_core::sc_module_name& name, const HwConf
       m_src(cfg.subtree_builders) {
     SC_HAS_PROCESS(DramTreeWriter);
     SC_THREAD(run);
+    // wait(): a token at any input.
+    sim::sensitive_to_tokens(sensitive, in_upper_node);
+    sim::sensitive_to_tokens(sensitive, in_upper_ids);
+    sim::sensitive_to_tokens(sensitive, in_node);
+    sim::sensitive_to_tokens(sensitive, in_ids);
 }
 
 uint32_t DramTreeWriter::global_of(std::vector<uint32_t>& map, uint32_t local) {
@@ -158,7 +163,6 @@ void DramTreeWriter::run() {
 }
 
 void DramTreeWriter::write_one_tree() {
-    if (m_inputs.empty()) m_inputs << in_upper_node << in_upper_ids << in_node << in_ids;
     const unsigned P = m_cfg.subtree.partitioning_units;
     m_next_ids.assign(in_ids.size(), std::nullopt);
     m_next_upper_ids.assign(in_upper_ids.size(), std::nullopt);
@@ -202,7 +206,7 @@ void DramTreeWriter::write_one_tree() {
         if (upper_ended && m_build_subtrees == subtrees_expected && m_build_ids == m_prims) break;
         // A write that waited for the buffer let time pass: what arrived then
         // raised no event this loop waits for, so look again first.
-        if (!got && !m_waited) m_inputs.wait();
+        if (!got && !m_waited) sc_core::wait();  // for a token at any input
         m_waited = false;
     }
     flush(m_nodes);

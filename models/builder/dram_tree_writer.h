@@ -85,7 +85,6 @@ private:
     // One token read ahead per ID FIFO: a token of a builder's next subtree
     // waits there until the current subtree is complete.
     std::vector<std::optional<IdTok>> m_next_ids, m_next_upper_ids;
-    sim::InputWait m_inputs;  // every input, filled at the first tree
     bool m_waited = false;  // a write waited for the buffer in this pass
     bool m_done = false, m_pending = false;
     sc_core::sc_event m_done_event, m_start_event;

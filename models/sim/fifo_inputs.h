@@ -1,8 +1,11 @@
 // Reading a unit's FIFO inputs in whatever order tokens come, without blocking
 // on any one of them: drain each input into a callback, and when none had data
-// wait on the or-list of every input's data_written_event, made once. The main
-// control, the node collector, the upper control, the work dispatcher and the
-// tree writer read their inputs this way.
+// wait for a token at any input: on the or-list of every input's
+// data_written_event, made once, or, for a thread that waits for its many
+// inputs once per token (the main control, the tree writer), through static
+// sensitivity to them and a plain wait(), which registers the thread with no
+// event per wait. The main control, the node collector, the upper control, the
+// work dispatcher and the tree writer read their inputs this way.
 #pragma once
 
 #include <systemc>
@@ -28,6 +31,17 @@ bool drain(sc_core::sc_fifo_in<T>& in, Take&& take) {
         }
     }
     return got;
+}
+
+// Makes the process being declared statically sensitive to a token's arrival
+// at `in` (call after SC_THREAD, in the constructor); wait() then waits for one.
+template <class T>
+void sensitive_to_tokens(sc_core::sc_sensitive& s, sc_core::sc_fifo_in<T>& in) {
+    s << in.data_written();
+}
+template <class T>
+void sensitive_to_tokens(sc_core::sc_sensitive& s, sc_core::sc_vector<sc_core::sc_fifo_in<T>>& ins) {
+    for (auto& in : ins) s << in.data_written();
 }
 
 // The or-list of the data_written_events of a unit's inputs. Filled in the

@@ -24,6 +24,8 @@ MainControl::MainControl(const sc_core::sc_module_name& name, const SubtreeConfi
       m_threads(cfg.threads) {
     SC_HAS_PROCESS(MainControl);
     SC_THREAD(run);
+    sim::sensitive_to_tokens(sensitive, in_done);  // wait(): a result from any unit
+    sim::sensitive_to_tokens(sensitive, in_split);
 }
 
 void MainControl::load() {
@@ -90,7 +92,6 @@ void MainControl::set_active(unsigned t, bool on) {
 void MainControl::run() {
     // A subtree builder asks for work when idle (§4.3): it builds whatever
     // arrives at its loading port, one subtree after the other.
-    m_results << in_done << in_split;
     for (;;) {
         for (Thread& th : m_threads) th = Thread{};
         m_active = 0;
@@ -137,7 +138,7 @@ void MainControl::build_one() {
                 --th.splits;
                 if (!th.dones && !th.splits) complete(x.thread);
             });
-        if (!got && m_active) m_results.wait();
+        if (!got && m_active) sc_core::wait();  // for a token at in_done or in_split
     }
     m_stats.finish_cycle = m_clk.now();
     out_node->write(NodeRec{NodeRec::kEnd, {}, 0, 0, m_prims, m_tag});  // end of the subtree

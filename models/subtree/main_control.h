@@ -110,7 +110,6 @@ private:
     uint64_t m_build_start = 0, m_load_start = 0;
     Stats m_stats;
     sim::ActivitySink* m_activity = nullptr;
-    sim::InputWait m_results;  // in_done and in_split
 };
 
 }  // namespace bvh::hw

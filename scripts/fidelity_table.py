@@ -60,7 +60,8 @@ def main():
     if not scenes:
         out = subprocess.run([os.path.join(a.build, "platform", "bvhsim"), "--list-scenes"], capture_output=True,
                              text=True, check=True).stdout
-        scenes = [line.split()[0] for line in out.splitlines() if line.strip()]
+        # A parametrised generator (`scan:N`) is not one scene; its fixed sizes are listed on their own.
+        scenes = [line.split()[0] for line in out.splitlines() if line.strip() and ":" not in line.split()[0]]
         scenes += [os.path.join(SHARED, s) for s in SMALL_SHARED if os.path.exists(os.path.join(SHARED, s))]
     print("| scene | triangles | hw transaction | hw detailed | hw error | subtree transaction | subtree detailed |"
           " subtree error |")

@@ -40,8 +40,12 @@ struct HwConfig {
     // ahead of simulation time before they synchronise (the TLM quantum). Their
     // DRAM requests are booked up to this far in the future, so another
     // initiator's requests can queue behind them: the error shrinks with the
-    // quantum, the speed grows with it. 512 cycles = 1 us (STYLE.md D6).
-    unsigned quantum_cycles = 512;
+    // quantum, the speed grows with it. A simulation-accuracy knob, not a
+    // hardware parameter: 128 cycles (256 ns) keeps the transaction level
+    // within +-2 % of the detailed level on every shared scene (512: up to
+    // +3.97 %, nefertiti_ajc; 256: +3.31 %), at 0.15 % more host instructions
+    // than 512 (callgrind, happy_buddha_100k); README "Fidelity levels".
+    unsigned quantum_cycles = 128;
     unsigned tree_channel = 1;  // where the tree writer puts the tree (channel B of pair 0)
     // Writes the tree writer may have posted and not yet completed (its write
     // buffer, of bursts). Assumption: 8, the queue depth of a DRAM controller

@@ -58,7 +58,6 @@ public:
         for (auto& in : ins) *this << in;
         return *this;
     }
-    bool empty() const { return m_any.size() == 0; }
     void wait() const { sc_core::wait(m_any); }  // until a token arrives at any input
 
 private:

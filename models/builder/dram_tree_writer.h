@@ -7,6 +7,7 @@
 
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
+#include "sim/fifo_inputs.h"
 #include "subtree/tokens.h"
 #include "builder/hw_config.h"
 

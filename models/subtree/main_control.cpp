@@ -24,6 +24,8 @@ MainControl::MainControl(const sc_core::sc_module_name& name, const SubtreeConfi
       m_threads(cfg.threads) {
     SC_HAS_PROCESS(MainControl);
     SC_THREAD(run);
+    sim::sensitive_to_tokens(sensitive, in_done);  // wait(): a result from any unit
+    sim::sensitive_to_tokens(sensitive, in_split);
 }
 
 void MainControl::load() {
@@ -111,9 +113,6 @@ void MainControl::build_one() {
         SC_REPORT_ERROR(kMsg, (std::string(name()) + ": no primitives loaded").c_str());
         return;
     }
-    sc_core::sc_event_or_list any;
-    for (auto& d : in_done) any |= d->data_written_event();
-    for (auto& s : in_split) any |= s->data_written_event();
     unsigned rr = 0;  // the thread the partitioning units turn to next
     while (m_active) {
         // Issue in strict round-robin order: a thread whose previous job is still
@@ -125,27 +124,21 @@ void MainControl::build_one() {
             rr = (rr + 1) % m_cfg.threads;
         }
         bool got = false;
-        for (auto& d : in_done) {
-            PuDone x;
-            while (d->nb_read(x)) {
-                got = true;
+        for (auto& d : in_done)
+            got |= sim::drain(d, [&](const PuDone& x) {
                 Thread& th = m_threads[x.thread];
                 th.left_count[x.pu] = x.left_count;
                 --th.dones;
                 if (!th.dones && !th.splits) complete(x.thread);
-            }
-        }
-        for (auto& s : in_split) {
-            SplitTok x;
-            while (s->nb_read(x)) {
-                got = true;
+            });
+        for (auto& s : in_split)
+            got |= sim::drain(s, [&](const SplitTok& x) {
                 Thread& th = m_threads[x.thread];
                 th.result[x.right] = x;
                 --th.splits;
                 if (!th.dones && !th.splits) complete(x.thread);
-            }
-        }
-        if (!got && m_active) sc_core::wait(any);
+            });
+        if (!got && m_active) sc_core::wait();  // for a token at in_done or in_split
     }
     m_stats.finish_cycle = m_clk.now();
     out_node->write(NodeRec{NodeRec::kEnd, {}, 0, 0, m_prims, m_tag});  // end of the subtree

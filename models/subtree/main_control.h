@@ -7,6 +7,7 @@
 
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
+#include "sim/fifo_inputs.h"
 #include "subtree/buffer_pair.h"
 #include "subtree/control_timing.h"
 #include "subtree/node_schedule.h"

@@ -1,4 +1,4 @@
-#include "../harness.h"
+#include "sc_fixture.h"
 #include "sim/clock_domain.h"
 #include "sim/fifo_inputs.h"
 #include "sim/lazy_fifo.h"

@@ -142,11 +142,11 @@ hw::HwConfig config(unsigned builders) {
 void script_twelve(Bench& b) {
     const unsigned B = b.cfg.subtree.build.bins;
     b.control->start({6, 6}, test::slab(0, 12));
-    b.answers[{JobKind::setup, 0}] = {{}, {test::split_at(8, 4, test::slab(0, 12), 8, 10, B), {}}, {}, {}};
+    b.answers[{JobKind::setup, 0}] = {{}, {test::split_at(8, 4, test::slab(0, 12), 8, 10, B), {}}, {}, {}, {}};
     b.answers[{JobKind::partition, 0}] = {
-        {4, 4}, {test::split_at(4, 4, test::slab(0, 8), 4, 8, B), test::no_split(4, test::slab(8, 12))}, {}, {}};
+        {4, 4}, {test::split_at(4, 4, test::slab(0, 8), 4, 8, B), test::no_split(4, test::slab(8, 12))}, {}, {}, {}};
     b.answers[{JobKind::partition, 1}] = {
-        {2, 2}, {test::no_split(4, test::slab(0, 4)), test::no_split(4, test::slab(4, 8))}, {}, {}};
+        {2, 2}, {test::no_split(4, test::slab(0, 4)), test::no_split(4, test::slab(4, 8))}, {}, {}, {}};
 }
 
 void expect_ranges(const hw::ThreadJob& j, std::vector<uint32_t> lo, std::vector<uint32_t> hi) {
@@ -326,7 +326,7 @@ TEST_F(UpperControlTest, ARootWithinTheThresholdIsHandedOffAtOnce) {
 TEST_F(UpperControlTest, NoSplitAboveTheThresholdIsAnOversizeLeaf) {
     Bench b("bench", config(2));
     b.control->start({4, 4}, test::slab(0, 8));
-    b.answers[{JobKind::setup, 0}] = {{}, {test::no_split(8, test::slab(0, 8)), {}}, {}, {}};
+    b.answers[{JobKind::setup, 0}] = {{}, {test::no_split(8, test::slab(0, 8)), {}}, {}, {}, {}};
     sc_core::sc_start();
     ASSERT_EQ(b.issued.size(), 2u);
     EXPECT_EQ(b.issued[1].job.kind, JobKind::leaf);
@@ -346,10 +346,10 @@ TEST_F(UpperControlTest, NoBoundaryRebinsIntoTheCentreBounds) {
     const unsigned B = b.cfg.subtree.build.bins;
     b.control->start({4, 4}, test::slab(0, 8));
     const core::Aabb centres{{2.0f, 0.5f, 0.5f}, {3.0f, 0.5f, 0.5f}};
-    b.answers[{JobKind::setup, 0}] = {{}, {test::no_split(8, test::slab(0, 8), true, centres), {}}, {}, {}};
-    b.answers[{JobKind::rebin, 0}] = {{}, {test::split_at(4, 4, test::slab(0, 8), 4, 8, B), {}}, {}, {}};
+    b.answers[{JobKind::setup, 0}] = {{}, {test::no_split(8, test::slab(0, 8), true, centres), {}}, {}, {}, {}};
+    b.answers[{JobKind::rebin, 0}] = {{}, {test::split_at(4, 4, test::slab(0, 8), 4, 8, B), {}}, {}, {}, {}};
     b.answers[{JobKind::partition, 0}] = {
-        {2, 2}, {test::no_split(4, test::slab(0, 4)), test::no_split(4, test::slab(4, 8))}, {}, {}};
+        {2, 2}, {test::no_split(4, test::slab(0, 4)), test::no_split(4, test::slab(4, 8))}, {}, {}, {}};
     sc_core::sc_start();
     ASSERT_EQ(b.issued.size(), 5u);
     EXPECT_EQ(b.issued[1].job.kind, JobKind::rebin);

@@ -37,7 +37,8 @@ std::vector<BuiltinScene> make_registry() {
         return [=] { return named(make_degenerate(kind, kSeed, count), name); };
     };
     return {
-        {"default", "compiled-in small scene (5,020 triangles, node hierarchy with transforms)", [] { return default_scene(); }},
+        {"default", "compiled-in small scene (5,020 triangles, node hierarchy with transforms)",
+         [] { return default_scene(); }},
         {"cloth", "procedural cloth draped over a sphere (~92k triangles, like the paper's Cloth)",
          [] { return named(make_cloth(kSeed, 92000), "cloth"); }},
         {"room", "procedural room interior with furniture and many small objects (280k triangles, Conference-like)",
@@ -56,7 +57,8 @@ std::vector<BuiltinScene> make_registry() {
         {"degenerate-line", "10k triangles on the line y = -2, z = 3 (zero extent on y and z)",
          degenerate(K::Line, 10000, "degenerate-line")},
         {"huge-coords", "10k triangles with coordinates up to +-1e30", degenerate(K::HugeCoords, 10000, "huge-coords")},
-        {"tiny-coords", "10k triangles with coordinates up to +-1e-30", degenerate(K::TinyCoords, 10000, "tiny-coords")},
+        {"tiny-coords", "10k triangles with coordinates up to +-1e-30",
+         degenerate(K::TinyCoords, 10000, "tiny-coords")},
         {"area-overflow", "10k triangles spread over +-1e20..1e37: most box surface areas overflow float",
          degenerate(K::AreaOverflow, 10000, "area-overflow")},
         {"few-prims", "5 triangles (fewer primitives than bins)", degenerate(K::FewPrims, 5, "few-prims")},
@@ -66,10 +68,9 @@ std::vector<BuiltinScene> make_registry() {
 
 bool ends_with_ci(const std::string& s, const std::string& suffix) {
     if (s.size() < suffix.size()) return false;
-    return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
-                      [](char a, char b) {
-                          return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
-                      });
+    return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
+        return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    });
 }
 
 constexpr const char* kSizedScan = "scan:";
@@ -84,13 +85,13 @@ Scene sized_scan(const std::string& name, const LoadOptions& options) {
     const uint64_t unit = suffix.empty() ? 1 : suffix == "k" ? 1000 : suffix == "M" ? 1000000 : 0;
     // 10 digits hold any count up to the limit's range (2^31 - 1) without overflow below.
     if (digits == 0 || digits > 10 || unit == 0)
-        throw SceneError("scene '" + printable(name) + "': N of scan:N must be a whole number of triangles, "
+        throw SceneError("scene '" + printable(name) +
+                         "': N of scan:N must be a whole number of triangles, "
                          "optionally with k or M (scan:100000, scan:100k, scan:10M)");
     const uint64_t target = std::stoull(size.substr(0, digits)) * unit;
     if (target < 12 || target > options.max_triangles)
-        throw SceneError("scene '" + printable(name) + "': " + std::to_string(target) +
-                         " triangles, must be in [12, " + std::to_string(options.max_triangles) + "] (the limit is " +
-                         options.max_triangles_name + ")");
+        throw SceneError("scene '" + printable(name) + "': " + std::to_string(target) + " triangles, must be in [12, " +
+                         std::to_string(options.max_triangles) + "] (the limit is " + options.max_triangles_name + ")");
     const uint64_t count = scan_triangles(std::size_t(target));
     if (count > options.max_triangles)
         throw SceneError("scene '" + printable(name) + "': makes " + std::to_string(count) +
@@ -103,8 +104,9 @@ Scene sized_scan(const std::string& name, const LoadOptions& options) {
 
 const std::vector<std::pair<std::string, std::string>>& sized_scene_forms() {
     static const std::vector<std::pair<std::string, std::string>> forms = {
-        {"scan:N", "procedural closed scan-like surface of about N triangles (12 n^2 nearest N; scan:10M; "
-                   "held to --max-triangles)"}};
+        {"scan:N",
+         "procedural closed scan-like surface of about N triangles (12 n^2 nearest N; scan:10M; "
+         "held to --max-triangles)"}};
     return forms;
 }
 

@@ -162,8 +162,10 @@ public:
                 for (int j = 0; j < k; ++j) {
                     for (int i = 0; i < k; ++i) {
                         const uint32_t q = base + uint32_t(j * (k + 1) + i);
-                        if (s > 0) quad(q, q + 1, q + uint32_t(k) + 2, q + uint32_t(k) + 1);
-                        else quad(q, q + uint32_t(k) + 1, q + uint32_t(k) + 2, q + 1);
+                        if (s > 0)
+                            quad(q, q + 1, q + uint32_t(k) + 2, q + uint32_t(k) + 1);
+                        else
+                            quad(q, q + uint32_t(k) + 1, q + uint32_t(k) + 2, q + 1);
                     }
                 }
             }
@@ -274,8 +276,10 @@ void displaced_sphere(Scene& s, SplitMix64& rng, int n, const dvec3& centre, con
                     const uint32_t p10 = ids[std::size_t(j) * m + std::size_t(i) + 1];
                     const uint32_t p01 = ids[std::size_t(j + 1) * m + std::size_t(i)];
                     const uint32_t p11 = ids[std::size_t(j + 1) * m + std::size_t(i) + 1];
-                    if (side) mesh.quad(p00, p10, p11, p01);  // outward winding
-                    else mesh.quad(p00, p01, p11, p10);
+                    if (side)
+                        mesh.quad(p00, p10, p11, p01);  // outward winding
+                    else
+                        mesh.quad(p00, p01, p11, p10);
                 }
             }
         }
@@ -297,9 +301,9 @@ Scene make_cloth(uint64_t seed, std::size_t target_triangles) {
     const int nx = std::max(1, int(std::nearbyint(std::sqrt(half))));
     const int ny = std::max(1, int(std::nearbyint(half / nx)));
 
-    constexpr double kSize = 2.6;      // cloth half-width, sphere radius 1
-    constexpr double kRest = 0.97;     // where the cloth leaves the sphere
-    constexpr double kLift = 0.02;     // cloth thickness above the sphere
+    constexpr double kSize = 2.6;   // cloth half-width, sphere radius 1
+    constexpr double kRest = 0.97;  // where the cloth leaves the sphere
+    constexpr double kLift = 0.02;  // cloth thickness above the sphere
     const double y_rest = std::sqrt(1.0 - kRest * kRest) + kLift;
 
     // Angular folds: cos(k*theta + phi) as Re((cos t + i sin t)^k e^{i phi}),
@@ -311,8 +315,7 @@ Scene make_cloth(uint64_t seed, std::size_t target_triangles) {
     Fold folds[3];
     for (int f = 0; f < 3; ++f) {
         const double phi = rng.uniform(0, kTwoPi);
-        folds[f] = {int(5 + rng.below(6)) * (f + 1), deterministic_cos(phi), deterministic_sin(phi),
-                    0.16 / (f + 1)};
+        folds[f] = {int(5 + rng.below(6)) * (f + 1), deterministic_cos(phi), deterministic_sin(phi), 0.16 / (f + 1)};
     }
     Wave wrinkles[6];
     for (auto& w : wrinkles) {
@@ -330,7 +333,8 @@ Scene make_cloth(uint64_t seed, std::size_t target_triangles) {
             const double x = kSize * (2.0 * i / nx - 1.0), z = kSize * (2.0 * j / ny - 1.0);
             const double d = std::sqrt(x * x + z * z);
             double wr = 0;
-            for (const Wave& w : wrinkles) wr += w.amp * deterministic_sin(w.freq * (x * w.dir.x + z * w.dir.z) + w.phase);
+            for (const Wave& w : wrinkles)
+                wr += w.amp * deterministic_sin(w.freq * (x * w.dir.x + z * w.dir.z) + w.phase);
             dvec3 p;
             if (d < kRest) {
                 p = dvec3(x, std::sqrt(1.0 - d * d) + kLift + wr * d, z);
@@ -406,7 +410,8 @@ Scene make_room(uint64_t seed, std::size_t target_triangles) {
                     mesh.box(seat + dvec3(0, 0.45, 0), {0.22, 0.025, 0.22}, cy, sy);
                     mesh.box(seat + turn(0, side * 0.2) + dvec3(0, 0.72, 0), {0.22, 0.25, 0.02}, cy, sy);  // back rest
                     for (int lx = -1; lx <= 1; lx += 2)
-                        for (int lz = -1; lz <= 1; lz += 2) mesh.cylinder(seat + turn(0.19 * lx, 0.19 * lz), 0.018, 0.425, 6);
+                        for (int lz = -1; lz <= 1; lz += 2)
+                            mesh.cylinder(seat + turn(0.19 * lx, 0.19 * lz), 0.018, 0.425, 6);
                 }
             }
         }
@@ -433,8 +438,8 @@ Scene make_room(uint64_t seed, std::size_t target_triangles) {
     };
     for (int i = 0; i < 6; ++i) shelf({-9.0 + 3.6 * i, 0, -hz + 0.3}, 1.0, 0.0);
     for (int i = 0; i < 2; ++i) {
-        shelf({-hx + 0.3, 0, -3.0 + 6.0 * i}, 0.0, 1.0);   // turned to face +x
-        shelf({hx - 0.3, 0, -3.0 + 6.0 * i}, 0.0, -1.0);   // turned to face -x
+        shelf({-hx + 0.3, 0, -3.0 + 6.0 * i}, 0.0, 1.0);  // turned to face +x
+        shelf({hx - 0.3, 0, -3.0 + 6.0 * i}, 0.0, -1.0);  // turned to face -x
     }
     for (int i = 0; i < 6; ++i) mesh.cylinder({-10.0 + 4.0 * i, H - 0.3, 0.0}, 0.25, 0.3, 16);  // ceiling lamps
 
@@ -448,12 +453,15 @@ Scene make_room(uint64_t seed, std::size_t target_triangles) {
     while (mesh.triangles() + 128 <= target) {
         const uint32_t where = rng.below(4);
         dvec3 at;
-        if (where < 2) at = place(tables);
-        else if (where == 2) at = place(boards);
-        else at = dvec3(rng.uniform(-hx + 1, hx - 1), 0, rng.uniform(-hz + 1, hz - 1));
+        if (where < 2)
+            at = place(tables);
+        else if (where == 2)
+            at = place(boards);
+        else
+            at = dvec3(rng.uniform(-hx + 1, hx - 1), 0, rng.uniform(-hz + 1, hz - 1));
         switch (rng.below(5)) {
             case 0: mesh.cylinder(at, rng.uniform(0.03, 0.05), rng.uniform(0.07, 0.12), 16); break;  // cup, 64
-            case 1: mesh.cylinder(at, rng.uniform(0.09, 0.14), 0.015, 24); break;                   // plate, 96
+            case 1: mesh.cylinder(at, rng.uniform(0.09, 0.14), 0.015, 24); break;                    // plate, 96
             case 2: {                                                                                // ball, 108
                 const double r = rng.uniform(0.03, 0.1);
                 mesh.ball(at + dvec3(0, r, 0), r, 3);

@@ -37,9 +37,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr uint32_t kGlbMagic = 0x46546C67;      // "glTF"
-constexpr uint32_t kChunkJson = 0x4E4F534A;     // "JSON"
-constexpr uint32_t kChunkBin = 0x004E4942;      // "BIN\0"
+constexpr uint32_t kGlbMagic = 0x46546C67;   // "glTF"
+constexpr uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
+constexpr uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
 constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
 
 // Thrown inside the loader; load_gltf* prefixes the input name.
@@ -108,8 +108,7 @@ RawInput split_input(const unsigned char* data, std::size_t size) {
         const uint32_t length = read_u32le(data + 8);
         if (version != 2) fail("GLB version " + std::to_string(version) + " is not supported (glTF 2.0 only)");
         if (length > size) {
-            fail("truncated GLB: header says " + std::to_string(length) + " bytes, file has " +
-                 std::to_string(size));
+            fail("truncated GLB: header says " + std::to_string(length) + " bytes, file has " + std::to_string(size));
         }
         const uint64_t json_len = read_u32le(data + 12);
         if (read_u32le(data + 16) != kChunkJson) fail("malformed GLB: first chunk is not JSON");
@@ -158,8 +157,10 @@ std::size_t json_depth_over(const char* text, std::size_t size, std::size_t limi
     for (std::size_t i = 0; i < size; ++i) {
         const char c = text[i];
         if (in_string) {
-            if (c == '\\') ++i;
-            else if (c == '"') in_string = false;
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
         } else if (c == '"') {
             in_string = true;
         } else if (c == '[' || c == '{') {
@@ -245,8 +246,7 @@ PreScan prescan(const RawInput& in, const std::optional<fs::path>& base_dir) {
     }
     if (!root.is_object()) fail("not a glTF file: the JSON top level is not an object");
     auto asset = root.find("asset");
-    if (asset == root.end() || !asset->is_object() || !asset->contains("version") ||
-        !(*asset)["version"].is_string()) {
+    if (asset == root.end() || !asset->is_object() || !asset->contains("version") || !(*asset)["version"].is_string()) {
         fail("not a glTF file: no asset.version");
     }
     const std::string version = (*asset)["version"].get<std::string>();
@@ -301,7 +301,8 @@ PreScan prescan(const RawInput& in, const std::optional<fs::path>& base_dir) {
                 auto attrs = p.find("attributes");
                 if (attrs == p.end() || !attrs->is_object()) fail(pw + ".attributes is not an object");
                 for (auto a = attrs->begin(); a != attrs->end(); ++a) {
-                    if (!is_index(a.value())) fail(pw + ".attributes." + printable(a.key()) + " is not a non-negative integer");
+                    if (!is_index(a.value()))
+                        fail(pw + ".attributes." + printable(a.key()) + " is not a non-negative integer");
                 }
                 require_index(p, "indices", pw);
                 auto mode = p.find("mode");
@@ -374,8 +375,8 @@ PreScan prescan(const RawInput& in, const std::optional<fs::path>& base_dir) {
             const auto fsize = fs::file_size(real, ec);
             if (ec) fail(where + ": cannot read " + quote(real.string()) + " (" + ec.message() + ")");
             if (fsize < byte_length) {
-                fail(where + ": " + quote(uri) + " is truncated: " + std::to_string(fsize) +
-                     " bytes, byteLength is " + std::to_string(byte_length));
+                fail(where + ": " + quote(uri) + " is truncated: " + std::to_string(fsize) + " bytes, byteLength is " +
+                     std::to_string(byte_length));
             }
             ps.external_buffers.push_back({full.string(), real.string(), std::size_t(byte_length)});
         }
@@ -509,8 +510,8 @@ struct ByteRange {
     std::size_t stride = 0;
 };
 
-ByteRange view_range(const tinygltf::Model& m, int view_index, std::size_t offset, std::size_t count,
-                     std::size_t elem, std::size_t explicit_stride, const std::string& what) {
+ByteRange view_range(const tinygltf::Model& m, int view_index, std::size_t offset, std::size_t count, std::size_t elem,
+                     std::size_t explicit_stride, const std::string& what) {
     if (view_index < 0) return {};
     if (std::size_t(view_index) >= m.bufferViews.size()) {
         fail(what + " refers to bufferView " + std::to_string(view_index) + ", which does not exist");
@@ -523,20 +524,21 @@ ByteRange view_range(const tinygltf::Model& m, int view_index, std::size_t offse
     const tinygltf::Buffer& buffer = m.buffers[std::size_t(view.buffer)];
     if (!fits(view.byteOffset, view.byteLength, 1, buffer.data.size())) {
         fail(vw + " (offset " + std::to_string(view.byteOffset) + ", length " + std::to_string(view.byteLength) +
-             ") is out of bounds of buffer " + std::to_string(view.buffer) + " (" +
-             std::to_string(buffer.data.size()) + " bytes)");
+             ") is out of bounds of buffer " + std::to_string(view.buffer) + " (" + std::to_string(buffer.data.size()) +
+             " bytes)");
     }
     const std::size_t stride = explicit_stride ? explicit_stride : elem;
     if (stride < elem) {
         fail(what + ": byteStride " + std::to_string(stride) + " is smaller than the element size " +
              std::to_string(elem));
     }
-    const bool inside = offset <= view.byteLength && (count == 0 || (elem <= view.byteLength - offset &&
-                                                                     fits(0, count - 1, stride, view.byteLength - offset - elem)));
+    const bool inside =
+        offset <= view.byteLength && (count == 0 || (elem <= view.byteLength - offset &&
+                                                     fits(0, count - 1, stride, view.byteLength - offset - elem)));
     if (!inside) {
         fail(what + " (offset " + std::to_string(offset) + ", " + std::to_string(count) + " elements of " +
-             std::to_string(elem) + " bytes, stride " + std::to_string(stride) + ") is out of bounds of " + vw +
-             " (" + std::to_string(view.byteLength) + " bytes)");
+             std::to_string(elem) + " bytes, stride " + std::to_string(stride) + ") is out of bounds of " + vw + " (" +
+             std::to_string(view.byteLength) + " bytes)");
     }
     return {buffer.data.data() + view.byteOffset + offset, stride};
 }
@@ -637,13 +639,15 @@ glm::dmat4 local_transform(const tinygltf::Model& m, int n) {
     } else {
         glm::dmat4 tr(1.0), rot(1.0), sc(1.0);
         if (node.translation.size() == 3) {
-            tr = glm::translate(glm::dmat4(1.0), glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+            tr = glm::translate(glm::dmat4(1.0),
+                                glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
         }
         if (node.rotation.size() == 4) {
             // glTF: (x, y, z, w); glm::dquat's constructor: (w, x, y, z).
             glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
             const double len = glm::length(q);
-            if (!(len > 0.0) || !std::isfinite(len)) fail(node_label(m, n) + ": rotation quaternion is zero or not finite");
+            if (!(len > 0.0) || !std::isfinite(len))
+                fail(node_label(m, n) + ": rotation quaternion is zero or not finite");
             rot = glm::mat4_cast(q / len);  // glTF requires unit quaternions; tolerate rounding
         }
         if (node.scale.size() == 3) {
@@ -809,17 +813,17 @@ private:
             // Indices are read unnormalized (tinygltf may carry the flag).
             const double v = r.get(i, 0);
             if (v >= double(vertex_count)) {
-                fail(where + ": index " + std::to_string(uint64_t(v)) + " (element " + std::to_string(i) + " of accessor " +
-                     std::to_string(index) + ") out of range: POSITION has " + std::to_string(vertex_count) +
-                     " vertices");
+                fail(where + ": index " + std::to_string(uint64_t(v)) + " (element " + std::to_string(i) +
+                     " of accessor " + std::to_string(index) + ") out of range: POSITION has " +
+                     std::to_string(vertex_count) + " vertices");
             }
             out[i] = uint32_t(v);
         }
         return out;
     }
 
-    void emit(int n, const glm::dmat4& world, const AccessorReader& pos, int pos_index, const std::vector<uint32_t>& tri,
-              const std::string& where) {
+    void emit(int n, const glm::dmat4& world, const AccessorReader& pos, int pos_index,
+              const std::vector<uint32_t>& tri, const std::string& where) {
         if (tri.empty()) return;
         // Dense remap when the primitive uses a good part of the accessor,
         // a hash map when it picks a few vertices out of a huge shared one.
@@ -911,7 +915,8 @@ std::vector<int> scene_roots(const tinygltf::Model& m, std::vector<std::string>*
             }
         }
     } else {
-        if (m.defaultScene >= 0) fail("default scene " + std::to_string(m.defaultScene) + " does not exist (no scenes)");
+        if (m.defaultScene >= 0)
+            fail("default scene " + std::to_string(m.defaultScene) + " does not exist (no scenes)");
         // No scene at all: every node that is nobody's child, in array order.
         std::vector<bool> is_child(nn, false);
         for (const auto& node : m.nodes)
@@ -951,7 +956,8 @@ void traverse(const tinygltf::Model& m, const std::vector<int>& roots, Visit&& v
                 on = on || f.node == n;
                 if (on) path += std::to_string(f.node) + " -> ";
             }
-            fail(node_label(m, n) + " is its own ancestor (recursive node hierarchy: " + path + std::to_string(n) + ")");
+            fail(node_label(m, n) + " is its own ancestor (recursive node hierarchy: " + path + std::to_string(n) +
+                 ")");
         }
         if (state[std::size_t(n)] == kDone) {
             fail(node_label(m, n) + " is reached twice (it has more than one parent or is listed twice as a root)");
@@ -1068,8 +1074,8 @@ void walk(const tinygltf::Model& m, Scene& out, std::vector<std::string>* warnin
     assemble.summarise();
     if (out.indices.empty()) {
         fail("no triangles" + (assemble.skipped() ? " (" + std::to_string(assemble.skipped()) +
-                                                          " non-triangle or position-less primitives skipped)"
-                                                    : std::string()));
+                                                        " non-triangle or position-less primitives skipped)"
+                                                  : std::string()));
     }
 }
 
@@ -1081,8 +1087,8 @@ std::string trim(std::string s) {
 }
 
 Scene load_impl(const unsigned char* data, std::size_t size, const std::string& name,
-                const std::optional<fs::path>& base_dir, std::vector<std::string>* warnings,
-                const LoadOptions& options, gltf::LoadedModel* keep = nullptr) {
+                const std::optional<fs::path>& base_dir, std::vector<std::string>* warnings, const LoadOptions& options,
+                gltf::LoadedModel* keep = nullptr) {
     const RawInput in = split_input(data, size);
     const PreScan ps = prescan(in, base_dir);
 
@@ -1099,7 +1105,8 @@ Scene load_impl(const unsigned char* data, std::size_t size, const std::string& 
     if (in.binary) {
         ok = loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned int>(size), dir);
     } else {
-        ok = loader.LoadASCIIFromString(&model, &err, &warn, in.json_text, static_cast<unsigned int>(in.json_size), dir);
+        ok =
+            loader.LoadASCIIFromString(&model, &err, &warn, in.json_text, static_cast<unsigned int>(in.json_size), dir);
     }
     // tinygltf's warnings are only about images it did not load: by design.
     if (!ok) fail(ctx.read_error.empty() ? "malformed glTF: " + printable(trim(err)) : ctx.read_error);
@@ -1183,7 +1190,8 @@ LoadedModel load_model_from_memory(const void* data, std::size_t size, const std
 
 std::vector<double> read_accessor(const tinygltf::Model& m, int index, int components, const std::string& what,
                                   bool normalized) {
-    if (index < 0 || std::size_t(index) >= m.accessors.size()) fail(what + ": accessor " + std::to_string(index) + " does not exist");
+    if (index < 0 || std::size_t(index) >= m.accessors.size())
+        fail(what + ": accessor " + std::to_string(index) + " does not exist");
     const AccessorReader r(m, index, components, what, normalized);
     std::vector<double> out;
     out.reserve(r.count() * std::size_t(components));

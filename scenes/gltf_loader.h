@@ -94,8 +94,7 @@ struct LoadOptions {
 // from the extension). External buffers must lie inside the file's folder.
 // Non-fatal issues (skipped primitives, ignored skins, ...) are appended to
 // *warnings when given; the library never prints.
-Scene load_gltf(const std::string& path, std::vector<std::string>* warnings = nullptr,
-                const LoadOptions& options = {});
+Scene load_gltf(const std::string& path, std::vector<std::string>* warnings = nullptr, const LoadOptions& options = {});
 
 // Same, from memory (GLB or JSON). Only data: URIs and the GLB BIN chunk can
 // hold buffers: any external URI is refused. `name` becomes Scene::name and

@@ -32,9 +32,9 @@ struct VertexOrigin {
 };
 
 struct LoadedModel {
-    Scene scene;                              // as load_gltf() returns it
-    std::shared_ptr<tinygltf::Model> model;   // the parsed file
-    std::vector<VertexOrigin> origins;        // one per scene vertex
+    Scene scene;                             // as load_gltf() returns it
+    std::shared_ptr<tinygltf::Model> model;  // the parsed file
+    std::vector<VertexOrigin> origins;       // one per scene vertex
 };
 
 // As load_gltf() / load_gltf_from_memory(), keeping the model.

@@ -19,10 +19,14 @@ std::size_t utf8_length(std::string_view text, std::size_t i, uint32_t& code) {
     const auto b0 = static_cast<unsigned char>(text[i]);
     std::size_t n = 0;
     uint32_t min = 0;
-    if (b0 >= 0xC2 && b0 <= 0xDF) n = 2, code = b0 & 0x1Fu, min = 0x80;
-    else if (b0 >= 0xE0 && b0 <= 0xEF) n = 3, code = b0 & 0x0Fu, min = 0x800;
-    else if (b0 >= 0xF0 && b0 <= 0xF4) n = 4, code = b0 & 0x07u, min = 0x10000;
-    else return 0;
+    if (b0 >= 0xC2 && b0 <= 0xDF)
+        n = 2, code = b0 & 0x1Fu, min = 0x80;
+    else if (b0 >= 0xE0 && b0 <= 0xEF)
+        n = 3, code = b0 & 0x0Fu, min = 0x800;
+    else if (b0 >= 0xF0 && b0 <= 0xF4)
+        n = 4, code = b0 & 0x07u, min = 0x10000;
+    else
+        return 0;
     if (i + n > text.size()) return 0;
     for (std::size_t k = 1; k < n; ++k) {
         const auto b = static_cast<unsigned char>(text[i + k]);

@@ -12,7 +12,7 @@
 namespace bvh::scenes {
 
 struct Scene {
-    std::string name;                // file name or built-in name
+    std::string name;                 // file name or built-in name
     std::vector<glm::vec3> vertices;  // world space, finite
     std::vector<uint32_t> indices;    // 3 per triangle, each < vertices.size()
     std::size_t triangle_count() const { return indices.size() / 3; }

@@ -53,3 +53,8 @@ add_test(NAME external.readme_snippet_in_readme
   COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DSNIPPET=${CMAKE_CURRENT_SOURCE_DIR}/external/readme_snippet.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/external/readme_snippet_check.cmake)
 set_tests_properties(external.readme_snippet PROPERTIES TIMEOUT 60 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+
+# The code's format: every tracked C++ file as .clang-format writes it (skipped
+# without clang-format or outside a git checkout).
+add_test(NAME format.clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format.clang_format PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

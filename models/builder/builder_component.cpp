@@ -70,7 +70,8 @@ BuilderComponent::BuilderComponent(const sc_core::sc_module_name& name, const Hw
     reg_socket.register_b_transport(this, &BuilderComponent::b_transport);
     irq.bind(m_irq);
 
-    m_upper = std::make_unique<UpperBuilder>("upper", m_cfg, m_clk, share, splits, 1);  // initiators as initiator_names()
+    m_upper =
+        std::make_unique<UpperBuilder>("upper", m_cfg, m_clk, share, splits, 1);  // initiators as initiator_names()
     for (unsigned i = 0; i < 2 * R; ++i) m_upper->mem[i].bind(mem[i]);
     m_dispatcher = std::make_unique<WorkDispatcher>("dispatcher", R, S);
     for (unsigned k = 0; k < S; ++k)
@@ -120,9 +121,10 @@ void BuilderComponent::start(const BuilderRegisters& regs) {
     uint64_t total = 0;
     for (unsigned r = 0; r < R; ++r) total += regs.count[r];
     if (total == 0 || total > m_max_prims) {
-        SC_REPORT_ERROR("bvh/builder", (std::string(name()) + ": START with " + std::to_string(total) +
-                                        " primitives; this builder was elaborated for 1 to " + std::to_string(m_max_prims))
-                                           .c_str());
+        SC_REPORT_ERROR("bvh/builder",
+                        (std::string(name()) + ": START with " + std::to_string(total) +
+                         " primitives; this builder was elaborated for 1 to " + std::to_string(m_max_prims))
+                            .c_str());
         return;
     }
     // Each pair's staging was sized for its even share of max_primitives; a
@@ -218,8 +220,10 @@ void BuilderComponent::write_reg(uint32_t off, uint32_t v) {
             m_done_flag = false;
             m_irq.write(false);
         }
-    } else if (off == kRegOutLo) set_lo(m_regs.out);
-    else if (off == kRegOutHi) set_hi(m_regs.out);
+    } else if (off == kRegOutLo)
+        set_lo(m_regs.out);
+    else if (off == kRegOutHi)
+        set_hi(m_regs.out);
     else if (off >= kRegRootBox && off < kRegRootBox + 24) {
         auto f = core::to_floats(m_regs.root_box);
         std::memcpy(&f[(off - kRegRootBox) / 4], &v, 4);

@@ -49,18 +49,18 @@
 // command's "bad input".
 #pragma once
 
-#include "core/aabb.h"
-#include "sim/activity.h"
-#include "sim/clock_domain.h"
 #include "builder/dram_tree_writer.h"
 #include "builder/hw_config.h"
 #include "builder/work_dispatcher.h"
+#include "core/aabb.h"
+#include "sim/activity.h"
+#include "sim/clock_domain.h"
 #include "subtree/subtree_builder.h"
 #include "upper/upper_builder.h"
 
+#include <tlm_utils/simple_target_socket.h>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 #include <memory>
 #include <string>
@@ -83,9 +83,21 @@ class BuilderComponent : public sc_core::sc_module {
 public:
     static constexpr uint32_t kId = 0x31485642u;
     enum Reg : uint32_t {
-        kRegId = 0x000, kRegCtrl = 0x004, kRegStatus = 0x008, kRegPrims = 0x00c, kRegOutLo = 0x010,
-        kRegOutHi = 0x014, kRegRootBox = 0x018, kRegCyclesLo = 0x030, kRegCyclesHi = 0x034, kRegPairs = 0x040,
-        kPairStride = 0x20, kPairSceneLo = 0x00, kPairSceneHi = 0x04, kPairScratchLo = 0x08, kPairScratchHi = 0x0c,
+        kRegId = 0x000,
+        kRegCtrl = 0x004,
+        kRegStatus = 0x008,
+        kRegPrims = 0x00c,
+        kRegOutLo = 0x010,
+        kRegOutHi = 0x014,
+        kRegRootBox = 0x018,
+        kRegCyclesLo = 0x030,
+        kRegCyclesHi = 0x034,
+        kRegPairs = 0x040,
+        kPairStride = 0x20,
+        kPairSceneLo = 0x00,
+        kPairSceneHi = 0x04,
+        kPairScratchLo = 0x08,
+        kPairScratchHi = 0x0c,
         kPairCount = 0x10,
     };
     static constexpr uint32_t kStatusBusy = 1, kStatusDone = 2;
@@ -123,9 +135,7 @@ public:
     uint64_t last_build_cycles() const { return m_last_cycles; }
     // The most primitives one pair's COUNT may hold (the largest share of
     // max_primitives the host's placement gives a pair).
-    uint32_t pair_capacity() const {
-        return static_cast<uint32_t>(m_cfg.placement(m_max_prims).max_count());
-    }
+    uint32_t pair_capacity() const { return static_cast<uint32_t>(m_cfg.placement(m_max_prims).max_count()); }
     uint64_t started_at_cycle() const { return m_started_at; }  // START of the current (or last) build
 
 private:

@@ -57,8 +57,8 @@ void DramTreeWriter::flush(Combiner& c) {
         m_waited = true;
         m_in_flight.pop_front();
     }
-    const sc_core::sc_time done = mem.write(c.addr, c.data.data(), static_cast<uint32_t>(c.data.size()),
-                                            sc_core::SC_ZERO_TIME);
+    const sc_core::sc_time done =
+        mem.write(c.addr, c.data.data(), static_cast<uint32_t>(c.data.size()), sc_core::SC_ZERO_TIME);
     const uint64_t done_cycle = m_clk.now() + (done.value() + m_clk.period().value() - 1) / m_clk.period().value();
     m_in_flight.insert(std::upper_bound(m_in_flight.begin(), m_in_flight.end(), done_cycle), done_cycle);
     m_last_done = std::max<uint64_t>(m_last_done, done_cycle);
@@ -72,7 +72,8 @@ uint32_t DramTreeWriter::global_of(Source* s, uint32_t local) {
     // A subtree's root (local 0) is the node the upper builder handed off.
     if (local == 0) {
         if (!s->tagged)
-            SC_REPORT_ERROR("bvh/tree_writer", (std::string(name()) + ": a subtree's IDs came before its nodes").c_str());
+            SC_REPORT_ERROR("bvh/tree_writer",
+                            (std::string(name()) + ": a subtree's IDs came before its nodes").c_str());
         return global_of(m_upper, s->tag);
     }
     return global_of(s->global, local);
@@ -101,8 +102,8 @@ void DramTreeWriter::node(Source* s, const NodeRec& r) {
 void DramTreeWriter::ids(Source* s, const IdTok& t) {
     const uint32_t g = global_of(s, t.node);
     Leaf& leaf = m_leaf[g];
-    const uint64_t addr = m_base + mem::TreeLayout::ids_offset(m_prims) +
-                          uint64_t(leaf.first + leaf.filled) * mem::TreeLayout::kIdBytes;
+    const uint64_t addr =
+        m_base + mem::TreeLayout::ids_offset(m_prims) + uint64_t(leaf.first + leaf.filled) * mem::TreeLayout::kIdBytes;
     put(m_ids, addr, reinterpret_cast<const uint8_t*>(t.ids), t.count * mem::TreeLayout::kIdBytes);
     leaf.filled += t.count;
     m_stats.ids += t.count;
@@ -180,7 +181,8 @@ void DramTreeWriter::write_one_tree() {
                 }
                 return !upper_ended;
             });
-        for (std::size_t r = 0; r < in_upper_ids.size(); ++r) got |= take_ids(in_upper_ids[r], m_next_upper_ids[r], nullptr);
+        for (std::size_t r = 0; r < in_upper_ids.size(); ++r)
+            got |= take_ids(in_upper_ids[r], m_next_upper_ids[r], nullptr);
         for (unsigned k = 0; k < m_src.size(); ++k) {
             Source& s = m_src[k];
             // Nodes first (a leaf's record precedes its IDs); the next subtree's

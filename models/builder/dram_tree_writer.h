@@ -5,11 +5,11 @@
 // layout of memory/tree_layout.h, combining consecutive records into bursts.
 #pragma once
 
+#include "builder/hw_config.h"
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
 #include "sim/fifo_inputs.h"
 #include "subtree/tokens.h"
-#include "builder/hw_config.h"
 
 #include <systemc>
 
@@ -22,9 +22,9 @@ namespace bvh::hw {
 class DramTreeWriter : public sc_core::sc_module {
 public:
     sc_core::sc_fifo_in<NodeRec> in_upper_node{"in_upper_node"};
-    sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_upper_ids;    // one per RAM pair
-    sc_core::sc_vector<sc_core::sc_fifo_in<NodeRec>> in_node;       // one per subtree builder
-    sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_ids;          // builder * P + partitioning unit
+    sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_upper_ids;  // one per RAM pair
+    sc_core::sc_vector<sc_core::sc_fifo_in<NodeRec>> in_node;     // one per subtree builder
+    sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_ids;        // builder * P + partitioning unit
     mem::MemPort mem;
 
     struct Stats {
@@ -45,7 +45,7 @@ public:
     uint64_t base() const { return m_base; }
 
 private:
-    struct Source {  // one subtree builder's current subtree
+    struct Source {                    // one subtree builder's current subtree
         std::vector<uint32_t> global;  // local id -> global index (kNone until mentioned)
         bool ended = false, tagged = false;
         uint32_t tag = 0;  // the upper builder's id of the subtree's root (local 0)

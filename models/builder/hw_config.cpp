@@ -16,8 +16,8 @@ std::vector<std::string> HwConfig::problems(uint64_t prims) const {
     for (const auto& p : dram.problems()) out.push_back(p);
     auto range = [&out](const char* name, unsigned v, unsigned lo, unsigned hi) {
         if (v < lo || v > hi)
-            out.push_back(std::string(name) + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) +
-                          ", " + std::to_string(hi) + "]");
+            out.push_back(std::string(name) + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "]");
     };
     range("ram_pairs", ram_pairs, 1, kMaxRamPairs);
     range("subtree_builders", subtree_builders, 1, kMaxSubtreeBuilders);
@@ -25,7 +25,8 @@ std::vector<std::string> HwConfig::problems(uint64_t prims) const {
         out.push_back("handoff_threshold = " + std::to_string(handoff_threshold) +
                       ": above the subtree builders' capacity of " + std::to_string(subtree.capacity()));
     if (prim_record_bytes != mem::kPrimRecordSidebandBytes && prim_record_bytes < mem::kPrimRecordInlineBytes)
-        out.push_back("prim_record_bytes = " + std::to_string(prim_record_bytes) + ": must be 24 (the ID in the side band) or at least 28 (the ID inline)");
+        out.push_back("prim_record_bytes = " + std::to_string(prim_record_bytes) +
+                      ": must be 24 (the ID in the side band) or at least 28 (the ID inline)");
     if (prim_record_bytes > dram.burst_words * dram.bytes_per_cycle)
         out.push_back("prim_record_bytes = " + std::to_string(prim_record_bytes) + ": larger than one DRAM burst");
     if (tree_channel >= channels())
@@ -35,7 +36,8 @@ std::vector<std::string> HwConfig::problems(uint64_t prims) const {
     if (write_buffer_bursts < 1) out.push_back("write_buffer_bursts must be >= 1");
     if (stack_depth < 1) out.push_back("stack_depth must be >= 1");
     if (tree_writer_posted_writes < 1 || tree_writer_posted_writes > 1024)
-        out.push_back("tree_writer_posted_writes = " + std::to_string(tree_writer_posted_writes) + ": must be in [1, 1024]");
+        out.push_back("tree_writer_posted_writes = " + std::to_string(tree_writer_posted_writes) +
+                      ": must be in [1, 1024]");
     if (prims) {
         // Each pair's RAMs hold its share twice (the scene and the partitioned copy
         // swap roles), and the tree channel holds the tree beyond that.
@@ -48,8 +50,9 @@ std::vector<std::string> HwConfig::problems(uint64_t prims) const {
                           std::to_string(dram.size_bytes));
         if (prims >= (uint64_t(1) << 31)) out.push_back("more than 2^31 primitives");
         if (mem::id_in_sideband(prim_record_bytes) && prims > mem::kSidebandIdLimit)
-            out.push_back("prim_record_bytes = 24 holds primitive IDs below 2^24 (16777216) in the side band; the scene has " +
-                          std::to_string(prims) + " primitives: use 28");
+            out.push_back(
+                "prim_record_bytes = 24 holds primitive IDs below 2^24 (16777216) in the side band; the scene has " +
+                std::to_string(prims) + " primitives: use 28");
     }
     return out;
 }

@@ -15,7 +15,7 @@ namespace bvh::hw {
 
 class WorkDispatcher : public sc_core::sc_module {
 public:
-    sc_core::sc_vector<sc_core::sc_fifo_in<HandoffRun>> in_runs;   // one per RAM pair
+    sc_core::sc_vector<sc_core::sc_fifo_in<HandoffRun>> in_runs;  // one per RAM pair
     sc_core::sc_vector<sc_core::sc_fifo_out<LoadRun>> out_load;   // one per subtree builder
 
     WorkDispatcher(const sc_core::sc_module_name& name, unsigned pairs, unsigned builders);

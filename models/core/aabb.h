@@ -28,8 +28,7 @@ struct Aabb {
     void extend(const glm::vec3& p) { extend(Aabb{p, p}); }
 
     bool contains(const Aabb& b) const {
-        return lo.x <= b.lo.x && lo.y <= b.lo.y && lo.z <= b.lo.z && hi.x >= b.hi.x &&
-               hi.y >= b.hi.y && hi.z >= b.hi.z;
+        return lo.x <= b.lo.x && lo.y <= b.lo.y && lo.z <= b.lo.z && hi.x >= b.hi.x && hi.y >= b.hi.y && hi.z >= b.hi.z;
     }
 
     // Half of the extent, computed as hi/2 - lo/2 so that it never overflows,

@@ -32,8 +32,8 @@ BinMapping BinMapping::of_centres(const Aabb& centre_half_bounds, unsigned bins)
     BinMapping m;
     m.bins = bins;
     for (int a = 0; a < 3; ++a)
-        m.axis[a] = AxisMapping::make(centre_half_bounds.lo[a],
-                                      centre_half_bounds.hi[a] - centre_half_bounds.lo[a], bins);
+        m.axis[a] =
+            AxisMapping::make(centre_half_bounds.lo[a], centre_half_bounds.hi[a] - centre_half_bounds.lo[a], bins);
     return m;
 }
 

@@ -73,9 +73,7 @@ struct SplitResult {
     AxisMapping mapping;  // the chosen axis' mapping; the partition re-bins with it
     bool centre_fallback = false;
 
-    bool goes_left(const PrimRef& p, unsigned bins) const {
-        return mapping.bin(p.centre_half()[axis], bins) < bin;
-    }
+    bool goes_left(const PrimRef& p, unsigned bins) const { return mapping.bin(p.centre_half()[axis], bins) < bin; }
 };
 
 // The lowest-cost split over the B-1 boundaries of all three axes whose sides are

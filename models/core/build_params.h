@@ -9,8 +9,8 @@
 namespace bvh::core {
 
 struct BuildParams {
-    unsigned bins = 16;      // bins per axis, B (paper §4: 16); 2..64
-    unsigned max_leaf = 4;   // a node of at most this many primitives is a leaf (paper §4: 4)
+    unsigned bins = 16;     // bins per axis, B (paper §4: 16); 2..64
+    unsigned max_leaf = 4;  // a node of at most this many primitives is a leaf (paper §4: 4)
     // SAH constants (paper §2). The paper terminates on primitive count only, so
     // they do not change which split wins (the cost is K_T + K_I * x with K_I > 0);
     // they scale the reported costs. 1 and 1 as in Embree's defaults.

@@ -8,8 +8,7 @@ namespace {
 
 class Checker {
 public:
-    Checker(const Bvh& bvh, const std::vector<PrimRef>& prims, const BuildParams& params,
-            ValidationReport& r)
+    Checker(const Bvh& bvh, const std::vector<PrimRef>& prims, const BuildParams& params, ValidationReport& r)
         : m_bvh(bvh), m_prims(prims), m_params(params), m_r(r) {}
 
     void run() {
@@ -43,8 +42,7 @@ public:
         }
         for (std::size_t p = 0; p < prim_seen.size(); ++p)
             if (prim_seen[p] != 1)
-                fail(std::ostringstream() << "primitive " << p << " appears " << prim_seen[p]
-                                          << " times");
+                fail(std::ostringstream() << "primitive " << p << " appears " << prim_seen[p] << " times");
         for (std::size_t i = 0; i < node_seen.size(); ++i)
             if (!node_seen[i]) fail(node_msg(i) << "not reachable from the root");
     }
@@ -65,13 +63,17 @@ private:
             ++prim_seen[id];
             const PrimRef& p = m_prims[id];
             if (!n.box.contains(p.box)) fail(node_msg(i) << "primitive " << id << " outside the leaf box");
-            if (!first) first = &p;
-            else if (p.centre_half() != first->centre_half()) identical = false;
+            if (!first)
+                first = &p;
+            else if (p.centre_half() != first->centre_half())
+                identical = false;
         }
         if (n.count > m_params.max_leaf) {
-            if (identical) ++m_r.oversize_leaves;
-            else fail(node_msg(i) << n.count << " primitives with distinct centres in a leaf (max "
-                                  << m_params.max_leaf << ")");
+            if (identical)
+                ++m_r.oversize_leaves;
+            else
+                fail(node_msg(i) << n.count << " primitives with distinct centres in a leaf (max " << m_params.max_leaf
+                                 << ")");
         }
     }
 
@@ -81,8 +83,10 @@ private:
         return s;
     }
     void fail(const std::string& msg) {
-        if (m_r.errors.size() < ValidationReport::kMaxErrors) m_r.errors.push_back(msg);
-        else if (m_r.errors.size() == ValidationReport::kMaxErrors) m_r.errors.push_back("... more errors");
+        if (m_r.errors.size() < ValidationReport::kMaxErrors)
+            m_r.errors.push_back(msg);
+        else if (m_r.errors.size() == ValidationReport::kMaxErrors)
+            m_r.errors.push_back("... more errors");
     }
     void fail(const std::ostream& s) { fail(static_cast<const std::ostringstream&>(s).str()); }
 
@@ -94,8 +98,7 @@ private:
 
 }  // namespace
 
-ValidationReport validate(const Bvh& bvh, const std::vector<PrimRef>& prims,
-                          const BuildParams& params) {
+ValidationReport validate(const Bvh& bvh, const std::vector<PrimRef>& prims, const BuildParams& params) {
     ValidationReport r;
     Checker(bvh, prims, params, r).run();
     return r;

@@ -20,7 +20,6 @@ struct ValidationReport {
 };
 
 // `prims` indexed by id (prims[i].id == i), as make_prim_refs gives them.
-ValidationReport validate(const Bvh& bvh, const std::vector<PrimRef>& prims,
-                          const BuildParams& params);
+ValidationReport validate(const Bvh& bvh, const std::vector<PrimRef>& prims, const BuildParams& params);
 
 }  // namespace bvh::core

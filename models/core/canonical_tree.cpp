@@ -20,8 +20,7 @@ CanonicalTree canonical_form(const Bvh& bvh) {
         const Item it = stack.back();
         stack.pop_back();
         const auto idx = static_cast<uint32_t>(out.size());
-        if (it.parent != BvhNode::kNone)
-            (it.is_right ? out[it.parent].right : out[it.parent].left) = idx;
+        if (it.parent != BvhNode::kNone) (it.is_right ? out[it.parent].right : out[it.parent].left) = idx;
         const BvhNode& n = bvh.nodes[it.src];
         CanonicalNode c;
         c.box = n.box;
@@ -45,10 +44,8 @@ std::string first_difference(const CanonicalTree& a, const CanonicalTree& b) {
         s << "node " << i << " (pre-order) differs:";
         if (a[i].box != b[i].box) s << " box";
         if (a[i].left != b[i].left || a[i].right != b[i].right)
-            s << " children (" << a[i].left << "," << a[i].right << ") vs (" << b[i].left << ","
-              << b[i].right << ")";
-        if (a[i].prims != b[i].prims)
-            s << " leaf prims (" << a[i].prims.size() << " vs " << b[i].prims.size() << ")";
+            s << " children (" << a[i].left << "," << a[i].right << ") vs (" << b[i].left << "," << b[i].right << ")";
+        if (a[i].prims != b[i].prims) s << " leaf prims (" << a[i].prims.size() << " vs " << b[i].prims.size() << ")";
         return s.str();
     }
     if (a.size() != b.size()) {

@@ -15,7 +15,7 @@ namespace bvh::core {
 struct CanonicalNode {
     Aabb box;
     uint32_t left = BvhNode::kNone, right = BvhNode::kNone;  // pre-order indices
-    std::vector<uint32_t> prims;                               // sorted; empty for inner nodes
+    std::vector<uint32_t> prims;                             // sorted; empty for inner nodes
     friend bool operator==(const CanonicalNode& a, const CanonicalNode& b) {
         return a.box == b.box && a.left == b.left && a.right == b.right && a.prims == b.prims;
     }

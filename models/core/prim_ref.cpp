@@ -2,8 +2,7 @@
 
 namespace bvh::core {
 
-std::vector<PrimRef> make_prim_refs(const std::vector<glm::vec3>& vertices,
-                                    const std::vector<uint32_t>& indices) {
+std::vector<PrimRef> make_prim_refs(const std::vector<glm::vec3>& vertices, const std::vector<uint32_t>& indices) {
     std::vector<PrimRef> refs(indices.size() / 3);
     for (std::size_t t = 0; t < refs.size(); ++t) {
         Aabb box;

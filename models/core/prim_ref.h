@@ -24,8 +24,7 @@ struct PrimRef {
 
 // One PrimRef per triangle: the AABB of its three vertices, id = triangle index.
 // `indices` holds 3 * triangle_count vertex indices; the caller has checked them.
-std::vector<PrimRef> make_prim_refs(const std::vector<glm::vec3>& vertices,
-                                    const std::vector<uint32_t>& indices);
+std::vector<PrimRef> make_prim_refs(const std::vector<glm::vec3>& vertices, const std::vector<uint32_t>& indices);
 
 // Union of the boxes of refs[begin, end).
 Aabb bounds_of(const PrimRef* refs, std::size_t count);

@@ -8,8 +8,8 @@
 
 namespace bvh::core {
 
-SplitResult decide_split(const PrimRef* refs, std::size_t n, const Aabb& node_box,
-                         const BuildParams& params, uint64_t* prim_visits) {
+SplitResult decide_split(const PrimRef* refs, std::size_t n, const Aabb& node_box, const BuildParams& params,
+                         uint64_t* prim_visits) {
     const BinMapping m = BinMapping::of_node(node_box, params.bins);
     const BinSet bins = bin_prims(refs, n, m);
     if (prim_visits) *prim_visits += n;
@@ -47,8 +47,7 @@ Bvh build_reference(std::vector<PrimRef> prims, const BuildParams& params, Build
         PrimRef* refs = prims.data() + t.begin;
         const std::size_t n = t.end - t.begin;
         SplitResult s;
-        if (n > params.max_leaf)
-            s = decide_split(refs, n, bvh.nodes[t.node].box, params, &st.prim_visits);
+        if (n > params.max_leaf) s = decide_split(refs, n, bvh.nodes[t.node].box, params, &st.prim_visits);
         if (!s.valid) {
             BvhNode& leaf = bvh.nodes[t.node];
             leaf.first = static_cast<uint32_t>(bvh.prim_ids.size());
@@ -60,9 +59,7 @@ Bvh build_reference(std::vector<PrimRef> prims, const BuildParams& params, Build
             continue;
         }
         if (s.centre_fallback) ++st.centre_fallbacks;
-        PrimRef* mid = std::partition(refs, refs + n, [&](const PrimRef& p) {
-            return s.goes_left(p, params.bins);
-        });
+        PrimRef* mid = std::partition(refs, refs + n, [&](const PrimRef& p) { return s.goes_left(p, params.bins); });
         const std::size_t split = t.begin + static_cast<std::size_t>(mid - refs);
         const auto left = static_cast<uint32_t>(bvh.nodes.size());
         bvh.nodes[t.node].left = left;

@@ -34,10 +34,10 @@ struct SahScale {
 // Inline: best_split evaluates it 3 (B - 1) times per node, in both the
 // reference builder and the SAH calculators (a call each cost as much as the
 // arithmetic).
-inline float sah_cost(const BuildParams& p, const SahScale& node, const Aabb& left, uint32_t n_left,
-                      const Aabb& right, uint32_t n_right) {
-    const float weighted = node.measure(left) * static_cast<float>(n_left) +
-                           node.measure(right) * static_cast<float>(n_right);
+inline float sah_cost(const BuildParams& p, const SahScale& node, const Aabb& left, uint32_t n_left, const Aabb& right,
+                      uint32_t n_right) {
+    const float weighted =
+        node.measure(left) * static_cast<float>(n_left) + node.measure(right) * static_cast<float>(n_right);
     return p.k_t + p.k_i * (weighted * node.inv_measure);
 }
 

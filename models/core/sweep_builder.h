@@ -14,7 +14,6 @@
 
 namespace bvh::core {
 
-Bvh build_sweep(const std::vector<PrimRef>& prims, const BuildParams& params,
-                BuildStats* stats = nullptr);
+Bvh build_sweep(const std::vector<PrimRef>& prims, const BuildParams& params, BuildStats* stats = nullptr);
 
 }  // namespace bvh::core

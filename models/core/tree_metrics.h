@@ -8,7 +8,7 @@ namespace bvh::core {
 
 struct TreeMetrics {
     uint64_t nodes = 0, inner_nodes = 0, leaves = 0;
-    uint32_t depth = 0;            // longest root-to-leaf path in edges
+    uint32_t depth = 0;  // longest root-to-leaf path in edges
     uint32_t max_leaf_size = 0;
     double mean_leaf_size = 0.0;
     // SAH cost normalised by the root (paper §2 summed over the tree):

@@ -6,11 +6,11 @@ namespace bvh::cost {
 
 const char* to_string(FpClass c) {
     switch (c) {
-    case FpClass::add: return "add";
-    case FpClass::sub: return "sub";
-    case FpClass::mul: return "mul";
-    case FpClass::inv: return "inv";
-    case FpClass::cmp: return "cmp";
+        case FpClass::add: return "add";
+        case FpClass::sub: return "sub";
+        case FpClass::mul: return "mul";
+        case FpClass::inv: return "inv";
+        case FpClass::cmp: return "cmp";
     }
     return "?";
 }
@@ -30,16 +30,16 @@ std::vector<std::string> Instantiation::problems() const {
     std::vector<std::string> out;
     auto range = [&](const char* name, unsigned v, unsigned lo, unsigned hi) {
         if (v < lo || v > hi)
-            out.push_back(std::string(name) + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) +
-                          ", " + std::to_string(hi) + "]");
+            out.push_back(std::string(name) + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "]");
     };
     range("partitioning_units", partitioning_units, 1, 16);
     range("bins", bins, 2, 64);
     range("threads", threads, 1, 16);
     range("buffer_capacity", buffer_capacity, 1, ~0u);
     range("subtree_builders", subtree_builders, 1, 16);
-    range("ram_pairs", ram_pairs, 1, 16);  // HwConfig::kMaxRamPairs
-    range("stack_depth", stack_depth, 1, 1u << 24);              // run_config's bounds
+    range("ram_pairs", ram_pairs, 1, 16);            // HwConfig::kMaxRamPairs
+    range("stack_depth", stack_depth, 1, 1u << 24);  // run_config's bounds
     range("upper_stack_depth", upper_stack_depth, 1, 1u << 24);
     return out;
 }
@@ -126,9 +126,11 @@ BuilderResources subtree_builder_resources(const Instantiation& in) {
     check(in);
     const unsigned p = in.partitioning_units;
     BuilderResources r;
-    r.units.push_back({"partitioning_unit", p, partitioning_unit_cores(), partitioning_unit_register_bytes(in.threads, in.stack_depth)});
+    r.units.push_back({"partitioning_unit", p, partitioning_unit_cores(),
+                       partitioning_unit_register_bytes(in.threads, in.stack_depth)});
     r.units.push_back({"binning_units", p, binning_set_cores(), binning_set_register_bytes()});
-    r.units.push_back({"sah_calculator", 2 * in.threads, sah_calculator_cores(p), sah_calculator_register_bytes(p, in.bins)});
+    r.units.push_back(
+        {"sah_calculator", 2 * in.threads, sah_calculator_cores(p), sah_calculator_register_bytes(p, in.bins)});
     r.buffers = 2 * p;
     r.buffer_bytes_each = primitive_buffer_bytes(in.buffer_capacity);
     return r;
@@ -144,7 +146,8 @@ BuilderResources upper_builder_resources(const Instantiation& in) {
     check(in);
     const unsigned r = in.ram_pairs;
     BuilderResources b;
-    b.units.push_back({"partitioning_unit", r, partitioning_unit_cores(), partitioning_unit_register_bytes(1, in.upper_stack_depth)});
+    b.units.push_back(
+        {"partitioning_unit", r, partitioning_unit_cores(), partitioning_unit_register_bytes(1, in.upper_stack_depth)});
     b.units.push_back({"binning_units", r, binning_set_cores(), binning_set_register_bytes()});
     b.units.push_back({"sah_calculator", 2, sah_calculator_cores(r), sah_calculator_register_bytes(r, in.bins)});
     return b;

@@ -86,7 +86,7 @@ BuilderResources upper_builder_resources(const Instantiation& in);
 // buffer from CACTI, the overheads from Nah et al. 2011).
 struct AreaLibrary {
     std::array<double, kFpClasses> fp_mm2{0.003, 0.003, 0.01, 0.11, 0.00072};
-    double register_file_mm2 = 0.019;      // one 4 KB register file
+    double register_file_mm2 = 0.019;  // one 4 KB register file
     uint64_t register_file_bytes = 4096;
     // CACTI's 0.94 mm2 for a 55296-byte direct-mapped cache with 27-byte lines
     // (§4.5). Other sizes: area linear in bits, i.e. CACTI's mm2 per bit at the

@@ -19,9 +19,9 @@ struct DramCommandCounts {
     uint64_t activates = 0, precharges = 0;
     uint64_t read_bursts = 0, write_bursts = 0;
     uint64_t refreshes = 0;
-    uint64_t cycles = 0;          // the time the background power is charged for, in DRAM clocks
+    uint64_t cycles = 0;  // the time the background power is charged for, in DRAM clocks
     uint64_t bytes_read = 0, bytes_written = 0;
-    bool estimated = false;       // activates, precharges and bursts derived from bytes
+    bool estimated = false;  // activates, precharges and bursts derived from bytes
 };
 
 // One DDR3 device. Defaults: Micron MT41J64M16 (1 Gb, x16), speed grade -187E
@@ -31,22 +31,22 @@ struct DramCommandCounts {
 // 500 MHz (DDR3-1000); the -187E currents are the nearest grade's, slightly high.
 struct DramDevice {
     std::string name = "Micron MT41J64M16 -187E (1Gb x16 DDR3-1066)";
-    double vdd = 1.5;                          // V
-    double idd0_ma = 75.0;                     // one bank activate-precharge, every tRC
-    double idd2n_ma = 35.0;                    // precharge standby
-    double idd3n_ma = 45.0;                    // active standby
-    double idd4r_ma = 140.0, idd4w_ma = 155.0; // burst read / write
-    double idd5_ma = 160.0;                    // burst refresh
+    double vdd = 1.5;                           // V
+    double idd0_ma = 75.0;                      // one bank activate-precharge, every tRC
+    double idd2n_ma = 35.0;                     // precharge standby
+    double idd3n_ma = 45.0;                     // active standby
+    double idd4r_ma = 140.0, idd4w_ma = 155.0;  // burst read / write
+    double idd5_ma = 160.0;                     // burst refresh
     double tras_ns = 37.52, trc_ns = 50.65, trfc_ns = 110.7, trefi_ns = 7804.0;
     unsigned width_bits = 16;
-    unsigned burst_length = 8;                 // BL8: 4 clocks
-    uint64_t row_bytes = 2048;                 // page: 1024 columns x 16 bits
+    unsigned burst_length = 8;  // BL8: 4 clocks
+    uint64_t row_bytes = 2048;  // page: 1024 columns x 16 bits
 };
 
 // A channel: `devices` devices side by side (the word of one DDR beat).
 struct DramRank {
     DramDevice device;
-    unsigned devices = 6;       // 24 bytes per 500 MHz clock = 96 bits per beat = 6 x16
+    unsigned devices = 6;  // 24 bytes per 500 MHz clock = 96 bits per beat = 6 x16
     double clock_period_ns = 2.0;
     uint64_t burst_bytes() const { return uint64_t(devices) * device.width_bits / 8 * device.burst_length; }
     uint64_t row_bytes() const { return uint64_t(devices) * device.row_bytes; }

@@ -20,10 +20,10 @@ namespace bvh::cost {
 // and a traversal are not in it).
 struct ActivityCounts {
     // Subtree builders, summed over them.
-    uint64_t pu_prims = 0;         // primitives through the partitioning units (partitioned or binned only)
-    uint64_t pu_partitioned = 0;   // of them partitioned: the side test on the split axis
-    uint64_t pu_jobs = 0;          // node runs the partitioning units started
-    uint64_t binning_prims = 0;  // summed over the per-axis binning units
+    uint64_t pu_prims = 0;        // primitives through the partitioning units (partitioned or binned only)
+    uint64_t pu_partitioned = 0;  // of them partitioned: the side test on the split axis
+    uint64_t pu_jobs = 0;         // node runs the partitioning units started
+    uint64_t binning_prims = 0;   // summed over the per-axis binning units
     uint64_t sah_prims = 0, sah_evaluations = 0;
     uint64_t buffer_reads = 0, buffer_writes = 0;  // primitive-buffer words, all ports
     // The upper builder. Its partitioning units also stream the nodes they
@@ -85,9 +85,9 @@ struct UnitEnergy {
 };
 
 struct EnergyBreakdown {
-    FpCores ops;                              // operations per core class
+    FpCores ops;                             // operations per core class
     std::array<double, kFpClasses> fp_nj{};  // their energy
-    std::vector<UnitEnergy> units;            // FP energy per unit class, then the buffers
+    std::vector<UnitEnergy> units;           // FP energy per unit class, then the buffers
     double fp_nj_total = 0.0, buffers_nj = 0.0, leakage_nj = 0.0;
     DramEnergy dram;
     bool dram_estimated = false;

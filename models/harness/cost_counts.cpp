@@ -31,7 +31,8 @@ uint64_t dram_cycles(const HwConfig& cfg, uint64_t logic_cycles) {
 cost::DramCommandCounts dram_command_counts(const ChannelTraffic& t, uint64_t build_cycles, const HwConfig& cfg) {
     // The fixed-latency channel issues no commands: estimate them from bytes.
     if (cfg.dram.model != mem::DramModel::ddr)
-        return cost::estimate_dram_commands(t.bytes_read, t.bytes_written, dram_cycles(cfg, build_cycles), dram_rank(cfg));
+        return cost::estimate_dram_commands(t.bytes_read, t.bytes_written, dram_cycles(cfg, build_cycles),
+                                            dram_rank(cfg));
     // The DDR controller's own counts during the build.
     cost::DramCommandCounts c;
     c.activates = t.commands.activates;

@@ -4,8 +4,8 @@
 // channel model counts its commands, they are taken there.
 #pragma once
 
-#include "cost/energy_model.h"
 #include "builder/hw_config.h"
+#include "cost/energy_model.h"
 #include "harness/hw_run.h"
 
 #include <vector>

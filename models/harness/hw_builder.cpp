@@ -26,7 +26,8 @@ HwBuilder::HwBuilder(const sc_core::sc_module_name& name, const HwConfig& cfg, u
 }
 
 void HwBuilder::load_scene(const std::vector<core::PrimRef>& prims) {
-    if (prims.size() != m_prims) throw std::invalid_argument("hardware builder: scene size differs from the elaborated one");
+    if (prims.size() != m_prims)
+        throw std::invalid_argument("hardware builder: scene size differs from the elaborated one");
     const HwConfig& c = m_builder.config();
     const unsigned R = c.ram_pairs, rec = c.prim_record_bytes;
     const mem::ScenePlacement place = c.placement(prims.size());
@@ -36,11 +37,13 @@ void HwBuilder::load_scene(const std::vector<core::PrimRef>& prims) {
     for (unsigned r = 0; r < R; ++r) raw[r].assign(place.count(r) * rec, 0), side[r].assign(place.count(r) * band, 0);
     for (std::size_t i = 0; i < prims.size(); ++i) {
         const unsigned r = place.pair_of(i);
-        mem::encode_prim(prims[i], raw[r].data() + place.index_of(i) * rec, rec, side[r].data() + place.index_of(i) * band);
+        mem::encode_prim(prims[i], raw[r].data() + place.index_of(i) * rec, rec,
+                         side[r].data() + place.index_of(i) * band);
         regs.root_box.extend(prims[i].box);
     }
     for (unsigned r = 0; r < R; ++r) {
-        if (!raw[r].empty()) m_channels[2 * r]->backdoor_write(0, raw[r].data(), raw[r].size(), band ? side[r].data() : nullptr);
+        if (!raw[r].empty())
+            m_channels[2 * r]->backdoor_write(0, raw[r].data(), raw[r].size(), band ? side[r].data() : nullptr);
         regs.count[r] = static_cast<uint32_t>(place.count(r));
         regs.scene[r] = 0;  // each port is wired to its own channel: channel-local addresses
         regs.scratch[r] = 0;
@@ -53,7 +56,8 @@ void HwBuilder::load_scene(const std::vector<core::PrimRef>& prims) {
 
 core::Bvh HwBuilder::read_tree() const {
     mem::DramChannel& ch = *m_channels[m_builder.config().tree_channel];
-    return mem::read_tree([&](uint64_t off, void* data, uint64_t bytes) { ch.backdoor_read(m_tree_base + off, data, bytes); });
+    return mem::read_tree(
+        [&](uint64_t off, void* data, uint64_t bytes) { ch.backdoor_read(m_tree_base + off, data, bytes); });
 }
 
 }  // namespace bvh::hw

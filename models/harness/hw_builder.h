@@ -6,13 +6,13 @@
 // component on a memory map instead.
 #pragma once
 
+#include "builder/builder_component.h"
 #include "core/bvh.h"
 #include "core/prim_ref.h"
 #include "memory/dram_channel.h"
-#include "builder/builder_component.h"
 
-#include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>
+#include <systemc>
 
 #include <memory>
 #include <string>
@@ -46,7 +46,9 @@ public:
     const std::vector<std::unique_ptr<mem::DramChannel>>& channels() const { return m_channels; }
     const std::vector<std::unique_ptr<UpperPartitioningUnit>>& upper_units() const { return m_builder.upper_units(); }
     const UpperControl& upper_control() const { return m_builder.upper_control(); }
-    const std::vector<std::unique_ptr<SubtreeBuilder>>& subtree_builders() const { return m_builder.subtree_builders(); }
+    const std::vector<std::unique_ptr<SubtreeBuilder>>& subtree_builders() const {
+        return m_builder.subtree_builders();
+    }
     const DramTreeWriter& writer() const { return m_builder.writer(); }
     const std::vector<std::string>& initiator_names() const { return m_initiators; }
     uint64_t tree_base() const { return m_tree_base; }

@@ -2,10 +2,10 @@
 
 #include "cost/area_model.h"
 
-#include "sim/simcontext.h"
 #include "builder/builder_component.h"
 #include "harness/cost_counts.h"
 #include "harness/hw_builder.h"
+#include "sim/simcontext.h"
 
 #include <algorithm>
 #include <chrono>
@@ -46,7 +46,8 @@ HwReport collect_report(const BuilderComponent& b, const std::vector<std::unique
         t.transactions = s.transactions;
         t.dram_cycles = dram_cycles;
         t.commands = ch->commands_now();
-        if (commands_at_start && ch->index() < commands_at_start->size()) t.commands -= (*commands_at_start)[ch->index()];
+        if (commands_at_start && ch->index() < commands_at_start->size())
+            t.commands -= (*commands_at_start)[ch->index()];
         for (std::size_t i = first; i < s.per_initiator.size() && i <= last; ++i) {
             if (i - first < r.initiators.size()) {
                 r.initiators[i - first].bytes_read += s.per_initiator[i].read;
@@ -118,7 +119,8 @@ void add_subtree_builders(const BuilderComponent& b, HwReport& r) {
         r.leaves += sb->control().stats().leaves;
         r.subtree_oversize_leaves += sb->control().stats().oversize_leaves;
         r.subtree_centre_fallbacks += sb->control().stats().centre_fallbacks;
-        r.subtree_max_stack_depth = std::max<uint64_t>(r.subtree_max_stack_depth, sb->control().stats().max_stack_depth);
+        r.subtree_max_stack_depth =
+            std::max<uint64_t>(r.subtree_max_stack_depth, sb->control().stats().max_stack_depth);
         r.nodes += sb->control().stats().inner_nodes + sb->control().stats().leaves;
         for (const auto& x : sb->partitioning_units()) pus.busy_cycles += x->stats().busy_cycles, ++pus.instances;
         for (const auto& x : sb->binning_units()) bins.busy_cycles += x->stats().busy_cycles, ++bins.instances;
@@ -179,8 +181,8 @@ HwResult run_hw(const std::vector<core::PrimRef>& prims, const HwConfig& cfg, me
         if (sink)
             for (const auto& ch : builder.channels()) ch->set_sink(sink);
         if (activity) builder.set_activity_sink(activity);
-        sim::simulate_to_end("hardware builder", builder.clock(), [&] { return builder.done(); },
-                             [&] { return builder.state(); });
+        sim::simulate_to_end(
+            "hardware builder", builder.clock(), [&] { return builder.done(); }, [&] { return builder.state(); });
         out.bvh = builder.read_tree();
         out.report = collect_report(builder);
         out.report.primitives = static_cast<uint32_t>(prims.size());

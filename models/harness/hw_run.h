@@ -3,14 +3,14 @@
 // subtree builders' figures. One fresh SystemC context per call.
 #pragma once
 
+#include "builder/hw_config.h"
 #include "core/bvh.h"
 #include "core/prim_ref.h"
 #include "cost/energy_model.h"
+#include "harness/subtree_run.h"
 #include "memory/channel_timing.h"
 #include "sim/activity.h"
-#include "harness/subtree_run.h"
 #include "subtree/tokens.h"
-#include "builder/hw_config.h"
 
 #include <array>
 #include <memory>
@@ -31,8 +31,8 @@ namespace bvh::hw {
 // whole), over the DRAM cycles the build lasted.
 struct ChannelTraffic {
     uint64_t bytes_read = 0, bytes_written = 0, busy_cycles = 0, turnaround_cycles = 0, transactions = 0;
-    uint64_t dram_cycles = 0;  // the build's span in DRAM cycles
-    double utilisation = 0.0;  // busy_cycles / dram_cycles
+    uint64_t dram_cycles = 0;         // the build's span in DRAM cycles
+    double utilisation = 0.0;         // busy_cycles / dram_cycles
     mem::DramCommandCounts commands;  // the DDR controller's counts during the build
 };
 
@@ -85,7 +85,7 @@ struct HwReport {
     // Subtree builders.
     std::vector<uint64_t> subtrees_per_builder, subtree_busy_cycles;
     uint64_t subtree_oversize_leaves = 0, subtree_centre_fallbacks = 0;  // summed over the subtree builders
-    std::vector<UnitActivity> subtree_units;  // summed over the subtree builders
+    std::vector<UnitActivity> subtree_units;                             // summed over the subtree builders
     uint64_t nodes = 0, leaves = 0;
     std::vector<std::string> left_out;  // units not elaborated, and why
     double host_seconds = 0.0;

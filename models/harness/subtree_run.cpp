@@ -1,8 +1,8 @@
 #include "harness/subtree_run.h"
 
 #include "sim/simcontext.h"
-#include "subtree/subtree_builder.h"
 #include "subtree/node_collector.h"
+#include "subtree/subtree_builder.h"
 
 #include <systemc>
 
@@ -147,8 +147,9 @@ SubtreeResult run_subtree(const std::vector<core::PrimRef>& prims, const Subtree
     SubtreeResult out;
     {
         SubtreeTop top("top", cfg, shared);
-        sim::simulate_to_end("subtree builder", top.builder.clock(), [&] { return top.writer.done(); },
-                             [&] { return top.builder.control().state(); });
+        sim::simulate_to_end(
+            "subtree builder", top.builder.clock(), [&] { return top.writer.done(); },
+            [&] { return top.builder.control().state(); });
         out.bvh = top.writer.take_tree();
         out.report = collect(top.builder, top.writer);
     }

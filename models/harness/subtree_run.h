@@ -14,7 +14,7 @@
 namespace bvh::hw {
 
 struct UnitActivity {
-    std::string unit;          // e.g. "partitioning_unit", "binning_unit"
+    std::string unit;  // e.g. "partitioning_unit", "binning_unit"
     unsigned instances = 0;
     uint64_t busy_cycles = 0;  // summed over instances
     // Share of cycles producing a result (paper §4.6.3), mean over instances.
@@ -27,8 +27,8 @@ struct SubtreeReport {
     double milliseconds = 0.0;
     uint64_t load_cycles = 0, setup_done_cycle = 0;
     std::vector<UnitActivity> units;
-    uint64_t sah_wait_cycles = 0;   // partitioning-unit cycles idle for a thread's split, summed
-    uint64_t switch_cycles = 0;     // thread switches, summed over partitioning units
+    uint64_t sah_wait_cycles = 0;  // partitioning-unit cycles idle for a thread's split, summed
+    uint64_t switch_cycles = 0;    // thread switches, summed over partitioning units
     double mean_active_threads = 0.0;
     unsigned max_active_threads = 0;
     uint64_t threads_spawned = 0, stack_pushes = 0, stack_pops = 0;

@@ -22,9 +22,9 @@ struct DramRequest {
 };
 
 struct DramAccess {
-    uint64_t start = 0, end = 0;  // the data bus: first cycle of the first transfer, one past the last
-    uint64_t done = 0;            // when the initiator has its response
-    uint64_t bus_cycles = 0;      // data-bus cycles the access occupies (its share of "busy")
+    uint64_t start = 0, end = 0;     // the data bus: first cycle of the first transfer, one past the last
+    uint64_t done = 0;               // when the initiator has its response
+    uint64_t bus_cycles = 0;         // data-bus cycles the access occupies (its share of "busy")
     uint64_t turnaround_cycles = 0;  // of its delay, what a change of direction cost
 };
 
@@ -34,8 +34,8 @@ struct DramCommandCounts {
     uint64_t activates = 0, precharges = 0;  // precharges per bank (a refresh's precharge-all counts each open bank)
     uint64_t read_bursts = 0, write_bursts = 0, refreshes = 0;
     uint64_t row_hits = 0, row_misses = 0, row_conflicts = 0;  // per burst: row open, bank closed, other row open
-    uint64_t refresh_stall_cycles = 0;  // cycles a burst's data came later because of a refresh
-    uint64_t queue_stall_cycles = 0;    // cycles requests waited for a free slot in their initiator's queue
+    uint64_t refresh_stall_cycles = 0;                         // cycles a burst's data came later because of a refresh
+    uint64_t queue_stall_cycles = 0;  // cycles requests waited for a free slot in their initiator's queue
 
     // What happened since `earlier` (a snapshot of the same counts).
     DramCommandCounts& operator-=(const DramCommandCounts& earlier) {

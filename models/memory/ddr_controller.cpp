@@ -14,7 +14,8 @@ DdrController::DdrController(const DramTiming& t)
 
 DdrController::Location DdrController::locate(uint64_t address) const {
     const uint64_t burst = address / m_burst_bytes, in_bank = burst / m_bursts_per_row;
-    return Location{static_cast<unsigned>(in_bank % m_banks.size()), in_bank / m_banks.size(), burst % m_bursts_per_row};
+    return Location{static_cast<unsigned>(in_bank % m_banks.size()), in_bank / m_banks.size(),
+                    burst % m_bursts_per_row};
 }
 
 DdrController::Plan DdrController::plan(const Location& at, bool write, Cycle earliest) const {
@@ -43,8 +44,8 @@ DdrController::Plan DdrController::plan(const Location& at, bool write, Cycle ea
     // In order behind the last column command, and the data behind the last burst on the bus.
     Cycle col = std::max({col_ready, m_last_col + Cycle(m_d.tccd), m_bus_free - latency});
     // A change of direction: write data must be tWTR over before a READ, a READ tRTW before a WRITE.
-    const Cycle turn = write ? m_last_read + Cycle(m_d.trtw)
-                             : m_last_write + Cycle(m_d.cwl) + m_burst_cycles + Cycle(m_d.twtr);
+    const Cycle turn =
+        write ? m_last_read + Cycle(m_d.trtw) : m_last_write + Cycle(m_d.cwl) + m_burst_cycles + Cycle(m_d.twtr);
     if (turn > col) {
         p.turnaround = turn - col;
         col = turn;
@@ -112,7 +113,8 @@ void DdrController::refresh_until(Cycle cycle, DramCommandCounts& counts) {
         // An idle channel (every bank closed, the last REF over): each further
         // REF due by `cycle` is issued when due, so count them at once.
         if (m_refresh_due <= cycle && m_refresh_end <= m_refresh_due) {
-            const Cycle n = (cycle - m_refresh_due) / Cycle(m_d.trefi) + 1, last = m_refresh_due + (n - 1) * Cycle(m_d.trefi);
+            const Cycle n = (cycle - m_refresh_due) / Cycle(m_d.trefi) + 1,
+                        last = m_refresh_due + (n - 1) * Cycle(m_d.trefi);
             counts.refreshes += uint64_t(n);
             m_refresh_end = last + Cycle(m_d.trfc);
             m_last_row_cmd = last;

@@ -78,14 +78,14 @@ private:
     const uint64_t m_burst_bytes, m_bursts_per_row;
     const Cycle m_burst_cycles;
     std::vector<Bank> m_banks;
-    Cycle m_last_row_cmd = kNever;  // row commands stay in order
+    Cycle m_last_row_cmd = kNever;                                // row commands stay in order
     std::array<Cycle, 4> m_acts{kNever, kNever, kNever, kNever};  // the last four ACTs (tFAW), oldest at m_act_next
     unsigned m_act_next = 0;
-    Cycle m_last_act = kNever;                                   // tRRD
+    Cycle m_last_act = kNever;                                               // tRRD
     Cycle m_last_col = kNever, m_last_read = kNever, m_last_write = kNever;  // column commands
-    Cycle m_bus_free = 0;        // first cycle the data bus is free
-    Cycle m_refresh_due;         // when the next REF is due
-    Cycle m_refresh_end = 0;     // no command before this (tRFC after the last REF)
+    Cycle m_bus_free = 0;                                                    // first cycle the data bus is free
+    Cycle m_refresh_due;                                                     // when the next REF is due
+    Cycle m_refresh_end = 0;  // no command before this (tRFC after the last REF)
     // Per initiator: completion cycles of its last queue_depth requests (a ring).
     struct Queue {
         std::vector<Cycle> done;

@@ -9,7 +9,10 @@
 namespace bvh::mem {
 
 DramChannel::DramChannel(const sc_core::sc_module_name& name, unsigned index, const DramTiming& timing)
-    : sc_core::sc_module(name), m_index(index), m_timing(timing), m_period(timing.clock_period_ns, sc_core::SC_NS),
+    : sc_core::sc_module(name),
+      m_index(index),
+      m_timing(timing),
+      m_period(timing.clock_period_ns, sc_core::SC_NS),
       m_model(make_channel_timing(timing)) {
     target_socket.register_b_transport(this, &DramChannel::b_transport);
     target_socket.register_transport_dbg(this, &DramChannel::transport_dbg);
@@ -39,9 +42,12 @@ void DramChannel::move(PageMap& pages, uint64_t addr, uint8_t* data, uint64_t le
     while (left) {
         const uint64_t off = addr % kPageBytes, n = std::min(left, kPageBytes - off);
         uint8_t* p = page(pages, addr / kPageBytes, write);
-        if (write) std::memcpy(p + off, data, n);
-        else if (p) std::memcpy(data, p + off, n);
-        else std::memset(data, 0, n);  // never written: reads as zeros
+        if (write)
+            std::memcpy(p + off, data, n);
+        else if (p)
+            std::memcpy(data, p + off, n);
+        else
+            std::memset(data, 0, n);  // never written: reads as zeros
         addr += n;
         data += n;
         left -= n;
@@ -59,7 +65,8 @@ void DramChannel::backdoor_write(uint64_t addr, const void* data, uint64_t bytes
     gp.set_address(addr);
     gp.set_data_ptr(static_cast<unsigned char*>(const_cast<void*>(data)));
     gp.set_data_length(static_cast<unsigned>(bytes));
-    if (!in_range(gp)) SC_REPORT_ERROR("bvh/dram", (std::string(name()) + ": backdoor write outside the channel").c_str());
+    if (!in_range(gp))
+        SC_REPORT_ERROR("bvh/dram", (std::string(name()) + ": backdoor write outside the channel").c_str());
     // On the stack: set only around the copy, which cannot fail.
     Sideband sb;
     sb.bytes = const_cast<uint8_t*>(side);
@@ -74,7 +81,8 @@ void DramChannel::backdoor_read(uint64_t addr, void* data, uint64_t bytes, uint8
     gp.set_address(addr);
     gp.set_data_ptr(static_cast<unsigned char*>(data));
     gp.set_data_length(static_cast<unsigned>(bytes));
-    if (!in_range(gp)) SC_REPORT_ERROR("bvh/dram", (std::string(name()) + ": backdoor read outside the channel").c_str());
+    if (!in_range(gp))
+        SC_REPORT_ERROR("bvh/dram", (std::string(name()) + ": backdoor read outside the channel").c_str());
     // On the stack: set only around the copy, which cannot fail.
     Sideband sb;
     sb.bytes = side;

@@ -13,9 +13,9 @@
 #include "memory/dram_timing.h"
 #include "memory/transaction_record.h"
 
+#include <tlm_utils/multi_passthrough_target_socket.h>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/multi_passthrough_target_socket.h>
 
 #include <cstdint>
 #include <memory>
@@ -41,7 +41,7 @@ public:
         uint64_t busy_cycles = 0;
         uint64_t turnaround_cycles = 0;  // delay from direction changes
         uint64_t errors = 0;
-        DramCommandCounts commands;  // the DDR controller's counts (zero for the simple model)
+        DramCommandCounts commands;                 // the DDR controller's counts (zero for the simple model)
         std::vector<InitiatorBytes> per_initiator;  // indexed by InitiatorTag::id
     };
 

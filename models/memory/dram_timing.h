@@ -36,11 +36,12 @@ struct DdrTiming {
     unsigned trtp = 4;   // READ to PRE: max(4 nCK, 7.5 ns) -> 4
     // READ to WRITE: JESD79-3 gives RL + tCCD + 2 nCK - WL (BL8, AL 0) = 7 + 4 + 2 - 6 = 7.
     unsigned trtw = 7;
-    unsigned trefi = 3900;  // REF to REF: 7.8 us (0-85 C) -> 3900
-    unsigned trfc = 80;     // REF to ACT: 160 ns for 2 Gb devices -> 80
+    unsigned trefi = 3900;      // REF to REF: 7.8 us (0-85 C) -> 3900
+    unsigned trfc = 80;         // REF to ACT: 160 ns for 2 Gb devices -> 80
     unsigned burst_length = 8;  // BL8: one burst is 8 transfers = 4 cycles = 96 bytes of the 96-bit channel
     unsigned banks = 8;         // DDR3: 8 banks
-    unsigned columns = 1024;    // per row: 2 Gb x16 has column address A0-A9 (2 KB page per device, 12 KB per channel row)
+    unsigned columns =
+        1024;  // per row: 2 Gb x16 has column address A0-A9 (2 KB page per device, 12 KB per channel row)
     // Requests of one initiator the controller holds at once: a request is not
     // seen before the one `queue_depth` earlier from the same initiator has
     // completed. Assumption: 8, twice the upper builder's read-ahead of 4
@@ -51,8 +52,8 @@ struct DdrTiming {
 
 struct DramTiming {
     DramModel model = DramModel::ddr;  // the DDR controller model; `simple` is the fixed-latency bus below
-    unsigned bytes_per_cycle = 24;  // one 192-bit word per cycle (paper §4: just over 11 GB/s)
-    double clock_period_ns = 2.0;   // 500 MHz (paper §4)
+    unsigned bytes_per_cycle = 24;     // one 192-bit word per cycle (paper §4: just over 11 GB/s)
+    double clock_period_ns = 2.0;      // 500 MHz (paper §4)
     // Simple model: cycles from a request to its first word. Assumption: 20
     // cycles = 40 ns, about a DDR3 row miss (tRCD + CL) plus the controller.
     unsigned latency_cycles = 20;

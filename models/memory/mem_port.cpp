@@ -5,8 +5,7 @@
 
 namespace bvh::mem {
 
-MemPort::MemPort(const sc_core::sc_module_name& name, unsigned initiator_id)
-    : sc_core::sc_module(name) {
+MemPort::MemPort(const sc_core::sc_module_name& name, unsigned initiator_id) : sc_core::sc_module(name) {
     m_gp.set_extension(new InitiatorTag(initiator_id));  // the payload owns and frees them
     m_side = new Sideband;
     m_gp.set_extension(m_side);
@@ -40,10 +39,10 @@ sc_core::sc_time MemPort::access(tlm::tlm_command cmd, uint64_t addr, void* data
     sc_core::sc_time delay = offset;
     socket->b_transport(m_gp, delay);
     if (!m_gp.is_response_ok())
-        SC_REPORT_ERROR("bvh/memory", (std::string(name()) + ": " + (cmd == tlm::TLM_READ_COMMAND ? "read" : "write") +
-                                       " of " + std::to_string(bytes) + " bytes at " + hex(addr) +
-                                       " failed: " + m_gp.get_response_string())
-                                          .c_str());
+        SC_REPORT_ERROR("bvh/memory",
+                        (std::string(name()) + ": " + (cmd == tlm::TLM_READ_COMMAND ? "read" : "write") + " of " +
+                         std::to_string(bytes) + " bytes at " + hex(addr) + " failed: " + m_gp.get_response_string())
+                            .c_str());
     (cmd == tlm::TLM_READ_COMMAND ? m_read : m_written) += bytes;
     return delay;
 }

@@ -7,9 +7,9 @@
 #include "memory/sideband.h"
 #include "memory/transaction_record.h"
 
+#include <tlm_utils/simple_initiator_socket.h>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include <cstdint>
 

@@ -40,8 +40,10 @@ inline core::PrimRef decode_prim(const uint8_t* in, unsigned record_bytes, const
     float f[6];
     core::PrimRef p;
     std::memcpy(f, in, sizeof f);
-    if (id_in_sideband(record_bytes)) p.id = uint32_t(side[0]) | uint32_t(side[1]) << 8 | uint32_t(side[2]) << 16;
-    else std::memcpy(&p.id, in + 24, 4);
+    if (id_in_sideband(record_bytes))
+        p.id = uint32_t(side[0]) | uint32_t(side[1]) << 8 | uint32_t(side[2]) << 16;
+    else
+        std::memcpy(&p.id, in + 24, 4);
     p.box = core::from_floats(f);
     return p;
 }

@@ -22,10 +22,10 @@ public:
     // `block`: primitives per block of the interleaved split (one burst of records).
     ScenePlacement(uint64_t prims, unsigned pairs, unsigned block, PairSplit split);
 
-    unsigned pair_of(uint64_t i) const;    // the pair scene primitive i goes to
-    uint64_t index_of(uint64_t i) const;   // its position in that pair's RAM
-    uint64_t count(unsigned pair) const;   // primitives pair `pair` holds
-    uint64_t max_count() const;            // the most any pair holds
+    unsigned pair_of(uint64_t i) const;   // the pair scene primitive i goes to
+    uint64_t index_of(uint64_t i) const;  // its position in that pair's RAM
+    uint64_t count(unsigned pair) const;  // primitives pair `pair` holds
+    uint64_t max_count() const;           // the most any pair holds
 
 private:
     uint64_t m_prims;

@@ -28,7 +28,8 @@ core::Bvh read_tree(const std::function<void(uint64_t, void*, uint64_t)>& read) 
         if (w.leaf()) {
             n.first = w.a;
             n.count = w.leaf_count();
-            if (uint64_t(w.a) + n.count > prims) throw std::runtime_error("tree in DRAM: leaf " + std::to_string(i) + " beyond the ids");
+            if (uint64_t(w.a) + n.count > prims)
+                throw std::runtime_error("tree in DRAM: leaf " + std::to_string(i) + " beyond the ids");
         } else {
             n.left = w.a;
             n.right = w.b;

@@ -65,7 +65,8 @@ struct TreeLayout {
         return n;
     }
     static void encode_header(uint32_t nodes, uint32_t prims, uint8_t* out) {
-        const uint32_t h[7] = {kMagic, kVersion, nodes, prims, 0, kHeaderBytes, static_cast<uint32_t>(ids_offset(prims))};
+        const uint32_t h[7] = {
+            kMagic, kVersion, nodes, prims, 0, kHeaderBytes, static_cast<uint32_t>(ids_offset(prims))};
         std::memset(out, 0, kHeaderBytes);
         std::memcpy(out, h, sizeof h);
     }

@@ -9,8 +9,8 @@
 // issue time, and so the figures.
 #pragma once
 
-#include <systemc>
 #include <tlm_utils/tlm_quantumkeeper.h>
+#include <systemc>
 
 namespace bvh::sim {
 

@@ -4,8 +4,8 @@
 
 namespace bvh::hw {
 
-BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsigned axis,
-                         const SubtreeConfig& cfg, const sim::ClockDomain& clk, std::size_t slots)
+BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsigned axis, const SubtreeConfig& cfg,
+                         const sim::ClockDomain& clk, std::size_t slots)
     : sc_core::sc_module(name),
       out_binned("out_binned", 2 * cfg.threads),
       m_pu(pu),

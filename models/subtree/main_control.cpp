@@ -9,8 +9,8 @@ namespace {
 constexpr const char* kMsg = "bvh/main_control";
 }
 
-MainControl::MainControl(const sc_core::sc_module_name& name, const SubtreeConfig& cfg,
-                         const sim::ClockDomain& clk, std::vector<std::unique_ptr<BufferPair>>& buffers)
+MainControl::MainControl(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk,
+                         std::vector<std::unique_ptr<BufferPair>>& buffers)
     : sc_core::sc_module(name),
       out_job("out_job", cfg.partitioning_units),
       in_done("in_done", cfg.partitioning_units),
@@ -208,11 +208,11 @@ void MainControl::complete(unsigned t) {
         ++m_stats.threads_spawned;
     } else {
         if (th.stack.size() >= m_cfg.stack_depth) {
-            SC_REPORT_ERROR(kMsg, (std::string(name()) + ": thread " + std::to_string(t) +
-                                   "'s wide stack is full: node " + std::to_string(child[1].id) +
-                                   " does not fit its depth of " + std::to_string(m_cfg.stack_depth) +
-                                   " elements (subtree.stack_depth) at cycle " + std::to_string(m_clk.now()))
-                                      .c_str());
+            SC_REPORT_ERROR(
+                kMsg, (std::string(name()) + ": thread " + std::to_string(t) + "'s wide stack is full: node " +
+                       std::to_string(child[1].id) + " does not fit its depth of " + std::to_string(m_cfg.stack_depth) +
+                       " elements (subtree.stack_depth) at cycle " + std::to_string(m_clk.now()))
+                          .c_str());
             return;
         }
         th.stack.push_back(child[1]);

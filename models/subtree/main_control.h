@@ -62,8 +62,8 @@ public:
         std::vector<std::pair<uint64_t, unsigned>> occupancy;
     };
 
-    MainControl(const sc_core::sc_module_name& name, const SubtreeConfig& cfg,
-                const sim::ClockDomain& clk, std::vector<std::unique_ptr<BufferPair>>& buffers);
+    MainControl(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk,
+                std::vector<std::unique_ptr<BufferPair>>& buffers);
 
     const Stats& stats() const { return m_stats; }
     // Spans: each subtree's load and build, under the builder's name.

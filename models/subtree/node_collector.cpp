@@ -59,8 +59,7 @@ void NodeCollector::run() {
                 const uint64_t before = m_leaf_ids[t.node].size();
                 for (uint32_t k = 0; k < t.count; ++k) m_leaf_ids[t.node].push_back(t.ids[k]);
                 m_stats.ids += t.count;
-                account(uint64_t(t.count) * kIdBytes,
-                        words((before + t.count) * kIdBytes) - words(before * kIdBytes));
+                account(uint64_t(t.count) * kIdBytes, words((before + t.count) * kIdBytes) - words(before * kIdBytes));
             });
         }
         if (!got && (!ended || m_stats.ids < expected_ids)) inputs.wait();

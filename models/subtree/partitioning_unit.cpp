@@ -4,9 +4,8 @@
 
 namespace bvh::hw {
 
-PartitioningUnit::PartitioningUnit(const sc_core::sc_module_name& name, unsigned index,
-                                   const SubtreeConfig& cfg, const sim::ClockDomain& clk,
-                                   BufferPair& buffers)
+PartitioningUnit::PartitioningUnit(const sc_core::sc_module_name& name, unsigned index, const SubtreeConfig& cfg,
+                                   const sim::ClockDomain& clk, BufferPair& buffers)
     : sc_core::sc_module(name), m_index(index), m_cfg(cfg), m_clk(clk), m_buf(buffers) {
     SC_HAS_PROCESS(PartitioningUnit);
     if (m_cfg.fidelity == Fidelity::detailed) {
@@ -141,12 +140,8 @@ void PartitioningUnit::run() {
                 stream(j, job.side, lo, n, 0);
                 done.left_count = n;
                 break;
-            case JobKind::partition:
-                partition(j, &done.left_count, 0);
-                break;
-            case JobKind::leaf:
-                write_ids(j);
-                break;
+            case JobKind::partition: partition(j, &done.left_count, 0); break;
+            case JobKind::leaf: write_ids(j); break;
         }
         out_done->write(done);
     }
@@ -197,9 +192,13 @@ uint64_t PartitioningUnit::partition(const PuJob& j, uint32_t* left_count, uint6
         const bool left = job.split.goes_left(in[i], bins);
         out[(left ? lower++ : --upper) - lo] = in[i];
     }
-    send(PrimTok{j.thread, true, {{lower > lo ? m_buf.at(dst, lo) : nullptr, lower - lo, dst * cap + lo},
-                                  {hi > upper ? m_buf.at(dst, upper) : nullptr, hi - upper, dst * cap + upper}},
-                 j.job, 0, at});
+    send(PrimTok{j.thread,
+                 true,
+                 {{lower > lo ? m_buf.at(dst, lo) : nullptr, lower - lo, dst * cap + lo},
+                  {hi > upper ? m_buf.at(dst, upper) : nullptr, hi - upper, dst * cap + upper}},
+                 j.job,
+                 0,
+                 at});
     *left_count = lower - lo;
     return hi - lo;
 }

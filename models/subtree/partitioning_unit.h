@@ -29,9 +29,9 @@ public:
 
     struct Stats {
         uint64_t jobs = 0;
-        uint64_t busy_cycles = 0;   // cycles producing a primitive (read + write or ID)
-        uint64_t switch_cycles = 0; // thread switches and register loads
-        uint64_t wait_cycles = 0;   // idle, waiting for the next thread's split
+        uint64_t busy_cycles = 0;    // cycles producing a primitive (read + write or ID)
+        uint64_t switch_cycles = 0;  // thread switches and register loads
+        uint64_t wait_cycles = 0;    // idle, waiting for the next thread's split
         uint64_t prims_partitioned = 0, prims_binned_only = 0, ids_written = 0;
     };
 

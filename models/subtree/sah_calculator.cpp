@@ -5,8 +5,8 @@
 
 namespace bvh::hw {
 
-SahCalculator::SahCalculator(const sc_core::sc_module_name& name, unsigned thread, bool right,
-                             const SubtreeConfig& cfg, const sim::ClockDomain& clk)
+SahCalculator::SahCalculator(const sc_core::sc_module_name& name, unsigned thread, bool right, const SubtreeConfig& cfg,
+                             const sim::ClockDomain& clk)
     : sc_core::sc_module(name),
       in_binned("in_binned", 3 * cfg.partitioning_units),
       m_thread(thread),
@@ -69,15 +69,22 @@ void SahCalculator::take(unsigned i, const BinnedTok& t) {
     evaluate();
     const uint64_t now = m_clk.now();
     // As a calculator woken by the token would: at once (a delta later), or when due.
-    if (m_due > now) m_result_due.notify(m_clk.cycles(m_due - now));
-    else m_result_due.notify(sc_core::SC_ZERO_TIME);
+    if (m_due > now)
+        m_result_due.notify(m_clk.cycles(m_due - now));
+    else
+        m_result_due.notify(sc_core::SC_ZERO_TIME);
 }
 
 void SahCalculator::evaluate() {
     uint64_t accumulated = 0;
     for (uint64_t f : m_block_free) accumulated = std::max(accumulated, f);
-    m_out = SplitTok{static_cast<uint16_t>(m_thread), static_cast<uint8_t>(m_right), m_acc.count,
-                     m_acc.box, {}, false, m_acc.centre_bounds};
+    m_out = SplitTok{static_cast<uint16_t>(m_thread),
+                     static_cast<uint8_t>(m_right),
+                     m_acc.count,
+                     m_acc.box,
+                     {},
+                     false,
+                     m_acc.centre_bounds};
     m_due = accumulated;
     // A child that will be a leaf needs no split: the evaluators are not run.
     if (m_acc.count > m_cfg.build.max_leaf) {

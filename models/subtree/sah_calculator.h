@@ -38,8 +38,8 @@ public:
         uint64_t busy_cycles = 0;  // accumulating, dumping and evaluating
     };
 
-    SahCalculator(const sc_core::sc_module_name& name, unsigned thread, bool right,
-                  const SubtreeConfig& cfg, const sim::ClockDomain& clk);
+    SahCalculator(const sc_core::sc_module_name& name, unsigned thread, bool right, const SubtreeConfig& cfg,
+                  const sim::ClockDomain& clk);
     const Stats& stats() const { return m_stats; }
 
 private:
@@ -63,8 +63,7 @@ private:
     void run();
     void start_node();
     void take(unsigned input, const BinnedTok& t);  // accumulates one token
-    void evaluate();  // the split of the node accumulated, into m_out at m_due
-
+    void evaluate();                                // the split of the node accumulated, into m_out at m_due
 
     const unsigned m_thread;
     const bool m_right;
@@ -74,7 +73,7 @@ private:
     std::vector<uint64_t> m_block_free;  // cycle at which each accumulator is free
     std::vector<std::unique_ptr<Input>> m_inputs;
     sc_core::sc_event m_result_due, m_never;
-    unsigned m_closed = 0;               // inputs that closed the current node
+    unsigned m_closed = 0;  // inputs that closed the current node
     const ThreadJob* m_job = nullptr;
     bool m_evaluated = false;  // m_out holds the node's result, due at m_due
     SplitTok m_out;

@@ -35,8 +35,8 @@ SubtreeBuilder::SubtreeBuilder(const sc_core::sc_module_name& name, const Subtre
         m_buffers.push_back(std::make_unique<BufferPair>(("buffers_" + s).c_str(), m_cfg.buffer_capacity));
         m_pus.push_back(std::make_unique<PartitioningUnit>(("pu_" + s).c_str(), p, m_cfg, m_clk, *m_buffers[p]));
         for (unsigned a = 0; a < 3; ++a)
-            m_binning.push_back(std::make_unique<BinningUnit>(("bin_" + s + "_" + "xyz"[a]).c_str(), p, a, m_cfg,
-                                                              m_clk, 2 * std::size_t(m_cfg.buffer_capacity)));
+            m_binning.push_back(std::make_unique<BinningUnit>(("bin_" + s + "_" + "xyz"[a]).c_str(), p, a, m_cfg, m_clk,
+                                                              2 * std::size_t(m_cfg.buffer_capacity)));
     }
     for (unsigned t = 0; t < T; ++t)
         for (unsigned side = 0; side < 2; ++side)

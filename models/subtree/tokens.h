@@ -32,12 +32,12 @@ inline constexpr unsigned kMaxNodeRanges = SubtreeConfig::kMaxUnits;
 // are back.
 struct ThreadJob {
     JobKind kind = JobKind::leaf;
-    uint32_t node = 0;             // node id in the subtree
-    uint8_t side = 0;              // buffer of each pair the node's primitives are in
-    core::SplitResult split;       // partition: the node's split
-    core::BinMapping map[2];       // children's mappings (left, right); setup/rebin use map[0]
+    uint32_t node = 0;        // node id in the subtree
+    uint8_t side = 0;         // buffer of each pair the node's primitives are in
+    core::SplitResult split;  // partition: the node's split
+    core::BinMapping map[2];  // children's mappings (left, right); setup/rebin use map[0]
     uint32_t lo[kMaxNodeRanges] = {}, hi[kMaxNodeRanges] = {};  // per pair
-    uint32_t subtree = 0;  // subtree builder: the tag of the subtree it belongs to
+    uint32_t subtree = 0;                                       // subtree builder: the tag of the subtree it belongs to
 };
 
 // Control -> partitioning unit.
@@ -50,7 +50,7 @@ struct PuJob {
 struct PuDone {
     uint16_t thread = 0;
     uint8_t pu = 0;
-    uint32_t left_count = 0;  // primitives it wrote at its lower register
+    uint32_t left_count = 0;        // primitives it wrote at its lower register
     uint32_t dram_stall = 0;        // upper builder: cycles of this job waiting for DRAM read data
     uint32_t dram_write_stall = 0;  // and for a free write buffer entry
 };
@@ -99,8 +99,8 @@ struct SplitTok {
     uint16_t thread = 0;
     uint8_t right = 0;
     uint32_t count = 0;
-    core::Aabb box;            // union of the primitives accumulated (the child's AABB)
-    core::SplitResult split;   // invalid when count <= max_leaf (not evaluated) or no boundary separates
+    core::Aabb box;           // union of the primitives accumulated (the child's AABB)
+    core::SplitResult split;  // invalid when count <= max_leaf (not evaluated) or no boundary separates
     bool needs_fallback = false;
     core::Aabb centre_bounds;  // for the fallback mapping
 };

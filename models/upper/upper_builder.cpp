@@ -36,11 +36,12 @@ UpperBuilder::UpperBuilder(const sc_core::sc_module_name& name, const HwConfig& 
         m_pus.back()->mem_a.socket.bind(mem[2 * r]);
         m_pus.back()->mem_b.socket.bind(mem[2 * r + 1]);
         for (unsigned a = 0; a < 3 && splits; ++a)
-            m_binning.push_back(std::make_unique<BinningUnit>(("bin_" + s + "_" + "xyz"[a]).c_str(), r, a, m_unit_cfg,
-                                                              clk, 2 * share));
+            m_binning.push_back(
+                std::make_unique<BinningUnit>(("bin_" + s + "_" + "xyz"[a]).c_str(), r, a, m_unit_cfg, clk, 2 * share));
     }
     for (unsigned side = 0; side < 2 && splits; ++side)
-        m_sah.push_back(std::make_unique<SahCalculator>(side ? "sah_right" : "sah_left", 0, side == 1, m_unit_cfg, clk));
+        m_sah.push_back(
+            std::make_unique<SahCalculator>(side ? "sah_right" : "sah_left", 0, side == 1, m_unit_cfg, clk));
     m_control = std::make_unique<UpperControl>("control", cfg, clk);
 
     // Control <-> units, units -> binning -> SAH pair -> control.

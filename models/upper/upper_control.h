@@ -4,6 +4,7 @@
 // into an idle subtree builder and goes on; stalls when none is idle.
 #pragma once
 
+#include "builder/hw_config.h"
 #include "core/aabb.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
@@ -11,7 +12,6 @@
 #include "subtree/node_schedule.h"
 #include "subtree/tokens.h"
 #include "upper/handoff.h"
-#include "builder/hw_config.h"
 
 #include <systemc>
 
@@ -34,7 +34,7 @@ public:
         uint64_t idle_wait_cycles = 0;  // stalled: no subtree builder idle
         uint64_t sah_wait_cycles = 0;   // between the partition's end and its split results
         unsigned max_stack_depth = 0;
-        uint64_t finish_cycle = 0;      // last hand-off issued and every subtree builder idle again
+        uint64_t finish_cycle = 0;  // last hand-off issued and every subtree builder idle again
         // The phases of the last build (DESIGN.md: the report names what limits
         // each): upper levels alone until the first hand-off starts, the
         // parallel phase until the last hand-off ends, then the tail.

@@ -41,7 +41,8 @@ void UpperPartitioningUnit::sync(uint64_t cycle) {
 void UpperPartitioningUnit::append(Records& r, const core::PrimRef& p) const {
     if (r.data.size() < std::size_t(r.count + 1) * m_rec) r.data.resize(std::size_t(r.count + 1) * m_rec);
     if (r.band.size() < std::size_t(r.count + 1) * m_band) r.band.resize(std::size_t(r.count + 1) * m_band);
-    mem::encode_prim(p, r.data.data() + std::size_t(r.count) * m_rec, m_rec, r.band.data() + std::size_t(r.count) * m_band);
+    mem::encode_prim(p, r.data.data() + std::size_t(r.count) * m_rec, m_rec,
+                     r.band.data() + std::size_t(r.count) * m_band);
     ++r.count;
 }
 
@@ -59,9 +60,8 @@ uint64_t UpperPartitioningUnit::write_burst(uint8_t side, uint32_t first, const 
         m_hold = std::max(m_hold, free_at);
         at = free_at;
     }
-    const sc_core::sc_time done =
-        port(side).write(uint64_t(first) * m_rec, recs.data.data(), recs.count * m_rec,
-                         offset(at), m_band ? recs.band.data() : nullptr);
+    const sc_core::sc_time done = port(side).write(uint64_t(first) * m_rec, recs.data.data(), recs.count * m_rec,
+                                                   offset(at), m_band ? recs.band.data() : nullptr);
     const uint64_t done_at = m_clk.now() + (done.value() + m_clk.period().value() - 1) / m_clk.period().value();
     m_writes.insert(std::upper_bound(m_writes.begin(), m_writes.end(), done_at), done_at);
     return done_at;
@@ -99,7 +99,7 @@ uint64_t UpperPartitioningUnit::stream(uint8_t side, uint32_t lo, uint32_t hi, u
         for (uint32_t k = 0; k < count; ++k) {
             sync(t);
             visit(mem::decode_prim(raw + std::size_t(k) * m_rec, m_rec, raw_band + std::size_t(k) * m_band), t);
-            ++t;  // one primitive per cycle
+            ++t;                         // one primitive per cycle
             if (m_hold > t) t = m_hold;  // its write buffer was full
         }
         m_done_at[b] = t;
@@ -155,8 +155,10 @@ uint64_t UpperPartitioningUnit::bin_only(const ThreadJob& job, const Share& sh) 
         m_left.push_back(p);
         if (m_detailed) send(PrimTok{0, false, {{&m_left.back(), 1, uint32_t(m_left.size() - 1)}, {}}, &job, 0});
     });
-    if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
-    else send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0}, {}}, &job, end});
+    if (m_detailed)
+        send(PrimTok{0, true, {}, &job, 0});
+    else
+        send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0}, {}}, &job, end});
     return end;
 }
 
@@ -187,8 +189,10 @@ uint64_t UpperPartitioningUnit::partition(const ThreadJob& job, const Share& sh,
     };
     const uint64_t end = stream(job.side, sh.lo, sh.hi, sh.t0, [&](const core::PrimRef& p, uint64_t t) {
         const bool left = job.split.goes_left(p, bins);
-        if (left) append(lbuf, p);
-        else rprims.push_back(p);
+        if (left)
+            append(lbuf, p);
+        else
+            rprims.push_back(p);
         if (left) {
             ++lower;
             m_left.push_back(p);
@@ -207,10 +211,15 @@ uint64_t UpperPartitioningUnit::partition(const ThreadJob& job, const Share& sh,
     });
     flush_left(end);
     flush_right(end);
-    if (m_detailed) send(PrimTok{0, true, {}, &job, 0});
+    if (m_detailed)
+        send(PrimTok{0, true, {}, &job, 0});
     else
-        send(PrimTok{0, true, {{m_left.data(), uint32_t(m_left.size()), 0},
-                               {m_right.data(), uint32_t(m_right.size()), uint32_t(cap)}}, &job, end});
+        send(PrimTok{
+            0,
+            true,
+            {{m_left.data(), uint32_t(m_left.size()), 0}, {m_right.data(), uint32_t(m_right.size()), uint32_t(cap)}},
+            &job,
+            end});
     left_count = lower - sh.lo;
     return end;
 }

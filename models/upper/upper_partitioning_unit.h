@@ -8,6 +8,7 @@
 // writes the primitive IDs to the tree writer.
 #pragma once
 
+#include "builder/hw_config.h"
 #include "core/prim_ref.h"
 #include "memory/mem_port.h"
 #include "sim/activity.h"
@@ -15,7 +16,6 @@
 #include "sim/quantum_keeper.h"
 #include "subtree/tokens.h"
 #include "upper/handoff.h"
-#include "builder/hw_config.h"
 
 #include <systemc>
 
@@ -36,7 +36,7 @@ public:
 
     struct Stats {
         uint64_t jobs = 0, prims = 0;
-        uint64_t busy_cycles = 0;      // cycles producing a primitive
+        uint64_t busy_cycles = 0;        // cycles producing a primitive
         uint64_t dram_stall_cycles = 0;  // waiting for read data
         uint64_t read_bursts = 0, write_bursts = 0;
         uint64_t write_stall_cycles = 0;  // waiting for a free write buffer entry
@@ -76,7 +76,7 @@ private:
     uint64_t partition(const ThreadJob& job, const Share& share, uint64_t& writes_done, uint32_t& left_count);
     uint64_t hand_off(const UpperJob& job, const Share& share);
     uint64_t write_ids(const ThreadJob& job, const Share& share);  // an oversize leaf
-    void send(const PrimTok& tok);  // to the three binning units
+    void send(const PrimTok& tok);                                 // to the three binning units
     // Records on their way to or from DRAM: the data and its side-band bytes,
     // `count` records of them in use. Cleared by count alone: the bytes stay
     // allocated and zeroed where encode_prim never writes (a record's padding),
@@ -97,7 +97,7 @@ private:
     const sim::ClockDomain& m_clk;
     const unsigned m_rec, m_band, m_per_burst;  // record bytes, its side-band bytes, records per burst
     const bool m_detailed;
-    const std::size_t m_slots;  // right-side tokens use slots [m_slots, 2 m_slots)
+    const std::size_t m_slots;                   // right-side tokens use slots [m_slots, 2 m_slots)
     std::vector<core::PrimRef> m_left, m_right;  // this job's primitives, for the binning units
     std::vector<uint8_t> m_burst;
     std::vector<uint64_t> m_ready, m_done_at;

@@ -3,13 +3,16 @@
 // 3 a build that failed its own checks, 4 an output file that could not be written.
 #include "cli/child_process.h"
 #include "cli/frame_log.h"
-#include "core/build_params.h"
 #include "config/run_config.h"
-#include "core/canonical_tree.h"
+#include "core/build_params.h"
 #include "core/bvh_validate.h"
+#include "core/canonical_tree.h"
 #include "core/reference_builder.h"
 #include "core/sweep_builder.h"
 #include "core/tree_metrics.h"
+#include "harness/hw_builder.h"
+#include "harness/hw_run.h"
+#include "harness/subtree_run.h"
 #include "report/atomic_file.h"
 #include "report/build_report.h"
 #include "report/cost_report.h"
@@ -23,24 +26,21 @@
 #include "report/tree_json.h"
 #include "scenes/animation/animated_builtins.h"
 #include "scenes/builtin_scenes.h"
-#include "harness/subtree_run.h"
 #include "trace/trace_writer.h"
-#include "harness/hw_builder.h"
 #include "vp/platform_top.h"
-#include "harness/hw_run.h"
 
 #include <CLI/CLI.hpp>
 
 #include <systemc>  // declares sc_main with C linkage
 
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
-#include <unistd.h>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 // libsystemc.so brings a main() that calls sc_main(); bvhsim has its own main()
 // (each simulation elaborates a fresh context), so sc_main only satisfies the link.
@@ -53,7 +53,7 @@ using namespace bvh;
 struct Options {
     config::RunConfig cfg;  // what --config and --print-config read and show
     std::string& builder = cfg.builder;
-    hw::HwConfig& whole = cfg.hw;           // --builder hw; whole.subtree is the subtree builders'
+    hw::HwConfig& whole = cfg.hw;            // --builder hw; whole.subtree is the subtree builders'
     hw::SubtreeConfig& hw = cfg.hw.subtree;  // hw.build holds the shared build parameters
     std::string& fidelity = cfg.fidelity;
     uint64_t& trace_window = cfg.trace_window_cycles;
@@ -90,7 +90,9 @@ constexpr std::size_t kMaxAnimationFrames = 108000;
 // An option given on the command line that the run would ignore: refused, so
 // that nobody reads figures for a configuration that did not run.
 std::string conflicts(const CLI::App& app, const Options& o) {
-    auto given = [&app](const char* name) { return app.get_option_no_throw(name) && app.get_option_no_throw(name)->count() > 0; };
+    auto given = [&app](const char* name) {
+        return app.get_option_no_throw(name) && app.get_option_no_throw(name)->count() > 0;
+    };
     const bool hw = o.builder == "hw", model = hw || o.builder == "subtree";
     for (const char* name : {"--pairs", "--builders", "--handoff", "--record-bytes", "--frames", "--camera-rays",
                              "--random-rays", "--check-every", "--no-traversal", "--trace"})
@@ -103,9 +105,11 @@ std::string conflicts(const CLI::App& app, const Options& o) {
     if (!o.cfg.traversal_enabled)
         for (const char* name : {"--camera-rays", "--random-rays", "--check-every"})
             if (given(name))
-                return std::string(name) + " has no effect without the traversal (--no-traversal or traversal.enabled false)";
+                return std::string(name) +
+                       " has no effect without the traversal (--no-traversal or traversal.enabled false)";
     if (given("--trace-window") && o.trace_dir.empty()) return "--trace-window has no effect without --trace";
-    if (given("--animation") && !hw) return "--animation needs --builder hw (it has no effect with --builder " + o.builder + ")";
+    if (given("--animation") && !hw)
+        return "--animation needs --builder hw (it has no effect with --builder " + o.builder + ")";
     for (const char* name : {"--fps", "--all-frames"})
         if (given(name) && o.animation.empty()) return std::string(name) + " needs --animation";
     if (given("--all-frames") && given("--frames")) return "--all-frames and --frames exclude each other";
@@ -140,8 +144,8 @@ vp::FrameSource geometry_only(vp::FrameSource s) {
 // exit code and message the command prints, so that a level run in a child
 // process (--fidelity both) fails as it would in the parent.
 report::LevelOutcome run_hw_level(const scenes::Scene& scene, const Options& o, hw::Fidelity f, bool first,
-                                  trace::TraceWriter* tracer, report::Progress* progress,
-                                  const vp::FrameSource& frames, vp::PlatformResult* platform = nullptr) {
+                                  trace::TraceWriter* tracer, report::Progress* progress, const vp::FrameSource& frames,
+                                  vp::PlatformResult* platform = nullptr) {
     report::LevelOutcome out;
     try {
         // Every level builds every frame, so each frame's error is known; from
@@ -271,9 +275,9 @@ void prepare(RunState& r) {
     if (o.trace_dir.empty()) return;
     if (o.builder != "hw") throw Stop{1, "--trace needs --builder hw (the DRAM is modelled there)"};
     try {
-        r.tracer = std::make_unique<trace::TraceWriter>(o.trace_dir, vp::platform_initiators(o.whole),
-                                                        o.whole.channels(), o.whole.subtree.clock_period_ns,
-                                                        o.trace_window);
+        r.tracer =
+            std::make_unique<trace::TraceWriter>(o.trace_dir, vp::platform_initiators(o.whole), o.whole.channels(),
+                                                 o.whole.subtree.clock_period_ns, o.trace_window);
     } catch (const std::exception& e) {
         throw Stop{4, e.what()};
     }
@@ -298,8 +302,10 @@ std::unique_ptr<cli::ChildProcess> start_second_level(RunState& r) {
         second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(r.runs[1]) + " level", work);
     };
     try {
-        if (r.progress) r.progress->quiet(start);  // the child must not inherit a half-drawn line's lock
-        else start();
+        if (r.progress)
+            r.progress->quiet(start);  // the child must not inherit a half-drawn line's lock
+        else
+            start();
     } catch (const std::exception& e) {
         throw Stop{3, e.what()};
     }
@@ -441,7 +447,8 @@ nlohmann::json run_json(const RunState& r) {
     if (r.traversal) j["traversal"] = report::traversal_json(*r.traversal);
     if (r.traversal) j["traversal"]["energy_mj"] = report::traversal_cost_json(*r.traversal, r.o.whole);
     if (!r.hw_levels.empty())
-        j["host"] = {{"upload_bytes", r.host_upload_bytes}, {"upload_cycles", r.host_upload_cycles},
+        j["host"] = {{"upload_bytes", r.host_upload_bytes},
+                     {"upload_cycles", r.host_upload_cycles},
                      {"frame_cycles", r.frame_cycles}};
     if (r.paper && r.not_standard.empty())
         j["paper_comparison"] =
@@ -519,9 +526,12 @@ int run(const Options& o) {
         g_progress = r.progress.get();
         load_scene(r);
         prepare(r);
-        if (o.builder == "hw") build_hw(r);
-        else if (o.builder == "subtree") build_subtree(r);
-        else build_in_software(r);
+        if (o.builder == "hw")
+            build_hw(r);
+        else if (o.builder == "subtree")
+            build_subtree(r);
+        else
+            build_in_software(r);
         check_tree(r);
         build_sweep_tree(r);
         compare_with_paper(r);
@@ -539,8 +549,10 @@ int run(const Options& o) {
 std::optional<int> read_config_file(int argc, char** argv, Options& o) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--config" && i + 1 < argc) o.config_path = argv[i + 1];
-        else if (a.rfind("--config=", 0) == 0) o.config_path = a.substr(9);
+        if (a == "--config" && i + 1 < argc)
+            o.config_path = argv[i + 1];
+        else if (a.rfind("--config=", 0) == 0)
+            o.config_path = a.substr(9);
     }
     if (o.config_path.empty()) return std::nullopt;
     try {
@@ -552,8 +564,7 @@ std::optional<int> read_config_file(int argc, char** argv, Options& o) {
 }
 
 void add_options(CLI::App& app, Options& o) {
-    app.add_option("scene", o.scene,
-                   "glTF file (.gltf/.glb) or built-in scene name (see --list-scenes)")
+    app.add_option("scene", o.scene, "glTF file (.gltf/.glb) or built-in scene name (see --list-scenes)")
         ->capture_default_str();
     app.add_flag("--list-scenes", o.list_scenes, "list the built-in scenes and exit");
     app.add_option("--config", o.config_path, "read the configuration from this JSON file (options below override it)");
@@ -572,8 +583,9 @@ void add_options(CLI::App& app, Options& o) {
     hwopt->add_option("--pairs", o.whole.ram_pairs, "RAM pairs R (1-16), with --builder hw")->capture_default_str();
     hwopt->add_option("--builders", o.whole.subtree_builders, "subtree builders S (1-16), with --builder hw")
         ->capture_default_str();
-    hwopt->add_option("--handoff", o.whole.handoff_threshold,
-                      "largest node handed to a subtree builder (0: its capacity), with --builder hw")
+    hwopt
+        ->add_option("--handoff", o.whole.handoff_threshold,
+                     "largest node handed to a subtree builder (0: its capacity), with --builder hw")
         ->capture_default_str();
     hwopt->add_option("--record-bytes", o.whole.prim_record_bytes, "bytes per primitive record in DRAM")
         ->capture_default_str();
@@ -591,7 +603,8 @@ void add_options(CLI::App& app, Options& o) {
     app.add_option("--trace", o.trace_dir,
                    "write trace dumps into this folder: transactions.csv, bandwidth.csv, activity.json (--builder hw)");
     auto* tr = app.add_option_group("traversal stub", "after the build, with --builder hw");
-    tr->add_option("--camera-rays", o.traversal.width, "primary rays per side of the camera (N x N)")->capture_default_str();
+    tr->add_option("--camera-rays", o.traversal.width, "primary rays per side of the camera (N x N)")
+        ->capture_default_str();
     tr->add_option("--random-rays", o.traversal.random_rays, "random rays")->capture_default_str();
     tr->add_option("--check-every", o.traversal.check_every, "brute-force check of every N-th ray")
         ->capture_default_str();
@@ -602,7 +615,8 @@ void add_options(CLI::App& app, Options& o) {
         ->capture_default_str();
     tr->add_option("--animation", o.animation,
                    "animate the scene: a glTF animation's name or index, or 'drape' for the built-in cloth");
-    tr->add_option("--fps", o.fps, "frames per second of the animation: frame k is at t = k / fps")->capture_default_str();
+    tr->add_option("--fps", o.fps, "frames per second of the animation: frame k is at t = k / fps")
+        ->capture_default_str();
     tr->add_flag("--all-frames", o.all_frames, "every frame of the animation's clip at --fps (floor(end * fps) + 1)");
     app.add_option("--trace-window", o.trace_window, "bandwidth window in cycles, with --trace")->capture_default_str();
 }
@@ -616,8 +630,10 @@ std::optional<int> check_options(const CLI::App& app, Options& o) {
     if (!problems.empty()) return fail(2, "bad parameter: " + problems.front());
     // Each frame keeps its record; 1000 frames of a large scene is hours already.
     if (o.frames < 1 || o.frames > kMaxFrames)
-        return fail(2, "--frames = " + std::to_string(o.frames) + ": must be in [1, " + std::to_string(kMaxFrames) + "]");
-    if (!(o.fps > 0.0) || !std::isfinite(o.fps)) return fail(2, "--fps = " + std::to_string(o.fps) + ": must be a number > 0");
+        return fail(2,
+                    "--frames = " + std::to_string(o.frames) + ": must be in [1, " + std::to_string(kMaxFrames) + "]");
+    if (!(o.fps > 0.0) || !std::isfinite(o.fps))
+        return fail(2, "--fps = " + std::to_string(o.fps) + ": must be a number > 0");
     return std::nullopt;
 }
 

@@ -1,16 +1,16 @@
 #include "cli/child_process.h"
 
+#include <string.h>  // strsignal (POSIX)
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cerrno>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <string.h>  // strsignal (POSIX)
 #include <iostream>
 #include <stdexcept>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace bvh::cli {
 
@@ -86,8 +86,7 @@ ChildProcess::~ChildProcess() {
     if (m_read_fd >= 0) ::close(m_read_fd);
     if (m_pid > 0) {
         ::kill(m_pid, SIGKILL);
-        while (::waitpid(m_pid, nullptr, 0) < 0 && errno == EINTR) {
-        }
+        while (::waitpid(m_pid, nullptr, 0) < 0 && errno == EINTR) {}
     }
 }
 
@@ -112,8 +111,8 @@ std::string ChildProcess::wait() {
     m_pid = -1;
     if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
-        throw std::runtime_error(m_name + " was killed by signal " + std::to_string(sig) + " (" +
-                                 ::strsignal(sig) + ")");
+        throw std::runtime_error(m_name + " was killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) +
+                                 ")");
     }
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     uint64_t size = 0;
@@ -123,7 +122,9 @@ std::string ChildProcess::wait() {
     if (whole && bytes[0] == kError) throw std::runtime_error(m_name + " failed: " + bytes.substr(header));
     if (code != 0 || !whole || bytes[0] != kResult)
         throw std::runtime_error(m_name + " exited with status " + std::to_string(code) +
-                                 (bytes.empty() ? " and no result" : whole ? " and no result but an error" : " and an incomplete result"));
+                                 (bytes.empty() ? " and no result"
+                                  : whole       ? " and no result but an error"
+                                                : " and an incomplete result"));
     bytes.erase(0, header);
     return bytes;
 }

@@ -11,9 +11,9 @@
 // (a result, an exception, an exit status, a signal) comes back by name.
 #pragma once
 
+#include <sys/types.h>
 #include <functional>
 #include <string>
-#include <sys/types.h>
 
 namespace bvh::cli {
 

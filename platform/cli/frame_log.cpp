@@ -78,7 +78,8 @@ void FrameLog::on_tree(unsigned frame, const core::Bvh& tree, const std::vector<
     const core::Bvh refitted = frame == 0 ? tree : core::refit(m_first_tree, prims);
     r.refit_sah = core::measure_tree(refitted, m_params).sah_cost;
     if (m_traversal)
-        r.refit_nodes_per_ray = vp::trace_in_software(refitted, geometry.vertices, geometry.indices, *m_traversal).nodes_per_ray();
+        r.refit_nodes_per_ray =
+            vp::trace_in_software(refitted, geometry.vertices, geometry.indices, *m_traversal).nodes_per_ray();
     m_frames.push_back(r);
 }
 
@@ -103,8 +104,8 @@ void FrameLog::finish(const vp::PlatformResult& run, double clock_ns) {
 std::string FrameLog::failure() const {
     for (const auto& f : m_frames) {
         if (!f.equal_to_reference)
-            return "frame " + std::to_string(f.frame) + ": the hw builder's tree differs from the reference builder's: " +
-                   f.difference;
+            return "frame " + std::to_string(f.frame) +
+                   ": the hw builder's tree differs from the reference builder's: " + f.difference;
         if (f.mismatches)
             return "frame " + std::to_string(f.frame) + ": traversal stub: " + std::to_string(f.mismatches) + " of " +
                    std::to_string(f.checked) + " checked rays disagree with brute force; " + f.first_mismatch;
@@ -123,20 +124,21 @@ void FrameLog::print(std::ostream& out) const {
     out << "  frames              " << m_frames.size();
     if (m_animation)
         out << " at " << report::figure(m_fps, 2) << " fps of animation '" << m_animation->animation() << "' (t = 0 to "
-            << report::figure(m_frames.back().t, 3) << " s; the clip ends at " << report::figure(m_animation->end_seconds(), 3)
-            << " s, after which its last pose is held)";
+            << report::figure(m_frames.back().t, 3) << " s; the clip ends at "
+            << report::figure(m_animation->end_seconds(), 3) << " s, after which its last pose is held)";
     else
         out << " rebuilds of the same scene";
     out << "; every tree equal to the reference builder's for its frame\n";
     const double run_ms = double(m_run_cycles) * m_clock_ns * 1e-6;
     out << "  per frame           build " << spread_text(ms, 3) << " ms, DRAM " << spread_text(mb, 2)
         << " MB (min / median / max); sustains " << report::figure(ms.max > 0 ? 1000.0 / ms.max : 0.0, 1)
-        << " frames/s (the slowest build), " << report::figure(run_ms > 0 ? 1000.0 * double(m_frames.size()) / run_ms : 0.0, 1)
+        << " frames/s (the slowest build), "
+        << report::figure(run_ms > 0 ? 1000.0 * double(m_frames.size()) / run_ms : 0.0, 1)
         << " over the run (first START to last interrupt, uploads and traversals beside)\n";
     const FrameRecord& last = m_frames.back();
-    out << "  rebuild vs refit    SAH rebuilt " << spread_text(sah, 2) << ", frame 0's tree refitted " << spread_text(refit, 2)
-        << "; last frame " << report::figure(last.sah, 3) << " against " << report::figure(last.refit_sah, 3) << " ("
-        << (last.refit_sah > last.sah ? "+" : "")
+    out << "  rebuild vs refit    SAH rebuilt " << spread_text(sah, 2) << ", frame 0's tree refitted "
+        << spread_text(refit, 2) << "; last frame " << report::figure(last.sah, 3) << " against "
+        << report::figure(last.refit_sah, 3) << " (" << (last.refit_sah > last.sah ? "+" : "")
         << report::figure(last.sah > 0 ? 100.0 * (last.refit_sah / last.sah - 1.0) : 0.0, 1) << " %)\n";
     if (m_traversal) {
         const Spread npr = spread_of(m_frames, [](const FrameRecord& f) { return f.nodes_per_ray; });
@@ -152,8 +154,14 @@ void FrameLog::print(std::ostream& out) const {
 nlohmann::json FrameLog::json() const {
     nlohmann::json series = nlohmann::json::array();
     for (const auto& f : m_frames) {
-        nlohmann::json j = {{"frame", f.frame}, {"t", f.t}, {"cycles", f.cycles}, {"ms", f.ms}, {"mb", f.mb},
-                            {"upload_mb", f.upload_mb}, {"sah", f.sah}, {"refit_sah", f.refit_sah},
+        nlohmann::json j = {{"frame", f.frame},
+                            {"t", f.t},
+                            {"cycles", f.cycles},
+                            {"ms", f.ms},
+                            {"mb", f.mb},
+                            {"upload_mb", f.upload_mb},
+                            {"sah", f.sah},
+                            {"refit_sah", f.refit_sah},
                             {"equal_to_reference", f.equal_to_reference}};
         if (m_traversal) {
             j["nodes_per_ray"] = f.nodes_per_ray;
@@ -184,8 +192,9 @@ void FrameLog::write_csv(std::ostream& out) const {
     out << "frame,t,cycles,ms,mb,upload_mb,sah,refit_sah,nodes_per_ray,refit_nodes_per_ray,mismatches\n";
     out << std::setprecision(9);
     for (const auto& f : m_frames)
-        out << f.frame << ',' << f.t << ',' << f.cycles << ',' << f.ms << ',' << f.mb << ',' << f.upload_mb << ',' << f.sah
-            << ',' << f.refit_sah << ',' << f.nodes_per_ray << ',' << f.refit_nodes_per_ray << ',' << f.mismatches << '\n';
+        out << f.frame << ',' << f.t << ',' << f.cycles << ',' << f.ms << ',' << f.mb << ',' << f.upload_mb << ','
+            << f.sah << ',' << f.refit_sah << ',' << f.nodes_per_ray << ',' << f.refit_nodes_per_ray << ','
+            << f.mismatches << '\n';
 }
 
 }  // namespace bvh::cli

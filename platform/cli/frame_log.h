@@ -23,13 +23,13 @@ namespace bvh::cli {
 
 struct FrameRecord {
     unsigned frame = 0;
-    double t = 0;                     // seconds into the animation (0 for a static scene)
-    uint64_t cycles = 0;              // START to interrupt
+    double t = 0;         // seconds into the animation (0 for a static scene)
+    uint64_t cycles = 0;  // START to interrupt
     double ms = 0;
-    double mb = 0, upload_mb = 0;     // the builder's DRAM traffic, the host's upload
-    double sah = 0, refit_sah = 0;    // the rebuilt tree's, frame 0's tree refitted to this frame
+    double mb = 0, upload_mb = 0;   // the builder's DRAM traffic, the host's upload
+    double sah = 0, refit_sah = 0;  // the rebuilt tree's, frame 0's tree refitted to this frame
     bool equal_to_reference = false;
-    std::string difference;           // the first, when not equal
+    std::string difference;  // the first, when not equal
     // Nodes visited per ray: the rebuilt tree by the traversal stub on the
     // platform; the refitted tree in software with the same rays (its counts
     // are the stub's for the same tree: tests/platform checks it).
@@ -53,8 +53,8 @@ public:
     // disagrees with brute force; empty when every frame is right.
     std::string failure() const;
 
-    void print(std::ostream& out) const;  // summary lines
-    nlohmann::json json() const;          // the series and its summary
+    void print(std::ostream& out) const;      // summary lines
+    nlohmann::json json() const;              // the series and its summary
     void write_csv(std::ostream& out) const;  // one row per frame
 
     const std::vector<FrameRecord>& frames() const { return m_frames; }
@@ -70,9 +70,9 @@ private:
     double m_fps;
     unsigned m_count;
     std::vector<FrameRecord> m_frames;
-    core::Bvh m_first_tree;                         // frame 0's, refitted for each frame
+    core::Bvh m_first_tree;                                 // frame 0's, refitted for each frame
     std::optional<core::CanonicalTree> m_static_reference;  // a static scene's reference, built once
-    uint64_t m_run_cycles = 0;                      // first START to last interrupt
+    uint64_t m_run_cycles = 0;                              // first START to last interrupt
     double m_clock_ns = 0;
 };
 

@@ -35,9 +35,7 @@ std::string readable(double v) {
     return s.str();
 }
 
-std::string named(const std::string& key, const Field& f) {
-    return f.option ? key + " (" + f.option + ")" : key;
-}
+std::string named(const std::string& key, const Field& f) { return f.option ? key + " (" + f.option + ")" : key; }
 
 std::string range_text(const Field& f) { return "[" + readable(f.lo) + ", " + readable(f.hi) + "]"; }
 
@@ -53,14 +51,16 @@ uint64_t as_u64(const json& v, const std::string& key, const Field& f) {
     return v.get<uint64_t>();
 }
 double as_double(const json& v, const std::string& key, const Field& f) {
-    if (!v.is_number()) throw ConfigError(named(key, f) + ": expected a number in " + range_text(f) + ", got " + v.dump());
+    if (!v.is_number())
+        throw ConfigError(named(key, f) + ": expected a number in " + range_text(f) + ", got " + v.dump());
     return v.get<double>();
 }
 bool as_bool(const json& v, const std::string& key, const Field& f) {
     if (!v.is_boolean()) throw ConfigError(named(key, f) + ": expected true or false, got " + v.dump());
     return v.get<bool>();
 }
-std::string as_choice(const json& v, const std::string& key, const Field& f, std::initializer_list<const char*> allowed) {
+std::string as_choice(const json& v, const std::string& key, const Field& f,
+                      std::initializer_list<const char*> allowed) {
     std::string list;
     for (const char* a : allowed) {
         if (v.is_string() && v.get<std::string>() == a) return a;
@@ -69,20 +69,40 @@ std::string as_choice(const json& v, const std::string& key, const Field& f, std
     throw ConfigError(named(key, f) + ": expected one of " + list + ", got " + v.dump());
 }
 
-#define U(path, option, lo, hi, member)                                                                   \
-    {path, {option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },                      \
-            [](RunConfig& c, const json& v, const std::string& k, const Field& f) { c.member = as_unsigned(v, k, f); }}}
-#define U64(path, option, lo, hi, member)                                                                 \
-    {path, {option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },                      \
-            [](RunConfig& c, const json& v, const std::string& k, const Field& f) { c.member = as_u64(v, k, f); }}}
-#define D(path, option, lo, hi, member)                                                                   \
-    {path, {option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },                      \
-            [](RunConfig& c, const json& v, const std::string& k, const Field& f) { c.member = as_double(v, k, f); }}}
-#define F(path, option, lo, hi, member)                                                                   \
-    {path, {option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },                      \
-            [](RunConfig& c, const json& v, const std::string& k, const Field& f) {                       \
-                c.member = float(as_double(v, k, f));                                                      \
-            }}}
+#define U(path, option, lo, hi, member)                                                 \
+    {                                                                                   \
+        path, {                                                                         \
+            option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },    \
+                [](RunConfig& c, const json& v, const std::string& k, const Field& f) { \
+                    c.member = as_unsigned(v, k, f);                                    \
+                }                                                                       \
+        }                                                                               \
+    }
+#define U64(path, option, lo, hi, member)                                                                             \
+    {                                                                                                                 \
+        path, {                                                                                                       \
+            option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },                                  \
+                [](RunConfig& c, const json& v, const std::string& k, const Field& f) { c.member = as_u64(v, k, f); } \
+        }                                                                                                             \
+    }
+#define D(path, option, lo, hi, member)                                                 \
+    {                                                                                   \
+        path, {                                                                         \
+            option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },    \
+                [](RunConfig& c, const json& v, const std::string& k, const Field& f) { \
+                    c.member = as_double(v, k, f);                                      \
+                }                                                                       \
+        }                                                                               \
+    }
+#define F(path, option, lo, hi, member)                                                 \
+    {                                                                                   \
+        path, {                                                                         \
+            option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },    \
+                [](RunConfig& c, const json& v, const std::string& k, const Field& f) { \
+                    c.member = float(as_double(v, k, f));                               \
+                }                                                                       \
+        }                                                                               \
+    }
 // A DDR3 timing in DRAM cycles, within the latencies' bound.
 #define DDR_TIMING(name) U("dram.ddr." #name, nullptr, 1, kMaxLatency, hw.dram.ddr.name)
 
@@ -112,14 +132,16 @@ constexpr double kMaxU32 = 4294967295.0;
 // README's configuration table follows.
 const std::map<std::string, Field>& fields() {
     static const std::map<std::string, Field> f = {
-        {"builder", {"--builder", 0, 0, false, [](const RunConfig& c) { return json(c.builder); },
-                     [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
-                         c.builder = as_choice(v, k, fd, {"reference", "sweep", "subtree", "hw"});
-                     }}},
-        {"fidelity", {"--fidelity", 0, 0, false, [](const RunConfig& c) { return json(c.fidelity); },
-                      [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
-                          c.fidelity = as_choice(v, k, fd, {"detailed", "transaction", "both"});
-                      }}},
+        {"builder",
+         {"--builder", 0, 0, false, [](const RunConfig& c) { return json(c.builder); },
+          [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
+              c.builder = as_choice(v, k, fd, {"reference", "sweep", "subtree", "hw"});
+          }}},
+        {"fidelity",
+         {"--fidelity", 0, 0, false, [](const RunConfig& c) { return json(c.fidelity); },
+          [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
+              c.fidelity = as_choice(v, k, fd, {"detailed", "transaction", "both"});
+          }}},
         U("build.bins", "--bins", core::BuildParams::kMinBins, core::BuildParams::kMaxBins, hw.subtree.build.bins),
         // A leaf lives in one primitive buffer (also checked against buffer_capacity).
         U("build.max_leaf", "--max-leaf", 1, kMaxBufferCapacity, hw.subtree.build.max_leaf),
@@ -142,13 +164,13 @@ const std::map<std::string, Field>& fields() {
         U("subtree.control_datapath_bits", nullptr, 0, 4096, hw.subtree.control_datapath_bits),
         // A tree of at most 2^24 primitives (the side band's IDs) is at most that deep.
         U("subtree.stack_depth", nullptr, 1, double(1u << 24), hw.subtree.stack_depth),
-        {"subtree.spawn_policy", {nullptr, 0, 0, false,
-                                  [](const RunConfig& c) { return json(hw::to_string(c.hw.subtree.spawn_policy)); },
-                                  [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
-                                      c.hw.subtree.spawn_policy = as_choice(v, k, fd, {"until_t", "refill"}) == "refill"
-                                                                      ? hw::SpawnPolicy::refill
-                                                                      : hw::SpawnPolicy::until_t;
-                                  }}},
+        {"subtree.spawn_policy",
+         {nullptr, 0, 0, false, [](const RunConfig& c) { return json(hw::to_string(c.hw.subtree.spawn_policy)); },
+          [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
+              c.hw.subtree.spawn_policy = as_choice(v, k, fd, {"until_t", "refill"}) == "refill"
+                                              ? hw::SpawnPolicy::refill
+                                              : hw::SpawnPolicy::until_t;
+          }}},
         U("upper.ram_pairs", "--pairs", 1, hw::HwConfig::kMaxRamPairs, hw.ram_pairs),
         U("upper.subtree_builders", "--builders", 1, 16, hw.subtree_builders),
         // Also at most the subtree builders' capacity (checked below).
@@ -156,12 +178,13 @@ const std::map<std::string, Field>& fields() {
           hw.handoff_threshold),
         // At least the record's six floats and ID; at most one burst (checked below).
         U("upper.prim_record_bytes", "--record-bytes", mem::kPrimRecordSidebandBytes, 4096, hw.prim_record_bytes),
-        {"upper.pair_split", {nullptr, 0, 0, false, [](const RunConfig& c) { return json(mem::to_string(c.hw.pair_split)); },
-                              [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
-                                  c.hw.pair_split = as_choice(v, k, fd, {"interleaved", "contiguous"}) == "contiguous"
-                                                        ? mem::PairSplit::contiguous
-                                                        : mem::PairSplit::interleaved;
-                              }}},
+        {"upper.pair_split",
+         {nullptr, 0, 0, false, [](const RunConfig& c) { return json(mem::to_string(c.hw.pair_split)); },
+          [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
+              c.hw.pair_split = as_choice(v, k, fd, {"interleaved", "contiguous"}) == "contiguous"
+                                    ? mem::PairSplit::contiguous
+                                    : mem::PairSplit::interleaved;
+          }}},
         U("upper.read_ahead_bursts", nullptr, 1, 64, hw.read_ahead_bursts),
         U("upper.write_buffer_bursts", nullptr, 1, 64, hw.write_buffer_bursts),
         // 0 would mean no temporal decoupling at all; refused rather than given a
@@ -171,12 +194,12 @@ const std::map<std::string, Field>& fields() {
         // The tree writer's write buffer, in bursts.
         U("upper.tree_writer_posted_writes", nullptr, 1, 1024, hw.tree_writer_posted_writes),
         U("upper.stack_depth", nullptr, 1, double(1u << 24), hw.stack_depth),
-        {"dram.model", {nullptr, 0, 0, false, [](const RunConfig& c) { return json(mem::to_string(c.hw.dram.model)); },
-                        [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
-                            c.hw.dram.model = as_choice(v, k, fd, {"ddr", "simple"}) == std::string("simple")
-                                                  ? mem::DramModel::simple
-                                                  : mem::DramModel::ddr;
-                        }}},
+        {"dram.model",
+         {nullptr, 0, 0, false, [](const RunConfig& c) { return json(mem::to_string(c.hw.dram.model)); },
+          [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
+              c.hw.dram.model = as_choice(v, k, fd, {"ddr", "simple"}) == std::string("simple") ? mem::DramModel::simple
+                                                                                                : mem::DramModel::ddr;
+          }}},
         U("dram.bytes_per_cycle", nullptr, 1, 1024, hw.dram.bytes_per_cycle),
         D("dram.clock_period_ns", nullptr, kMinPeriodNs, kMaxPeriodNs, hw.dram.clock_period_ns),
         U("dram.latency_cycles", nullptr, 0, kMaxLatency, hw.dram.latency_cycles),
@@ -185,8 +208,18 @@ const std::map<std::string, Field>& fields() {
         U("dram.turnaround_cycles", nullptr, 0, kMaxLatency, hw.dram.turnaround_cycles),
         U64("dram.size_bytes", nullptr, 1024, kMaxChannelBytes, hw.dram.size_bytes),
         // DDR3 timings in DRAM cycles (memory/dram_timing.h checks how they relate).
-        DDR_TIMING(cl), DDR_TIMING(cwl), DDR_TIMING(trcd), DDR_TIMING(trp), DDR_TIMING(tras), DDR_TIMING(trc),
-        DDR_TIMING(trrd), DDR_TIMING(tfaw), DDR_TIMING(tccd), DDR_TIMING(twr), DDR_TIMING(twtr), DDR_TIMING(trtp),
+        DDR_TIMING(cl),
+        DDR_TIMING(cwl),
+        DDR_TIMING(trcd),
+        DDR_TIMING(trp),
+        DDR_TIMING(tras),
+        DDR_TIMING(trc),
+        DDR_TIMING(trrd),
+        DDR_TIMING(tfaw),
+        DDR_TIMING(tccd),
+        DDR_TIMING(twr),
+        DDR_TIMING(twtr),
+        DDR_TIMING(trtp),
         DDR_TIMING(trtw),
         // 2^20 cycles between refreshes is 2 ms at 500 MHz, far beyond any JEDEC tREFI.
         U("dram.ddr.trefi", nullptr, 1, double(1u << 20), hw.dram.ddr.trefi),
@@ -195,21 +228,23 @@ const std::map<std::string, Field>& fields() {
         U("dram.ddr.banks", nullptr, 1, 64, hw.dram.ddr.banks),
         U("dram.ddr.columns", nullptr, 1, 65536, hw.dram.ddr.columns),
         U("dram.ddr.queue_depth", nullptr, 1, 1024, hw.dram.ddr.queue_depth),
-        {"traversal.enabled", {"--no-traversal", 0, 0, false, [](const RunConfig& c) { return json(c.traversal_enabled); },
-                               [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
-                                   c.traversal_enabled = as_bool(v, k, fd);
-                               }}},
-        {"traversal.camera_rays", {"--camera-rays", 0, kMaxCameraSide, true,
-                                   [](const RunConfig& c) { return json(c.traversal.width); },
-                                   [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
-                                       c.traversal.width = c.traversal.height = as_unsigned(v, k, fd);
-                                   }}},
+        {"traversal.enabled",
+         {"--no-traversal", 0, 0, false, [](const RunConfig& c) { return json(c.traversal_enabled); },
+          [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
+              c.traversal_enabled = as_bool(v, k, fd);
+          }}},
+        {"traversal.camera_rays",
+         {"--camera-rays", 0, kMaxCameraSide, true, [](const RunConfig& c) { return json(c.traversal.width); },
+          [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
+              c.traversal.width = c.traversal.height = as_unsigned(v, k, fd);
+          }}},
         U("traversal.random_rays", "--random-rays", 0, kMaxRandomRays, traversal.random_rays),
         U("traversal.check_every", "--check-every", 1, kMaxU32, traversal.check_every),
-        {"traversal.seed", {nullptr, 0, 0, false, [](const RunConfig& c) { return json(c.traversal.seed); },
-                            [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
-                                c.traversal.seed = as_u64(v, k, fd);
-                            }}},
+        {"traversal.seed",
+         {nullptr, 0, 0, false, [](const RunConfig& c) { return json(c.traversal.seed); },
+          [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {
+              c.traversal.seed = as_u64(v, k, fd);
+          }}},
         // The trace keeps a bandwidth row per window and channel in memory.
         U64("trace.window_cycles", "--trace-window", 1, kMaxU32, trace_window_cycles),
         // Primitive IDs have 31 bits in the hardware model (HwConfig::problems).

@@ -4,9 +4,9 @@
 // --print-config shows the result. Keys are documented in the README.
 #pragma once
 
+#include "builder/hw_config.h"
 #include "scenes/gltf_loader.h"
 #include "traversal/traversal_config.h"
-#include "builder/hw_config.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,10 +17,10 @@
 namespace bvh::config {
 
 struct RunConfig {
-    std::string builder = "hw";      // reference | sweep | subtree | hw
-    std::string fidelity = "both";   // detailed | transaction | both
-    hw::HwConfig hw;                 // hw.subtree.build: bins, leaf size, K_T, K_I
-    vp::TraversalConfig traversal;   // height follows width (a square camera)
+    std::string builder = "hw";     // reference | sweep | subtree | hw
+    std::string fidelity = "both";  // detailed | transaction | both
+    hw::HwConfig hw;                // hw.subtree.build: bins, leaf size, K_T, K_I
+    vp::TraversalConfig traversal;  // height follows width (a square camera)
     bool traversal_enabled = true;
     uint64_t trace_window_cycles = 1000;
     uint64_t max_triangles = scenes::kDefaultMaxTriangles;  // a glTF file expanding to more is refused (gltf_loader.h)

@@ -2,10 +2,10 @@
 
 #include "report/temp_registry.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace bvh::report {
 

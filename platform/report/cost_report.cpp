@@ -1,8 +1,8 @@
 #include "report/cost_report.h"
 
+#include "harness/cost_counts.h"
 #include "report/format.h"
 #include "report/stat_table.h"
-#include "harness/cost_counts.h"
 
 #include <iomanip>
 #include <ostream>
@@ -14,15 +14,19 @@ double mj(double nj) { return nj * 1e-6; }
 
 using A = cost::AreaBreakdown;
 // An area breakdown's totals in its JSON block, beside the per-class and per-unit areas.
-const Stat<A> kArea[] = {{"register_files_4kb", member<&A::register_files>}, {"fp_total", member<&A::fp_total_mm2>},
-                         {"registers", member<&A::registers_mm2>}, {"primitive_buffers", member<&A::buffers_mm2>},
-                         {"primitive_buffer_count", member<&A::buffers>}, {"control", member<&A::control_mm2>},
-                         {"wiring", member<&A::wiring_mm2>}, {"total", member<&A::total_mm2>}};
+const Stat<A> kArea[] = {{"register_files_4kb", member<&A::register_files>},
+                         {"fp_total", member<&A::fp_total_mm2>},
+                         {"registers", member<&A::registers_mm2>},
+                         {"primitive_buffers", member<&A::buffers_mm2>},
+                         {"primitive_buffer_count", member<&A::buffers>},
+                         {"control", member<&A::control_mm2>},
+                         {"wiring", member<&A::wiring_mm2>},
+                         {"total", member<&A::total_mm2>}};
 using D = cost::DramCommandCounts;
 // A channel's commands as the energy model counted (or estimated) them.
-const Stat<D> kDramCommands[] = {{"activates", member<&D::activates>}, {"precharges", member<&D::precharges>},
+const Stat<D> kDramCommands[] = {{"activates", member<&D::activates>},     {"precharges", member<&D::precharges>},
                                  {"read_bursts", member<&D::read_bursts>}, {"write_bursts", member<&D::write_bursts>},
-                                 {"refreshes", member<&D::refreshes>}, {"cycles", member<&D::cycles>},
+                                 {"refreshes", member<&D::refreshes>},     {"cycles", member<&D::cycles>},
                                  {"estimated", member<&D::estimated>}};
 
 nlohmann::json area_json(const cost::AreaBreakdown& a) {
@@ -38,8 +42,9 @@ nlohmann::json area_json(const cost::AreaBreakdown& a) {
 }
 
 nlohmann::json dram_json(const cost::DramEnergy& d) {
-    return {{"activate", mj(d.activate_nj)}, {"read", mj(d.read_nj)},           {"write", mj(d.write_nj)},
-            {"refresh", mj(d.refresh_nj)},   {"background", mj(d.background_nj)}, {"total", mj(d.total_nj())}};
+    return {{"activate", mj(d.activate_nj)},     {"read", mj(d.read_nj)},
+            {"write", mj(d.write_nj)},           {"refresh", mj(d.refresh_nj)},
+            {"background", mj(d.background_nj)}, {"total", mj(d.total_nj())}};
 }
 }  // namespace
 
@@ -84,11 +89,12 @@ void print_cost(std::ostream& out, const hw::HwReport& r) {
                  << mj(e.dram.background_nj) << " mJ" << (e.dram_estimated ? " (commands estimated from bytes)" : "")
                  << '\n';
     row(out, "power") << std::setprecision(2) << e.average_power_w << " W average over " << std::setprecision(3)
-                      << e.seconds * 1e3 << " ms; " << std::setprecision(1) << e.nj_per_triangle << " nJ per triangle\n";
+                      << e.seconds * 1e3 << " ms; " << std::setprecision(1) << e.nj_per_triangle
+                      << " nJ per triangle\n";
     const double buf = e.buffer_pj_per_byte > 0 ? e.buffer_pj_per_byte : 1.0;
     row(out, "energy per byte") << "DRAM " << e.dram_pj_per_byte << " pJ (" << e.dram_pj_per_byte_dynamic
-                                << " for the accesses alone), primitive buffer " << e.buffer_pj_per_byte << " pJ: "
-                                << std::setprecision(0) << e.dram_pj_per_byte / buf << "x ("
+                                << " for the accesses alone), primitive buffer " << e.buffer_pj_per_byte
+                                << " pJ: " << std::setprecision(0) << e.dram_pj_per_byte / buf << "x ("
                                 << e.dram_pj_per_byte_dynamic / buf << "x)\n";
     out << std::defaultfloat;
 }

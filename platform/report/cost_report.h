@@ -6,8 +6,8 @@
 
 #include "cost/area_model.h"
 #include "cost/energy_model.h"
-#include "traversal/traversal_config.h"
 #include "harness/hw_run.h"
+#include "traversal/traversal_config.h"
 
 #include <nlohmann/json.hpp>
 

@@ -4,8 +4,8 @@
 // `fidelity` rows, and the keys every level's JSON has.
 #pragma once
 
-#include "report/format.h"
 #include "harness/hw_run.h"
+#include "report/format.h"
 
 #include <nlohmann/json.hpp>
 
@@ -43,8 +43,8 @@ std::optional<double> error_vs_detailed(const Report& level, const std::vector<R
 template <class Report>
 void print_fidelity_rows(std::ostream& out, const std::vector<Report>& levels) {
     for (const auto& l : levels) {
-        row(out, &l == &levels.front() ? "fidelity" : "") << std::left << std::setw(12) << to_string(fidelity_of(l))
-                                                           << std::right << l.cycles << " cycles, ";
+        row(out, &l == &levels.front() ? "fidelity" : "")
+            << std::left << std::setw(12) << to_string(fidelity_of(l)) << std::right << l.cycles << " cycles, ";
         if (const auto e = error_vs_detailed(l, levels))
             out << "error " << std::showpos << std::setprecision(3) << *e << std::noshowpos << " % vs detailed, ";
         out << "host " << figure(l.host_seconds, 2) << " s\n";

@@ -15,7 +15,9 @@ namespace bvh::report {
 
 namespace {
 double mb(uint64_t b) { return double(b) / 1e6; }
-double ms_of(const hw::HwReport& r, uint64_t cycles) { return double(cycles) * r.config.subtree.clock_period_ns * 1e-6; }
+double ms_of(const hw::HwReport& r, uint64_t cycles) {
+    return double(cycles) * r.config.subtree.clock_period_ns * 1e-6;
+}
 // Every frame's cycles of a level; a report without them has its one build.
 std::vector<uint64_t> frames_of(const hw::HwReport& r) {
     return r.frame_cycles.empty() ? std::vector<uint64_t>{r.cycles} : r.frame_cycles;
@@ -31,7 +33,8 @@ nlohmann::json config_json(const hw::HwConfig& c) {
                                            "quantum_cycles", "read_ahead_bursts", "tree_channel"});
     j["handoff_threshold"] = c.threshold();  // the one in effect: 0 stands for the subtree builders' capacity
     j["dram"] = config::group_json(rc, "dram");
-    j["subtree"] = config::group_json(rc, "subtree", {"partitioning_units", "threads", "buffer_capacity", "clock_period_ns"});
+    j["subtree"] =
+        config::group_json(rc, "subtree", {"partitioning_units", "threads", "buffer_capacity", "clock_period_ns"});
     return j;
 }
 using R = hw::HwReport;
@@ -45,31 +48,42 @@ const Count<R> kUpperStalls[] = {{"idle_wait_cycles", &R::upper_idle_wait_cycles
                                  {"dram_stall_cycles", &R::upper_dram_stall_cycles, "unit-cycles for DRAM data"}};
 using K = mem::DramCommandCounts;
 // A channel's DDR command counts, as the JSON's "commands" block holds them.
-const Count<K> kCommands[] = {{"activates", &K::activates}, {"precharges", &K::precharges},
-                              {"read_bursts", &K::read_bursts}, {"write_bursts", &K::write_bursts},
-                              {"refreshes", &K::refreshes}, {"row_hits", &K::row_hits}, {"row_misses", &K::row_misses},
-                              {"row_conflicts", &K::row_conflicts}, {"refresh_stall_cycles", &K::refresh_stall_cycles},
+const Count<K> kCommands[] = {{"activates", &K::activates},
+                              {"precharges", &K::precharges},
+                              {"read_bursts", &K::read_bursts},
+                              {"write_bursts", &K::write_bursts},
+                              {"refreshes", &K::refreshes},
+                              {"row_hits", &K::row_hits},
+                              {"row_misses", &K::row_misses},
+                              {"row_conflicts", &K::row_conflicts},
+                              {"refresh_stall_cycles", &K::refresh_stall_cycles},
                               {"queue_stall_cycles", &K::queue_stall_cycles}};
 using C = hw::ChannelTraffic;
 // A channel's figures in the JSON's "channels" list (its commands beside them).
-const Stat<C> kChannel[] = {{"bytes_read", member<&C::bytes_read>}, {"bytes_written", member<&C::bytes_written>},
-                            {"busy_cycles", member<&C::busy_cycles>},
-                            {"turnaround_cycles", member<&C::turnaround_cycles>},
-                            {"transactions", member<&C::transactions>}, {"dram_cycles", member<&C::dram_cycles>},
-                            {"utilisation", member<&C::utilisation>}};
+const Stat<C> kChannel[] = {
+    {"bytes_read", member<&C::bytes_read>},     {"bytes_written", member<&C::bytes_written>},
+    {"busy_cycles", member<&C::busy_cycles>},   {"turnaround_cycles", member<&C::turnaround_cycles>},
+    {"transactions", member<&C::transactions>}, {"dram_cycles", member<&C::dram_cycles>},
+    {"utilisation", member<&C::utilisation>}};
 // The builder's DRAM totals, the JSON "dram" block beside its lists.
-const Count<R> kDramTotals[] = {{"bytes_read", &R::bytes_read}, {"bytes_written", &R::bytes_written},
-                                {"footprint_bytes", &R::footprint_bytes}, {"scene_bytes", &R::scene_bytes},
+const Count<R> kDramTotals[] = {{"bytes_read", &R::bytes_read},
+                                {"bytes_written", &R::bytes_written},
+                                {"footprint_bytes", &R::footprint_bytes},
+                                {"scene_bytes", &R::scene_bytes},
                                 {"tree_bytes", &R::tree_bytes}};
 using I = hw::InitiatorTraffic;
-const Stat<I> kInitiator[] = {{"name", member<&I::name>}, {"bytes_read", member<&I::bytes_read>},
-                              {"bytes_written", member<&I::bytes_written>}};
+const Stat<I> kInitiator[] = {
+    {"name", member<&I::name>}, {"bytes_read", member<&I::bytes_read>}, {"bytes_written", member<&I::bytes_written>}};
 using V = vp::TraversalReport;
-const Stat<V> kTraversal[] = {{"rays", member<&V::rays>}, {"hits", member<&V::hits>},
+const Stat<V> kTraversal[] = {{"rays", member<&V::rays>},
+                              {"hits", member<&V::hits>},
                               {"nodes_visited", member<&V::nodes_visited>},
-                              {"triangles_tested", member<&V::triangles_tested>}, {"checked", member<&V::checked>},
-                              {"mismatches", member<&V::mismatches>}, {"first_mismatch", member<&V::first_mismatch>},
-                              {"bytes_read", member<&V::bytes_read>}, {"reads", member<&V::reads>},
+                              {"triangles_tested", member<&V::triangles_tested>},
+                              {"checked", member<&V::checked>},
+                              {"mismatches", member<&V::mismatches>},
+                              {"first_mismatch", member<&V::first_mismatch>},
+                              {"bytes_read", member<&V::bytes_read>},
+                              {"reads", member<&V::reads>},
                               {"cycles", [](const V& t) -> nlohmann::json { return t.end_cycle - t.start_cycle; }},
                               {"host_seconds", member<&V::host_seconds>}};
 
@@ -83,8 +97,8 @@ void print_instantiation(std::ostream& out, const hw::HwReport& r) {
                               << c.subtree.threads << ", " << c.subtree.capacity() << " primitives), hand-off at "
                               << c.threshold() << ", " << std::setprecision(0) << mhz << " MHz\n";
     for (const auto& l : r.left_out) row(out, "not elaborated") << l << '\n';
-    row(out, "cycles") << r.cycles << " (" << figure(r.milliseconds, 3) << " ms at " << std::setprecision(0)
-                       << mhz << " MHz; " << to_string(c.subtree.fidelity) << " level)\n";
+    row(out, "cycles") << r.cycles << " (" << figure(r.milliseconds, 3) << " ms at " << std::setprecision(0) << mhz
+                       << " MHz; " << to_string(c.subtree.fidelity) << " level)\n";
 }
 
 // "a 0/1; b 2/3" or "a, b" : the named entries of a list that have something to show.
@@ -121,13 +135,16 @@ void print_dram(std::ostream& out, const hw::HwReport& r) {
         });
     out << " MB read/written\n";
     row(out, "DRAM footprint") << figure(mb(r.footprint_bytes), 2) << " MB peak, tree excluded ("
-                               << std::setprecision(2) << (r.scene_bytes ? double(r.footprint_bytes) / r.scene_bytes : 0.0)
-                               << "x the scene's " << figure(mb(r.scene_bytes), 2) << " MB); tree " << figure(mb(r.tree_bytes), 2) << " MB\n";
+                               << std::setprecision(2)
+                               << (r.scene_bytes ? double(r.footprint_bytes) / r.scene_bytes : 0.0) << "x the scene's "
+                               << figure(mb(r.scene_bytes), 2) << " MB); tree " << figure(mb(r.tree_bytes), 2)
+                               << " MB\n";
 }
 
 void print_upper(std::ostream& out, const hw::HwReport& r) {
     print_counts(row(out, "upper builder"), r, kUpperWork)
-        << "; deepest stack " << r.upper_max_stack_depth << " of " << r.config.stack_depth << "; activity " << std::setprecision(1) << 100.0 * r.upper_pu_activity << " %; stalls: ";
+        << "; deepest stack " << r.upper_max_stack_depth << " of " << r.config.stack_depth << "; activity "
+        << std::setprecision(1) << 100.0 * r.upper_pu_activity << " %; stalls: ";
     print_counts(out, r, kUpperStalls) << '\n';
     const auto pct = [&r](uint64_t c) { return r.cycles ? 100.0 * double(c) / double(r.cycles) : 0.0; };
     row(out, "phases") << "upper levels " << r.phase_upper_cycles << " cycles (" << std::setprecision(1)
@@ -144,17 +161,19 @@ void print_upper(std::ostream& out, const hw::HwReport& r) {
 void print_subtree_builders(std::ostream& out, const hw::HwReport& r) {
     row(out, "subtree builders");
     for (std::size_t k = 0; k < r.subtrees_per_builder.size(); ++k)
-        out << (k ? ", " : "") << "#" << k << " " << r.subtrees_per_builder[k] << " subtrees (busy " << std::setprecision(1)
-            << (r.cycles ? 100.0 * r.subtree_busy_cycles[k] / r.cycles : 0.0) << " %)";
+        out << (k ? ", " : "") << "#" << k << " " << r.subtrees_per_builder[k] << " subtrees (busy "
+            << std::setprecision(1) << (r.cycles ? 100.0 * r.subtree_busy_cycles[k] / r.cycles : 0.0) << " %)";
     if (r.subtree_oversize_leaves) out << "; " << r.subtree_oversize_leaves << " oversize leaves";
     out << "; deepest stack " << r.subtree_max_stack_depth << " of " << r.config.subtree.stack_depth << '\n';
     print_unit_activity(row(out, "unit activity"), r.subtree_units);
     out << " (subtree builders)\n";
     row(out, "activity (4.6.3)");
     for (unsigned k = 0; k < cost::kFpClasses; ++k)
-        out << cost::to_string(cost::FpClass(k)) << " " << std::setprecision(1) << 100.0 * r.fp_class_activity[k] << " %, ";
+        out << cost::to_string(cost::FpClass(k)) << " " << std::setprecision(1) << 100.0 * r.fp_class_activity[k]
+            << " %, ";
     out << "buffer ports: reads " << 100.0 * r.buffer_read_activity << " %, writes " << 100.0 * r.buffer_write_activity
-        << " %, busiest " << 100.0 * r.busiest_buffer_port_activity << " % (paper: every FP-core class and port within 20 %)\n";
+        << " %, busiest " << 100.0 * r.busiest_buffer_port_activity
+        << " % (paper: every FP-core class and port within 20 %)\n";
 }
 
 // Every frame compared, not only the first (issue 9 item 6): a later frame
@@ -170,8 +189,8 @@ void print_frame_errors(std::ostream& out, const std::vector<hw::HwReport>& leve
             row(out, k ? "" : "fidelity by frame")
                 << "frame " << k + 1 << ": " << to_string(l.config.subtree.fidelity) << " " << f[k] << ", detailed "
                 << fd[k] << " cycles; error " << std::showpos << diff << std::noshowpos << " cycles ("
-                << (diff > 0 ? "+" : "") << figure(ms_of(l, f[k]) - ms_of(*d, fd[k]), 3) << " ms), "
-                << std::showpos << std::setprecision(3) << cycle_error_percent(f[k], fd[k]) << std::noshowpos << " %\n";
+                << (diff > 0 ? "+" : "") << figure(ms_of(l, f[k]) - ms_of(*d, fd[k]), 3) << " ms), " << std::showpos
+                << std::setprecision(3) << cycle_error_percent(f[k], fd[k]) << std::noshowpos << " %\n";
         }
     }
 }
@@ -204,7 +223,8 @@ nlohmann::json bottleneck_json(const hw::HwReport& r) {
                           {"parallel_cycles", r.phase_parallel_cycles},
                           {"tail_cycles", r.phase_tail_cycles}}},
                         {"limiters", nlohmann::json::array()}};
-    for (const auto& l : r.limiters) j["limiters"].push_back({{"name", l.name}, {"cycles", l.cycles}, {"share", l.share}});
+    for (const auto& l : r.limiters)
+        j["limiters"].push_back({{"name", l.name}, {"cycles", l.cycles}, {"share", l.share}});
     return j;
 }
 
@@ -283,9 +303,9 @@ void print_traversal(std::ostream& out, const vp::TraversalReport& t) {
                                << (t.rays ? double(t.nodes_visited) / t.rays : 0.0) << " nodes and "
                                << (t.rays ? double(t.triangles_tested) / t.rays : 0.0) << " triangles per ray; "
                                << t.checked << " checked against brute force, " << t.mismatches << " mismatches\n";
-    row(out, "") << "its DRAM traffic " << figure(mb(t.bytes_read), 2) << " MB in " << t.reads
-                 << " reads, " << t.end_cycle - t.start_cycle << " cycles after the build; host "
-                 << figure(t.host_seconds, 2) << " s\n";
+    row(out, "") << "its DRAM traffic " << figure(mb(t.bytes_read), 2) << " MB in " << t.reads << " reads, "
+                 << t.end_cycle - t.start_cycle << " cycles after the build; host " << figure(t.host_seconds, 2)
+                 << " s\n";
     out << std::defaultfloat;
 }
 

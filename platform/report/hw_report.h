@@ -2,8 +2,8 @@
 // people and as JSON, one HwReport per fidelity level.
 #pragma once
 
-#include "traversal/traversal_config.h"
 #include "harness/hw_run.h"
+#include "traversal/traversal_config.h"
 
 #include <nlohmann/json.hpp>
 

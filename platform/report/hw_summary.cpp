@@ -36,17 +36,16 @@ const Count<R> kTopCounts[] = {{"load_cycles", &R::load_cycles},
                                {"tree_bytes", &R::tree_bytes}};
 // The configuration keys of the subtree group a level's JSON has had since it
 // was written; values from run_config's field table, as --print-config gives them.
-const std::vector<std::string> kConfigKeys = {"partitioning_units",     "threads",
-                                              "buffer_capacity",        "clock_period_ns",
-                                              "buffer_latency_cycles",  "binning_latency_cycles",
+const std::vector<std::string> kConfigKeys = {"partitioning_units",      "threads",
+                                              "buffer_capacity",         "clock_period_ns",
+                                              "buffer_latency_cycles",   "binning_latency_cycles",
                                               "sah_eval_latency_cycles", "thread_switch_cycles",
-                                              "load_prims_per_cycle",   "fifo_depth"};
+                                              "load_prims_per_cycle",    "fifo_depth"};
 // The primitive buffers' accesses, the summary's row and the JSON's buffers block.
 const Count<R> kBufferAccesses[] = {{"reads", &R::buffer_reads, "reads"}, {"writes", &R::buffer_writes, "writes"}};
 using U = hw::UnitActivity;
-const Stat<U> kUnit[] = {{"instances", member<&U::instances>},
-                         {"busy_cycles", member<&U::busy_cycles>},
-                         {"activity", member<&U::activity>}};
+const Stat<U> kUnit[] = {
+    {"instances", member<&U::instances>}, {"busy_cycles", member<&U::busy_cycles>}, {"activity", member<&U::activity>}};
 }  // namespace
 
 void print_unit_activity(std::ostream& out, const std::vector<hw::UnitActivity>& units) {
@@ -66,12 +65,10 @@ void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& leve
     const hw::SubtreeConfig& c = r.config;
     out << std::fixed;
     row(out, "instantiation") << "subtree builder: P " << c.partitioning_units << ", T " << c.threads << " ("
-                              << 2 * c.threads << " SAH calculators), " << c.buffer_capacity
-                              << " prims/buffer, " << std::setprecision(0) << 1e3 / c.clock_period_ns
-                              << " MHz\n";
-    row(out, "cycles") << r.cycles << " (" << figure(r.milliseconds, 3) << " ms at "
-                       << std::setprecision(0) << 1e3 / c.clock_period_ns << " MHz; "
-                       << to_string(c.fidelity) << " level)\n";
+                              << 2 * c.threads << " SAH calculators), " << c.buffer_capacity << " prims/buffer, "
+                              << std::setprecision(0) << 1e3 / c.clock_period_ns << " MHz\n";
+    row(out, "cycles") << r.cycles << " (" << figure(r.milliseconds, 3) << " ms at " << std::setprecision(0)
+                       << 1e3 / c.clock_period_ns << " MHz; " << to_string(c.fidelity) << " level)\n";
     row(out, "phases") << "load " << r.load_cycles << " cycles, setup split at cycle " << r.setup_done_cycle
                        << ", build " << r.cycles - r.load_cycles << " cycles\n";
     print_unit_activity(row(out, "unit activity"), r.units);
@@ -83,7 +80,8 @@ void print_subtree(std::ostream& out, const std::vector<hw::SubtreeReport>& leve
     row(out, "threads") << "mean " << std::setprecision(2) << r.mean_active_threads << " active, max "
                         << r.max_active_threads << "; ";
     print_counts(out, r, kThreadCounts) << " (deepest " << r.max_stack_depth << ")\n";
-    print_counts(row(out, "primitive buffers"), r, kBufferAccesses) << " (busiest port " << r.max_port_accesses << ")\n";
+    print_counts(row(out, "primitive buffers"), r, kBufferAccesses)
+        << " (busiest port " << r.max_port_accesses << ")\n";
     print_counts(row(out, "jobs"), r, kJobs) << '\n';
     row(out, "tree output") << r.nodes << " nodes (" << r.leaves << " leaves), " << r.tree_bytes << " bytes\n";
     print_fidelity_rows(out, levels);

@@ -22,7 +22,8 @@ template <class Io, class Report>
 void report_fields(Io& io, Report& r) {
     io(r.config), io(r.primitives), io(r.cycles), io(r.milliseconds), io(r.channels);
     io(r.initiators), io(r.bytes_read), io(r.bytes_written), io(r.scene_bytes), io(r.footprint_bytes), io(r.tree_bytes);
-    io(r.upper_inner_nodes), io(r.handoffs), io(r.upper_oversize_leaves), io(r.upper_centre_fallbacks), io(r.upper_jobs);
+    io(r.upper_inner_nodes), io(r.handoffs), io(r.upper_oversize_leaves), io(r.upper_centre_fallbacks),
+        io(r.upper_jobs);
     io(r.upper_idle_wait_cycles), io(r.upper_sah_wait_cycles), io(r.upper_dram_stall_cycles), io(r.upper_finish_cycle);
     io(r.upper_max_stack_depth), io(r.subtree_max_stack_depth);
     io(r.phase_upper_cycles), io(r.phase_parallel_cycles), io(r.phase_tail_cycles), io(r.limiters);
@@ -33,17 +34,21 @@ void report_fields(Io& io, Report& r) {
     auto& a = r.activity;
     io(a.pu_prims), io(a.pu_partitioned), io(a.pu_jobs), io(a.binning_prims), io(a.sah_prims), io(a.sah_evaluations);
     io(a.buffer_reads), io(a.buffer_writes), io(a.upper_pu_prims), io(a.upper_pu_jobs), io(a.upper_binning_prims);
-    io(a.upper_sah_prims), io(a.upper_sah_evaluations), io(a.dram), io(a.cycles), io(a.clock_period_ns), io(a.primitives);
+    io(a.upper_sah_prims), io(a.upper_sah_evaluations), io(a.dram), io(a.cycles), io(a.clock_period_ns),
+        io(a.primitives);
 }
 
 // The structs inside a report that are not plain bytes (they hold strings).
 template <class Io, class T>
 void struct_fields(Io& io, T& v) {
-    if constexpr (std::is_same_v<std::remove_const_t<T>, hw::InitiatorTraffic>) io(v.name), io(v.bytes_read), io(v.bytes_written);
-    else if constexpr (std::is_same_v<std::remove_const_t<T>, hw::Limiter>) io(v.name), io(v.cycles), io(v.share);
+    if constexpr (std::is_same_v<std::remove_const_t<T>, hw::InitiatorTraffic>)
+        io(v.name), io(v.bytes_read), io(v.bytes_written);
+    else if constexpr (std::is_same_v<std::remove_const_t<T>, hw::Limiter>)
+        io(v.name), io(v.cycles), io(v.share);
     else if constexpr (std::is_same_v<std::remove_const_t<T>, hw::UnitActivity>)
         io(v.unit), io(v.instances), io(v.busy_cycles), io(v.activity);
-    else static_assert(std::is_trivially_copyable_v<T>, "a struct with strings needs its fields listed");
+    else
+        static_assert(std::is_trivially_copyable_v<T>, "a struct with strings needs its fields listed");
 }
 
 template <class T>

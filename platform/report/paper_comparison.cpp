@@ -42,7 +42,8 @@ std::vector<std::string> differences_from_standard(const hw::HwConfig& c) {
         // What runs around the hardware, not the hardware: builder, level, traversal, trace.
         if (key == "builder" || key == "fidelity" || key.rfind("traversal.", 0) == 0 || key.rfind("trace.", 0) == 0)
             continue;
-        if (a.at(pointer) != value) out.push_back(key + " " + a.at(pointer).dump() + " (standard " + value.dump() + ")");
+        if (a.at(pointer) != value)
+            out.push_back(key + " " + a.at(pointer).dump() + " (standard " + value.dump() + ")");
     }
     return out;
 }

@@ -1,10 +1,10 @@
 #include "report/temp_registry.h"
 
+#include <unistd.h>
 #include <atomic>
 #include <csignal>
 #include <cstring>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace bvh::report {
 

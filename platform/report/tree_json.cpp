@@ -34,8 +34,8 @@ glm::vec3 get_vec(const nlohmann::json& j) {
 }  // namespace
 
 void write_tree_json(std::ostream& out, const core::Bvh& bvh, std::size_t triangles) {
-    out << "{\"format\": \"" << kTreeFormat << "\", \"triangles\": " << triangles
-        << ", \"root\": " << bvh.root << ", \"nodes\": [\n";
+    out << "{\"format\": \"" << kTreeFormat << "\", \"triangles\": " << triangles << ", \"root\": " << bvh.root
+        << ", \"nodes\": [\n";
     for (std::size_t i = 0; i < bvh.nodes.size(); ++i) {
         const core::BvhNode& n = bvh.nodes[i];
         out << "{\"min\": ";

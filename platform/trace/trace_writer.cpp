@@ -34,7 +34,10 @@ std::string json_string(const std::string& s) {
 
 TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initiators, unsigned channels,
                          double clock_ns, uint64_t window_cycles)
-    : m_dir(dir), m_initiators(std::move(initiators)), m_channels(channels), m_clock_ns(clock_ns),
+    : m_dir(dir),
+      m_initiators(std::move(initiators)),
+      m_channels(channels),
+      m_clock_ns(clock_ns),
       m_window(window_cycles ? window_cycles : 1) {
     std::error_code ec;
     fs::create_directories(m_dir, ec);
@@ -77,9 +80,9 @@ std::string TraceWriter::path(const char* name) const { return (fs::path(m_dir) 
 void TraceWriter::record(const mem::TransactionRecord& r) {
     ++m_count;
     const std::string& who = r.initiator < m_initiators.size() ? m_initiators[r.initiator] : "?";
-    *m_csv << r.request_cycle << ',' << r.start_cycle << ',' << r.end_cycle << ',' << nanos(r.start_cycle)
-          << ',' << r.channel << ',' << who << ',' << (r.write ? 'W' : 'R') << ",0x" << std::hex << r.address
-          << std::dec << ',' << r.bytes << '\n';
+    *m_csv << r.request_cycle << ',' << r.start_cycle << ',' << r.end_cycle << ',' << nanos(r.start_cycle) << ','
+           << r.channel << ',' << who << ',' << (r.write ? 'W' : 'R') << ",0x" << std::hex << r.address << std::dec
+           << ',' << r.bytes << '\n';
     // Spread the bytes over the data cycles they occupy, window by window.
     const uint64_t cycles = r.end_cycle > r.start_cycle ? r.end_cycle - r.start_cycle : 1;
     uint64_t left = r.bytes;
@@ -126,13 +129,14 @@ void TraceWriter::finish() {
     const double seconds = double(m_window) * m_clock_ns * 1e-9;
     for (const auto& [w, v] : m_windows)
         for (unsigned c = 0; c < m_channels; ++c) {
-            bw << w * m_window << ',' << nanos(w * m_window) << ',' << c << ',' << v[c][0] << ','
-               << v[c][1] << ',' << double(v[c][0]) / seconds * 1e-9 << ',' << double(v[c][1]) / seconds * 1e-9 << '\n';
+            bw << w * m_window << ',' << nanos(w * m_window) << ',' << c << ',' << v[c][0] << ',' << v[c][1] << ','
+               << double(v[c][0]) / seconds * 1e-9 << ',' << double(v[c][1]) / seconds * 1e-9 << '\n';
             // Counter track per channel in the activity trace.
             event_separator();
             *m_json << "{\"name\": \"dram_" << c << " GB/s\", \"ph\": \"C\", \"pid\": " << kChannelsPid << ", "
-                    << "\"ts\": " << micros(w * m_window) << ", \"args\": {\"read\": "
-                    << double(v[c][0]) / seconds * 1e-9 << ", \"write\": " << double(v[c][1]) / seconds * 1e-9 << "}}";
+                    << "\"ts\": " << micros(w * m_window)
+                    << ", \"args\": {\"read\": " << double(v[c][0]) / seconds * 1e-9
+                    << ", \"write\": " << double(v[c][1]) / seconds * 1e-9 << "}}";
         }
     *m_json << "\n]}\n";
     // All three or none: check every stream before the first rename.

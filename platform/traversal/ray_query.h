@@ -29,8 +29,8 @@ struct Hit {
 inline bool intersect_triangle(const Ray& r, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                                double t_max, double& t_out) {
     const glm::dvec3 e1 = b - a, e2 = c - a;
-    const glm::dvec3 p = glm::dvec3(r.dir.y * e2.z - r.dir.z * e2.y, r.dir.z * e2.x - r.dir.x * e2.z,
-                                    r.dir.x * e2.y - r.dir.y * e2.x);
+    const glm::dvec3 p =
+        glm::dvec3(r.dir.y * e2.z - r.dir.z * e2.y, r.dir.z * e2.x - r.dir.x * e2.z, r.dir.x * e2.y - r.dir.y * e2.x);
     const double det = e1.x * p.x + e1.y * p.y + e1.z * p.z;
     if (det == 0.0 || !std::isfinite(det)) return false;
     const double inv = 1.0 / det;

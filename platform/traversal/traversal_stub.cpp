@@ -39,7 +39,8 @@ void TraversalStub::fetch(uint64_t offset, void* data, uint32_t bytes) {
     }
 }
 
-void for_each_traversal_ray(const TraversalConfig& cfg, const core::Aabb& box, const std::function<void(const Ray&)>& visit) {
+void for_each_traversal_ray(const TraversalConfig& cfg, const core::Aabb& box,
+                            const std::function<void(const Ray&)>& visit) {
     // Rays are made as they are traced, so their number costs time, not memory.
     const glm::dvec3 lo(box.lo), hi(box.hi), centre = (lo + hi) * 0.5;
     const glm::dvec3 ext = hi - lo;

@@ -26,7 +26,8 @@ namespace bvh::vp {
 
 // The stub's rays for a scene box, in order: the camera's, then the random ones
 // (deterministic: the same rays for the same box and configuration).
-void for_each_traversal_ray(const TraversalConfig& cfg, const core::Aabb& scene, const std::function<void(const Ray&)>& visit);
+void for_each_traversal_ray(const TraversalConfig& cfg, const core::Aabb& scene,
+                            const std::function<void(const Ray&)>& visit);
 
 class TraversalStub : public sc_core::sc_module {
 public:
@@ -76,7 +77,7 @@ private:
     };
     std::vector<Pending> m_queue;  // passes waiting, oldest first
     sc_core::sc_event m_queued;
-    unsigned m_expected = 0;       // 0: one pass on m_start
+    unsigned m_expected = 0;  // 0: one pass on m_start
     std::vector<TraversalReport> m_passes;
     sim::QuantumKeeper m_quantum;  // its local time ahead of simulation (temporal decoupling)
     uint32_t m_nodes = 0, m_prims = 0, m_ids_offset = 0;

@@ -12,7 +12,13 @@ namespace bvh::vp {
 
 HostStub::HostStub(const sc_core::sc_module_name& name, const hw::HwConfig& cfg, const MemoryMap& map,
                    const std::vector<core::PrimRef>& prims, unsigned frames, const sim::ClockDomain& clk)
-    : sc_core::sc_module(name), mem("mem", 0), m_cfg(cfg), m_map(map), m_prims(prims), m_frame_count(frames), m_clk(clk),
+    : sc_core::sc_module(name),
+      mem("mem", 0),
+      m_cfg(cfg),
+      m_map(map),
+      m_prims(prims),
+      m_frame_count(frames),
+      m_clk(clk),
       m_quantum(clk.cycles(cfg.quantum_cycles)) {
     SC_HAS_PROCESS(HostStub);
     SC_THREAD(run);
@@ -25,9 +31,7 @@ uint64_t HostStub::tree_offset(unsigned frame) const {
     return scene_end + (frame % 2) * tree;  // double-buffered trees above the scene region
 }
 
-uint64_t HostStub::tree_address(unsigned frame) const {
-    return m_map.channel(m_cfg.tree_channel) + tree_offset(frame);
-}
+uint64_t HostStub::tree_address(unsigned frame) const { return m_map.channel(m_cfg.tree_channel) + tree_offset(frame); }
 
 void HostStub::write_reg(uint32_t reg, uint32_t v) {
     m_quantum.set(mem.write(m_map.registers + reg, &v, 4, m_quantum.get_local_time()));
@@ -54,10 +58,11 @@ void HostStub::upload(const std::vector<core::PrimRef>& prims) {
         std::size_t n = 0;
         while (n < per && i + n < prims.size() && place.pair_of(i + n) == r && place.index_of(i + n) == at + n) ++n;
         std::fill(burst.begin(), burst.end(), 0);
-        for (std::size_t k = 0; k < n; ++k) mem::encode_prim(prims[i + k], burst.data() + k * rec, rec, side.data() + k * band);
+        for (std::size_t k = 0; k < n; ++k)
+            mem::encode_prim(prims[i + k], burst.data() + k * rec, rec, side.data() + k * band);
         // Posted writes: the host streams, it does not wait for each one.
-        mem.write(m_map.channel(2 * r) + at * rec, burst.data(), static_cast<uint32_t>(n * rec), m_quantum.get_local_time(),
-                  band ? side.data() : nullptr);
+        mem.write(m_map.channel(2 * r) + at * rec, burst.data(), static_cast<uint32_t>(n * rec),
+                  m_quantum.get_local_time(), band ? side.data() : nullptr);
         i += n;
         m_quantum.inc(m_clk.cycles((n * rec + m_cfg.dram.bytes_per_cycle - 1) / m_cfg.dram.bytes_per_cycle));
         if (m_quantum.need_sync()) m_quantum.sync();

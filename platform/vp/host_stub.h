@@ -6,11 +6,11 @@
 // while the next frame builds).
 #pragma once
 
+#include "builder/builder_component.h"
 #include "core/prim_ref.h"
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
 #include "sim/quantum_keeper.h"
-#include "builder/builder_component.h"
 
 #include <systemc>
 
@@ -20,8 +20,8 @@
 namespace bvh::vp {
 
 struct MemoryMap {
-    uint64_t channel_bytes = 0;                    // channel c is at [c * channel_bytes, (c + 1) * channel_bytes)
-    uint64_t registers = uint64_t(1) << 40;        // the builder's register block
+    uint64_t channel_bytes = 0;              // channel c is at [c * channel_bytes, (c + 1) * channel_bytes)
+    uint64_t registers = uint64_t(1) << 40;  // the builder's register block
     uint64_t channel(unsigned c) const { return uint64_t(c) * channel_bytes; }
 };
 

@@ -5,10 +5,10 @@
 // the targets annotate their own timing.
 #pragma once
 
-#include <systemc>
-#include <tlm>
 #include <tlm_utils/multi_passthrough_initiator_socket.h>
 #include <tlm_utils/multi_passthrough_target_socket.h>
+#include <systemc>
+#include <tlm>
 
 #include <cstdint>
 #include <string>
@@ -18,8 +18,9 @@ namespace bvh::vp {
 
 class MemoryRouter : public sc_core::sc_module {
 public:
-    tlm_utils::multi_passthrough_target_socket<MemoryRouter> target_socket{"target_socket"};        // initiators bind here
-    tlm_utils::multi_passthrough_initiator_socket<MemoryRouter> initiator_socket{"initiator_socket"};  // to targets, in map order
+    tlm_utils::multi_passthrough_target_socket<MemoryRouter> target_socket{"target_socket"};  // initiators bind here
+    tlm_utils::multi_passthrough_initiator_socket<MemoryRouter> initiator_socket{
+        "initiator_socket"};  // to targets, in map order
 
     explicit MemoryRouter(const sc_core::sc_module_name& name);
     // Target number `index` of initiator_socket (binding order) answers [base, base + size).

@@ -1,10 +1,10 @@
 #include "vp/platform_top.h"
 
+#include "builder/builder_component.h"
 #include "memory/dram_channel.h"
 #include "memory/tree_layout.h"
 #include "report/progress.h"
 #include "sim/simcontext.h"
-#include "builder/builder_component.h"
 #include "vp/host_stub.h"
 #include "vp/memory_router.h"
 
@@ -80,10 +80,9 @@ struct Top : sc_core::sc_module {
         if (tc) {
             TraversalConfig t = *tc;
             t.quantum_cycles = e.quantum_cycles;  // one quantum for the platform's initiators
-            stub = std::make_unique<TraversalStub>("traversal_stub", t, builder.clock(),
-                                                   static_cast<unsigned>(platform_initiators(e).size() - 1), 0,
-                                                   scene.vertices, scene.indices,
-                                                   e.dram.burst_words * e.dram.bytes_per_cycle);
+            stub = std::make_unique<TraversalStub>(
+                "traversal_stub", t, builder.clock(), static_cast<unsigned>(platform_initiators(e).size() - 1), 0,
+                scene.vertices, scene.indices, e.dram.burst_words * e.dram.bytes_per_cycle);
             stub->mem.socket.bind(router.target_socket);
             stub->expect_passes(src.count);  // every frame's tree
         }
@@ -121,15 +120,18 @@ struct Top : sc_core::sc_module {
         while (!host.finished() || (stub && built && !stub->finished())) {
             // Nothing else pending: the run is over or stuck, and this thread must
             // not keep a stuck simulation alive (the caller reports it).
-            if (!sc_core::sc_pending_activity_at_future_time() && !sc_core::sc_pending_activity_at_current_time()) break;
+            if (!sc_core::sc_pending_activity_at_future_time() && !sc_core::sc_pending_activity_at_current_time())
+                break;
             // 5000 cycles: a build of a few thousand primitives is still seen.
             sc_core::wait(builder.clock().cycles(5000));
             const unsigned frame = static_cast<unsigned>(host.frames().size()) + 1;
             const std::string of = frame_count > 1 ? " of frame " + std::to_string(frame) : std::string();
             if (builder.busy() != building) {
                 building = builder.busy();
-                if (building) progress->phase("build" + of, level);
-                else if (!host.finished()) progress->phase("upload" + of, level);
+                if (building)
+                    progress->phase("build" + of, level);
+                else if (!host.finished())
+                    progress->phase("upload" + of, level);
             }
             std::string d;
             if (building) {
@@ -172,9 +174,11 @@ struct Top : sc_core::sc_module {
         if (frame == 0 || source.on_tree) {
             mem::DramChannel& tc = *channels[e.tree_channel];
             const uint64_t base = host.tree_offset(frame);
-            core::Bvh bvh = mem::read_tree([&](uint64_t off, void* d, uint64_t n) { tc.backdoor_read(base + off, d, n); });
+            core::Bvh bvh =
+                mem::read_tree([&](uint64_t off, void* d, uint64_t n) { tc.backdoor_read(base + off, d, n); });
             if (source.on_tree)
-                source.on_tree(frame, bvh, slot(frame) ? slot(frame)->prims : prims0, slot(frame) ? slot(frame)->scene : scene0);
+                source.on_tree(frame, bvh, slot(frame) ? slot(frame)->prims : prims0,
+                               slot(frame) ? slot(frame)->scene : scene0);
             if (frame == 0) first_tree = std::move(bvh);
         }
         if (frame == 0) {
@@ -209,7 +213,8 @@ void trace_host_and_traversal(sim::ActivitySink& activity, const std::vector<Hos
         upload_from = frames[k].done_cycle;
     }
     if (stub)
-        for (const TraversalReport& p : stub->passes()) activity.span("traversal_stub", "trace rays", p.start_cycle, p.end_cycle);
+        for (const TraversalReport& p : stub->passes())
+            activity.span("traversal_stub", "trace rays", p.start_cycle, p.end_cycle);
 }
 
 }  // namespace
@@ -234,8 +239,10 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
     // The channels lie one after another from 0, the registers at map.registers.
     if (cfg.dram.size_bytes > MemoryMap{}.registers / cfg.channels())
         throw std::invalid_argument("dram.size_bytes = " + std::to_string(cfg.dram.size_bytes) + ": " +
-                                    std::to_string(cfg.channels()) + " channels of that size overlap the builder's "
-                                    "register block at " + std::to_string(MemoryMap{}.registers));
+                                    std::to_string(cfg.channels()) +
+                                    " channels of that size overlap the builder's "
+                                    "register block at " +
+                                    std::to_string(MemoryMap{}.registers));
     const auto t0 = std::chrono::steady_clock::now();
     sim::fresh_simcontext();
     PlatformResult out;
@@ -257,8 +264,9 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         if (transactions)
             for (const auto& ch : top.channels) ch->set_sink(transactions);
         if (activity) top.builder.set_activity_sink(activity);
-        sim::simulate_to_end("hardware builder", top.builder.clock(), [&] { return top.built && top.host.finished(); },
-                             [&] { return top.builder.state(); });
+        sim::simulate_to_end(
+            "hardware builder", top.builder.clock(), [&] { return top.built && top.host.finished(); },
+            [&] { return top.builder.state(); });
         if (top.stub && !top.stub->finished()) throw std::runtime_error("traversal stub stopped unfinished");
         if (activity) trace_host_and_traversal(*activity, top.host.frames(), top.stub.get());
         out.build.bvh = std::move(top.first_tree);  // read at frame 0's interrupt: frame 2 reuses its buffer
@@ -284,7 +292,8 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         out.platform_initiators = {host, trav};
         if (top.stub) {
             out.traversal = top.stub->report();
-            out.traversal.host_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - top.built_at).count();
+            out.traversal.host_seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - top.built_at).count();
             out.traversed = true;
         }
     }

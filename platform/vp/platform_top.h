@@ -11,16 +11,15 @@
 // frame, taken when its interrupt comes; each frame's own are in `frames`.
 #pragma once
 
+#include "harness/hw_run.h"
 #include "memory/transaction_record.h"
 #include "scenes/scene.h"
 #include "sim/activity.h"
 #include "traversal/traversal_stub.h"
-#include "harness/hw_run.h"
 
 #include <functional>
 #include <string>
 #include <vector>
-
 
 namespace bvh::report {
 class Progress;
@@ -30,10 +29,10 @@ namespace bvh::vp {
 
 // One frame on the platform.
 struct FrameFigures {
-    uint64_t start_cycle = 0, done_cycle = 0;       // START, interrupt
-    uint64_t bytes_read = 0, bytes_written = 0;     // the builder's DRAM traffic from the last interrupt to this one
-    uint64_t upload_bytes = 0;                      // the host's upload of this frame's primitives
-    TraversalReport traversal;                      // of this frame's tree (when traversed)
+    uint64_t start_cycle = 0, done_cycle = 0;    // START, interrupt
+    uint64_t bytes_read = 0, bytes_written = 0;  // the builder's DRAM traffic from the last interrupt to this one
+    uint64_t upload_bytes = 0;                   // the host's upload of this frame's primitives
+    TraversalReport traversal;                   // of this frame's tree (when traversed)
     double milliseconds(double clock_ns) const { return double(done_cycle - start_cycle) * clock_ns * 1e-6; }
 };
 
@@ -51,12 +50,12 @@ struct FrameSource {
 };
 
 struct PlatformResult {
-    hw::HwResult build;        // the first frame
-    TraversalReport traversal; // of the first frame's tree
+    hw::HwResult build;         // the first frame
+    TraversalReport traversal;  // of the first frame's tree
     bool traversed = false;
     uint64_t host_bytes_written = 0, host_upload_cycles = 0;  // the first frame's upload
-    std::vector<uint64_t> frame_cycles;                          // START to interrupt, per frame
-    std::vector<FrameFigures> frames;                            // per frame
+    std::vector<uint64_t> frame_cycles;                       // START to interrupt, per frame
+    std::vector<FrameFigures> frames;                         // per frame
     // The host (its first upload, as host_bytes_written) and the traversal stub
     // (the whole traversal, every frame's): DRAM initiators apart from the builder's.
     std::vector<hw::InitiatorTraffic> platform_initiators;

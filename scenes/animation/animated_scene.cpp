@@ -92,13 +92,14 @@ int pick_animation(const tinygltf::Model& m, const std::string& wanted) {
     if (m.animations.empty()) throw gltf::Problem{"has no animations (--animation needs an animated glTF scene)"};
     for (std::size_t i = 0; i < m.animations.size(); ++i)
         if (m.animations[i].name == wanted) return int(i);
-    const bool digits = !wanted.empty() && wanted.size() < 10 && wanted.find_first_not_of("0123456789") == std::string::npos;
+    const bool digits =
+        !wanted.empty() && wanted.size() < 10 && wanted.find_first_not_of("0123456789") == std::string::npos;
     if (digits && std::stoul(wanted) < m.animations.size()) return int(std::stoul(wanted));
     std::string names;
     for (std::size_t i = 0; i < m.animations.size(); ++i)
         names += (i ? ", " : "") + std::to_string(i) + " '" + printable(m.animations[i].name) + "'";
-    throw gltf::Problem{"no animation '" + printable(wanted) + "' (the file has " + std::to_string(m.animations.size()) +
-                        ": " + names + ")"};
+    throw gltf::Problem{"no animation '" + printable(wanted) + "' (the file has " +
+                        std::to_string(m.animations.size()) + ": " + names + ")"};
 }
 
 AnimatedScene make(gltf::LoadedModel loaded, const std::string& wanted, std::vector<std::string>* warnings) {
@@ -114,8 +115,8 @@ AnimatedScene make(gltf::LoadedModel loaded, const std::string& wanted, std::vec
         if (fresh) {
             const tinygltf::Node& node = m.nodes[std::size_t(o.node)];
             const tinygltf::Primitive& p = m.meshes[std::size_t(node.mesh)].primitives[o.primitive];
-            const std::string where = gltf::node_name(m, o.node) + " mesh " + std::to_string(node.mesh) + " primitive " +
-                                      std::to_string(o.primitive);
+            const std::string where = gltf::node_name(m, o.node) + " mesh " + std::to_string(node.mesh) +
+                                      " primitive " + std::to_string(o.primitive);
             Group g;
             g.node = o.node;
             const int pos = p.attributes.at("POSITION");
@@ -126,11 +127,13 @@ AnimatedScene make(gltf::LoadedModel loaded, const std::string& wanted, std::vec
             g.targets = anim::read_morph_targets(m, p, count, where);
             const std::size_t mesh_targets = m.meshes[std::size_t(node.mesh)].primitives.front().targets.size();
             if (p.targets.size() != mesh_targets)
-                throw gltf::Problem{where + " has " + std::to_string(p.targets.size()) + " morph targets, the mesh's first primitive " +
-                                    std::to_string(mesh_targets) + " (glTF: all primitives have the same number)"};
+                throw gltf::Problem{where + " has " + std::to_string(p.targets.size()) +
+                                    " morph targets, the mesh's first primitive " + std::to_string(mesh_targets) +
+                                    " (glTF: all primitives have the same number)"};
             if (node.skin >= 0) {
                 g.skin = node.skin;
-                if (!ev->inverse_bind.count(node.skin)) ev->inverse_bind[node.skin] = anim::inverse_bind_matrices(m, node.skin);
+                if (!ev->inverse_bind.count(node.skin))
+                    ev->inverse_bind[node.skin] = anim::inverse_bind_matrices(m, node.skin);
                 g.weights = anim::read_skin_weights(m, p, count, ev->inverse_bind[node.skin].size(), where);
                 if (g.weights.renormalised && ev->renormalised == 0) {
                     std::ostringstream s;
@@ -144,19 +147,21 @@ AnimatedScene make(gltf::LoadedModel loaded, const std::string& wanted, std::vec
         ev->vertices.push_back({it->second, o.vertex});
     }
     if (ev->renormalised && warnings)
-        warnings->push_back(std::to_string(ev->renormalised) + " skinned vertices with weights not summing to 1 within " +
-                            std::to_string(anim::kWeightSumTolerance).substr(0, 4) + " (first: " + ev->first_renormalised +
-                            "): renormalised");
+        warnings->push_back(std::to_string(ev->renormalised) +
+                            " skinned vertices with weights not summing to 1 within " +
+                            std::to_string(anim::kWeightSumTolerance).substr(0, 4) +
+                            " (first: " + ev->first_renormalised + "): renormalised");
     const double end = ev->clip->end();
     const std::string name = ev->clip->name();
-    return AnimatedScene(std::move(loaded.scene), name, end, [ev](double t, std::vector<glm::vec3>& out) { (*ev)(t, out); });
+    return AnimatedScene(std::move(loaded.scene), name, end,
+                         [ev](double t, std::vector<glm::vec3>& out) { (*ev)(t, out); });
 }
 
 // The loaded model's animation, its errors named after `source` (a path or a
 // name). The static loader's "skinning ignored" and "targets ignored" warnings
 // do not apply here: this loader animates them.
-AnimatedScene animate(gltf::LoadedModel loaded, const std::vector<std::string>& load_warnings, const std::string& source,
-                      const std::string& animation, std::vector<std::string>* warnings) {
+AnimatedScene animate(gltf::LoadedModel loaded, const std::vector<std::string>& load_warnings,
+                      const std::string& source, const std::string& animation, std::vector<std::string>* warnings) {
     if (warnings)
         for (const auto& w : load_warnings)
             if (w.find("skinning ignored") == std::string::npos && w.find("targets ignored") == std::string::npos)

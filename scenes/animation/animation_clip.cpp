@@ -30,7 +30,8 @@ const tinygltf::Accessor& accessor(const tinygltf::Model& m, int index, const st
 AnimationClip::AnimationClip(const tinygltf::Model& m, int index) {
     const tinygltf::Animation& a = m.animations.at(std::size_t(index));
     m_name = a.name.empty() ? std::to_string(index) : a.name;
-    const std::string where = "animation " + std::to_string(index) + (a.name.empty() ? "" : " '" + printable(a.name) + "'");
+    const std::string where =
+        "animation " + std::to_string(index) + (a.name.empty() ? "" : " '" + printable(a.name) + "'");
     if (a.channels.empty()) fail(where + " has no channels");
     bool first = true;
     for (std::size_t c = 0; c < a.channels.size(); ++c) {
@@ -42,19 +43,28 @@ AnimationClip::AnimationClip(const tinygltf::Model& m, int index) {
         Channel out;
         out.node = ch.target_node;
         const tinygltf::Node& node = m.nodes[std::size_t(out.node)];
-        if (ch.target_path == "translation") out.path = Path::translation;
-        else if (ch.target_path == "rotation") out.path = Path::rotation;
-        else if (ch.target_path == "scale") out.path = Path::scale;
-        else if (ch.target_path == "weights") out.path = Path::weights;
-        else fail(cw + ": unknown target path '" + printable(ch.target_path) + "'");
+        if (ch.target_path == "translation")
+            out.path = Path::translation;
+        else if (ch.target_path == "rotation")
+            out.path = Path::rotation;
+        else if (ch.target_path == "scale")
+            out.path = Path::scale;
+        else if (ch.target_path == "weights")
+            out.path = Path::weights;
+        else
+            fail(cw + ": unknown target path '" + printable(ch.target_path) + "'");
         if (node.matrix.size() == 16 && out.path != Path::weights)
-            fail(cw + " animates " + gltf::node_name(m, out.node) + ", which has a matrix (glTF: animated nodes use TRS)");
+            fail(cw + " animates " + gltf::node_name(m, out.node) +
+                 ", which has a matrix (glTF: animated nodes use TRS)");
         std::size_t width = out.path == Path::rotation ? 4 : 3;
         if (out.path == Path::weights) {
-            width = node.mesh >= 0 && std::size_t(node.mesh) < m.meshes.size() && !m.meshes[std::size_t(node.mesh)].primitives.empty()
+            width = node.mesh >= 0 && std::size_t(node.mesh) < m.meshes.size() &&
+                            !m.meshes[std::size_t(node.mesh)].primitives.empty()
                         ? m.meshes[std::size_t(node.mesh)].primitives.front().targets.size()
                         : 0;
-            if (width == 0) fail(cw + " animates the morph weights of " + gltf::node_name(m, out.node) + ", which has no morph targets");
+            if (width == 0)
+                fail(cw + " animates the morph weights of " + gltf::node_name(m, out.node) +
+                     ", which has no morph targets");
         }
         if (ch.sampler < 0 || std::size_t(ch.sampler) >= a.samplers.size())
             fail(cw + " refers to sampler " + std::to_string(ch.sampler) + ", which does not exist");
@@ -68,14 +78,17 @@ AnimationClip::AnimationClip(const tinygltf::Model& m, int index) {
         const tinygltf::Accessor& in = accessor(m, s.input, sw + " input");
         if (in.type != TINYGLTF_TYPE_SCALAR || in.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
             fail(sw + " input accessor " + std::to_string(s.input) + " is not a float SCALAR");
-        out.sampler.times = gltf::read_accessor(m, s.input, 1, sw + " input accessor " + std::to_string(s.input), false);
+        out.sampler.times =
+            gltf::read_accessor(m, s.input, 1, sw + " input accessor " + std::to_string(s.input), false);
         const tinygltf::Accessor& o = accessor(m, s.output, sw + " output");
-        const int want = out.path == Path::weights ? TINYGLTF_TYPE_SCALAR : int(width == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
+        const int want = out.path == Path::weights ? TINYGLTF_TYPE_SCALAR
+                                                   : int(width == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
         if (o.type != want || !output_type_ok(o.componentType, out.path))
             fail(sw + " output accessor " + std::to_string(s.output) + " has the wrong type for " + ch.target_path +
                  " (" + gltf::component_type_name(o.componentType) + ")");
         const int comps = out.path == Path::weights ? 1 : int(width);
-        out.sampler.values = gltf::read_accessor(m, s.output, comps, sw + " output accessor " + std::to_string(s.output), true);
+        out.sampler.values =
+            gltf::read_accessor(m, s.output, comps, sw + " output accessor " + std::to_string(s.output), true);
         if (const std::string p = sampler_problem(out.sampler); !p.empty()) fail(sw + ": " + p);
         m_start = first ? out.sampler.times.front() : std::min(m_start, out.sampler.times.front());
         m_end = first ? out.sampler.times.back() : std::max(m_end, out.sampler.times.back());

@@ -53,8 +53,8 @@ std::string sampler_problem(const Sampler& s) {
     }
     const std::size_t per = s.interpolation == Interpolation::cubic_spline ? 3 * s.width : s.width;
     if (s.values.size() != s.times.size() * per)
-        return "output has " + std::to_string(per ? s.values.size() / per : 0) + " keyframes of " + std::to_string(per) +
-               " values for " + std::to_string(s.times.size()) + " input times" +
+        return "output has " + std::to_string(per ? s.values.size() / per : 0) + " keyframes of " +
+               std::to_string(per) + " values for " + std::to_string(s.times.size()) + " input times" +
                (s.interpolation == Interpolation::cubic_spline ? " (CUBICSPLINE needs 3 per time)" : "");
     for (std::size_t i = 0; i < s.values.size(); ++i)
         if (!std::isfinite(s.values[i])) return "output value " + std::to_string(i) + " is not finite";

@@ -13,7 +13,7 @@ namespace bvh::scenes::anim {
 enum class Interpolation { step, linear, cubic_spline };
 
 struct Sampler {
-    std::vector<double> times;   // strictly increasing, at least one
+    std::vector<double> times;  // strictly increasing, at least one
     // `width` numbers per keyframe; CUBICSPLINE: 3 * width per keyframe
     // (in-tangent, value, out-tangent), as glTF stores them.
     std::vector<double> values;

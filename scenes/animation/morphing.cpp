@@ -20,13 +20,15 @@ MorphTargets read_morph_targets(const tinygltf::Model& m, const tinygltf::Primit
             const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
             const int ct = a.componentType;
             if (a.type != TINYGLTF_TYPE_VEC3 ||
-                (ct != TINYGLTF_COMPONENT_TYPE_FLOAT && ct != TINYGLTF_COMPONENT_TYPE_BYTE && ct != TINYGLTF_COMPONENT_TYPE_SHORT))
+                (ct != TINYGLTF_COMPONENT_TYPE_FLOAT && ct != TINYGLTF_COMPONENT_TYPE_BYTE &&
+                 ct != TINYGLTF_COMPONENT_TYPE_SHORT))
                 throw gltf::Problem{what + " accessor " + std::to_string(index) +
                                     " is not a float (or KHR_mesh_quantization byte/short) VEC3"};
             if (a.count != vertex_count)
                 throw gltf::Problem{what + " has " + std::to_string(a.count) + " elements for " +
                                     std::to_string(vertex_count) + " vertices"};
-            const std::vector<double> v = gltf::read_accessor(m, index, 3, what + " accessor " + std::to_string(index), true);
+            const std::vector<double> v =
+                gltf::read_accessor(m, index, 3, what + " accessor " + std::to_string(index), true);
             d.resize(vertex_count);
             for (std::size_t i = 0; i < vertex_count; ++i) {
                 d[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};

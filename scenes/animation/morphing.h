@@ -10,7 +10,7 @@
 namespace tinygltf {
 class Model;
 struct Primitive;
-}
+}  // namespace tinygltf
 
 namespace bvh::scenes::anim {
 

@@ -24,8 +24,9 @@ std::vector<NodePose> rest_poses(const tinygltf::Model& m) {
             targets = m.meshes[std::size_t(n.mesh)].primitives.front().targets.size();
         p.weights.assign(targets, 0.0);
         const std::vector<double>& given = !n.weights.empty() ? n.weights
-                                           : n.mesh >= 0 && std::size_t(n.mesh) < m.meshes.size() ? m.meshes[std::size_t(n.mesh)].weights
-                                                                                                  : p.weights;
+                                           : n.mesh >= 0 && std::size_t(n.mesh) < m.meshes.size()
+                                               ? m.meshes[std::size_t(n.mesh)].weights
+                                               : p.weights;
         for (std::size_t k = 0; k < targets && k < given.size(); ++k) p.weights[k] = given[k];
     }
     return out;

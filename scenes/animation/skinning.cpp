@@ -26,7 +26,8 @@ std::vector<glm::dmat4> inverse_bind_matrices(const tinygltf::Model& m, int skin
     if (s.joints.empty()) fail(where + " has no joints");
     for (std::size_t j = 0; j < s.joints.size(); ++j)
         if (s.joints[j] < 0 || std::size_t(s.joints[j]) >= m.nodes.size())
-            fail(where + " joint " + std::to_string(j) + " is node " + std::to_string(s.joints[j]) + ", which does not exist");
+            fail(where + " joint " + std::to_string(j) + " is node " + std::to_string(s.joints[j]) +
+                 ", which does not exist");
     std::vector<glm::dmat4> out(s.joints.size(), glm::dmat4(1.0));
     if (s.inverseBindMatrices < 0) return out;
     const std::string what = where + " inverseBindMatrices";
@@ -58,14 +59,15 @@ SkinWeights read_skin_weights(const tinygltf::Model& m, const tinygltf::Primitiv
         if (ja.type != TINYGLTF_TYPE_VEC4 || (ja.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
                                               ja.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))
             fail(where + " " + jn + " accessor " + std::to_string(j->second) + " is not an unsigned byte/short VEC4");
-        if (wa.type != TINYGLTF_TYPE_VEC4 || (wa.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
-                                              !(wa.normalized && (wa.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                                                  wa.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))))
+        if (wa.type != TINYGLTF_TYPE_VEC4 ||
+            (wa.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+             !(wa.normalized && (wa.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                 wa.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))))
             fail(where + " " + wn + " accessor " + std::to_string(w->second) +
                  " is not a float or normalized unsigned byte/short VEC4");
         if (ja.count != vertex_count || wa.count != vertex_count)
-            fail(where + ": " + jn + " has " + std::to_string(ja.count) + " and " + wn + " " + std::to_string(wa.count) +
-                 " elements for " + std::to_string(vertex_count) + " vertices");
+            fail(where + ": " + jn + " has " + std::to_string(ja.count) + " and " + wn + " " +
+                 std::to_string(wa.count) + " elements for " + std::to_string(vertex_count) + " vertices");
         joints.push_back(gltf::read_accessor(m, j->second, 4, where + " " + jn, false));
         weights.push_back(gltf::read_accessor(m, w->second, 4, where + " " + wn, true));
     }
@@ -83,9 +85,9 @@ SkinWeights read_skin_weights(const tinygltf::Model& m, const tinygltf::Primitiv
                          std::to_string(w) + " (must be in [0, 1])");
                 if (w == 0) continue;  // unused slot: its joint index does not matter
                 if (j >= double(joint_count))
-                    fail(where + ": JOINTS_" + std::to_string(set) + " element " + std::to_string(v) + " has joint index " +
-                         std::to_string(uint64_t(j)) + ", out of range (the skin has " + std::to_string(joint_count) +
-                         " joints)");
+                    fail(where + ": JOINTS_" + std::to_string(set) + " element " + std::to_string(v) +
+                         " has joint index " + std::to_string(uint64_t(j)) + ", out of range (the skin has " +
+                         std::to_string(joint_count) + " joints)");
                 sum += w;
                 out.influences.push_back({uint32_t(j), w});
             }

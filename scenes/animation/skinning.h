@@ -12,7 +12,7 @@
 namespace tinygltf {
 class Model;
 struct Primitive;
-}
+}  // namespace tinygltf
 
 namespace bvh::scenes::anim {
 
@@ -35,9 +35,9 @@ struct Influence {
 struct SkinWeights {
     std::vector<uint32_t> first;  // element i's influences are [first[i], first[i + 1])
     std::vector<Influence> influences;
-    std::size_t renormalised = 0;    // vertices whose sum was off by more than the tolerance
+    std::size_t renormalised = 0;  // vertices whose sum was off by more than the tolerance
     std::size_t first_renormalised = 0;
-    double first_sum = 0;            // that vertex's sum
+    double first_sum = 0;  // that vertex's sum
 };
 
 // Checks skin `skin` (joints exist, inverse bind matrices a float MAT4

@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
         return 2;
     }
     const core::BuildParams p;
-    std::printf("| scene | triangles | reference ms | sweep ms | SAH reference | SAH sweep | reference %% of sweep |\n");
+    std::printf(
+        "| scene | triangles | reference ms | sweep ms | SAH reference | SAH sweep | reference %% of sweep |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
     for (const fs::path& f : files) {
         const scenes::Scene s = scenes::load_gltf(f.string());

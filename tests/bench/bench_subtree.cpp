@@ -3,8 +3,8 @@
 // of shared scenes (standard instantiation). Prints a markdown table.
 // Usage: bench_subtree [SCENES_DIR] [REPEATS]
 #include "core/prim_ref.h"
-#include "scenes/gltf_loader.h"
 #include "harness/subtree_run.h"
+#include "scenes/gltf_loader.h"
 
 #include <systemc>
 
@@ -22,8 +22,11 @@ int main(int argc, char** argv) {
     setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);
     const fs::path dir = argc > 1 ? argv[1] : BVHSIM_SHARED_SCENES;
     const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
-    const char* names[] = {"legocar_tinybvh.glb", "bunny_tinybvh.glb", "oa_minia_q3map.glb", "stanford_dragon_871k.glb"};
-    std::printf("| scene (first 8192 triangles) | level | cycles | error vs detailed | host ms | primitive visits | host ns per visit |\n");
+    const char* names[] = {"legocar_tinybvh.glb", "bunny_tinybvh.glb", "oa_minia_q3map.glb",
+                           "stanford_dragon_871k.glb"};
+    std::printf(
+        "| scene (first 8192 triangles) | level | cycles | error vs detailed | host ms | primitive visits | host ns "
+        "per visit |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|\n");
     for (const char* name : names) {
         if (!fs::exists(dir / name)) continue;

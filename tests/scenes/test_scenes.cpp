@@ -5,9 +5,9 @@
 #include "scenes/gltf_loader.h"
 #include "scenes/printable_text.h"
 
+#include <gtest/gtest.h>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
@@ -15,15 +15,15 @@
 #include <unistd.h>
 
 #include <array>
-#include <cctype>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -73,12 +73,8 @@ public:
     std::vector<unsigned char> bin;
 
     GltfBuilder() {
-        doc = {{"asset", {{"version", "2.0"}}},
-               {"buffers", json::array()},
-               {"bufferViews", json::array()},
-               {"accessors", json::array()},
-               {"meshes", json::array()},
-               {"nodes", json::array()}};
+        doc = {{"asset", {{"version", "2.0"}}}, {"buffers", json::array()}, {"bufferViews", json::array()},
+               {"accessors", json::array()},    {"meshes", json::array()},  {"nodes", json::array()}};
     }
 
     int view(const void* data, std::size_t n, std::size_t stride = 0) {
@@ -130,8 +126,8 @@ public:
     fs::path write_gltf(const fs::path& dir, const std::string& name, const std::string& bin_name = "") {
         json d = doc;
         if (bin_name.empty()) {
-            d["buffers"] = json::array({{{"byteLength", bin.size()},
-                                         {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+            d["buffers"] = json::array(
+                {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
         } else {
             d["buffers"] = json::array({{{"byteLength", bin.size()}, {"uri", bin_name}}});
             write_file(dir / bin_name, bin);
@@ -250,12 +246,12 @@ TEST_F(Loader, NumberingFollowsDefaultSceneRootsDepthFirstPrimitivesIndices) {
     const int ib = b.indices({0, 1, 2, 0, 2, 3}, kU32);
     const int pc = b.positions({{2, 0, 0}, {3, 0, 0}, {2, 1, 0}});
     b.mesh(json::array({GltfBuilder::prim(pa, ia), GltfBuilder::prim(pb, ib)}));  // mesh 0: 2 primitives
-    b.mesh(json::array({GltfBuilder::prim(pc)}));                                   // mesh 1: non-indexed
-    b.node({{"name", "rootA"}, {"mesh", 0}, {"translation", {10, 0, 0}}, {"children", {2, 1}}});  // 0
-    b.node({{"name", "childB"}, {"mesh", 1}, {"scale", {2, 2, 2}}});                              // 1
-    b.node({{"name", "childA"}, {"mesh", 1}, {"translation", {0, 5, 0}}});                         // 2
+    b.mesh(json::array({GltfBuilder::prim(pc)}));                                 // mesh 1: non-indexed
+    b.node({{"name", "rootA"}, {"mesh", 0}, {"translation", {10, 0, 0}}, {"children", {2, 1}}});               // 0
+    b.node({{"name", "childB"}, {"mesh", 1}, {"scale", {2, 2, 2}}});                                           // 1
+    b.node({{"name", "childA"}, {"mesh", 1}, {"translation", {0, 5, 0}}});                                     // 2
     b.node({{"name", "rootB"}, {"mesh", 1}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 100, 1}}});  // 3
-    b.node({{"name", "elsewhere"}, {"mesh", 0}});                                                 // 4: scene 0 only
+    b.node({{"name", "elsewhere"}, {"mesh", 0}});  // 4: scene 0 only
     b.doc["scenes"] = json::array({{{"nodes", {4}}}, {{"nodes", {3, 0}}}});
     b.doc["scene"] = 1;
 
@@ -290,8 +286,8 @@ TEST_F(Loader, NoSceneUsesParentlessNodesInArrayOrder) {
     GltfBuilder b;
     const int p = b.positions({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     b.mesh(json::array({GltfBuilder::prim(p)}));
-    b.node({{"mesh", 0}, {"translation", {0, 0, 1}}});                      // 0: child of 2
-    b.node({{"mesh", 0}, {"translation", {0, 0, 2}}});                      // 1: root
+    b.node({{"mesh", 0}, {"translation", {0, 0, 1}}});                     // 0: child of 2
+    b.node({{"mesh", 0}, {"translation", {0, 0, 2}}});                     // 1: root
     b.node({{"mesh", 0}, {"translation", {0, 0, 3}}, {"children", {0}}});  // 2: root
     std::vector<std::string> warnings;
     const Scene s = bvh::scenes::load_gltf(b.write_gltf(dir, "noscene.gltf").string(), &warnings);
@@ -354,7 +350,8 @@ TEST_F(Loader, LargeU32IndicesIntoAHugeSharedAccessor) {
     for (std::size_t i = 0; i < pos.size(); ++i) pos[i] = vec3(float(i), 0, 0);
     GltfBuilder b;
     const int p = b.positions(pos);
-    b.mesh(json::array({GltfBuilder::prim(p, b.indices({69999, 65536, 7})), GltfBuilder::prim(p, b.indices({7, 1, 2}))}));
+    b.mesh(
+        json::array({GltfBuilder::prim(p, b.indices({69999, 65536, 7})), GltfBuilder::prim(p, b.indices({7, 1, 2}))}));
     b.node({{"mesh", 0}});
     b.scene({0});
     const Scene s = bvh::scenes::load_gltf(b.write_glb(dir, "big.glb").string());
@@ -373,8 +370,8 @@ TEST_F(Loader, TrsAndMatrixTransformsComposeDownTheHierarchy) {
     // T * R * S with R = 90 degrees about z: (1,1,1) -> S (2,3,4) -> R (-3,2,4) -> T (-2,4,7).
     b.node({{"mesh", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, 0, h, h}}, {"scale", {2, 3, 4}}});  // 0
     // The same transform as a column-major matrix, under a parent translated by (100, 0, 0).
-    b.node({{"mesh", 0}, {"matrix", {0, 2, 0, 0, -3, 0, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1}}});                 // 1
-    b.node({{"translation", {100, 0, 0}}, {"children", {1}}});                                         // 2
+    b.node({{"mesh", 0}, {"matrix", {0, 2, 0, 0, -3, 0, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1}}});  // 1
+    b.node({{"translation", {100, 0, 0}}, {"children", {1}}});                             // 2
     b.scene({0, 2});
     const Scene s = bvh::scenes::load_gltf(b.write_gltf(dir, "trs.gltf").string());
     ASSERT_EQ(s.triangle_count(), 2u);
@@ -439,9 +436,8 @@ TEST_F(Loader, SparsePositionsAreApplied) {
     const vec3 sparse_val[] = {{5, 5, 5}, {6, 6, 6}};
     const int vi = b.view(sparse_idx, sizeof sparse_idx);
     const int vv = b.view(sparse_val, sizeof sparse_val);
-    json sparse = {{"count", 1},
-                   {"indices", {{"bufferView", vi}, {"componentType", kU8}}},
-                   {"values", {{"bufferView", vv}}}};
+    json sparse = {
+        {"count", 1}, {"indices", {{"bufferView", vi}, {"componentType", kU8}}}, {"values", {{"bufferView", vv}}}};
     b.doc["accessors"][0]["sparse"] = sparse;  // overrides vertex 1 only
     // A second primitive on a sparse accessor without bufferView: zeros + 2 overrides.
     sparse["count"] = 2;
@@ -458,11 +454,13 @@ TEST_F(Loader, QuantizedPositionsAreConverted) {
     // u16 normalized, stride 8 (4-byte aligned vertices).
     const uint16_t u16[] = {65535, 0, 32768, 0, 0, 65535, 0, 0, 0, 0, 65535, 0};
     const int v16 = b.view(u16, sizeof u16, 8);
-    const int a16 = b.accessor({{"bufferView", v16}, {"componentType", kU16}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}});
+    const int a16 = b.accessor(
+        {{"bufferView", v16}, {"componentType", kU16}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}});
     // i8 normalized: -128 clamps to -1.
     const int8_t i8[] = {-128, 127, 0, 0, 0, 0, 0, 0, 1, 2, 3, 0};
     const int v8 = b.view(i8, sizeof i8, 4);
-    const int a8 = b.accessor({{"bufferView", v8}, {"componentType", kI8}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}});
+    const int a8 =
+        b.accessor({{"bufferView", v8}, {"componentType", kI8}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}});
     // u8 not normalized: integer values.
     const uint8_t u8[] = {3, 4, 5, 0, 6, 7, 8, 0, 9, 10, 11, 0};
     const int vu8 = b.view(u8, sizeof u8, 4);
@@ -552,8 +550,10 @@ TEST_F(Loader, DeepHierarchyDoesNotOverflowTheStack) {
     b.doc["nodes"] = json::array();
     for (int i = 0; i < depth; ++i) {
         json n = {{"translation", {0, 0, 1}}};
-        if (i + 1 < depth) n["children"] = {i + 1};
-        else n["mesh"] = 0;
+        if (i + 1 < depth)
+            n["children"] = {i + 1};
+        else
+            n["mesh"] = 0;
         b.node(n);
     }
     b.scene({0});
@@ -626,7 +626,8 @@ TEST_F(Reject, TruncatedFiles) {
     auto u32 = [&](uint32_t v) {
         for (int i = 0; i < 4; ++i) out.push_back((unsigned char)(v >> (8 * i)));
     };
-    u32(0x46546C67), u32(2), u32(uint32_t(20 + js.size() + 8 + g.bin.size())), u32(uint32_t(js.size())), u32(0x4E4F534A);
+    u32(0x46546C67), u32(2), u32(uint32_t(20 + js.size() + 8 + g.bin.size())), u32(uint32_t(js.size())),
+        u32(0x4E4F534A);
     out.insert(out.end(), js.begin(), js.end());
     u32(uint32_t(g.bin.size())), u32(0x004E4942);
     out.insert(out.end(), g.bin.begin(), g.bin.end());
@@ -749,9 +750,9 @@ TEST_F(Reject, BufferUrisOutsideTheScenesFolder) {
     GltfBuilder b = one_triangle();
     const fs::path scene_dir = dir / "scene";
     write_file(dir / "outside.bin", b.bin);  // exists: refused for where it is, not for being missing
-    for (const std::string& uri : std::vector<std::string>{"../outside.bin", (dir / "outside.bin").string(), "sub/../../outside.bin",
-                                  "%2e%2e/outside.bin", "file://" + (dir / "outside.bin").string(),
-                                  "http://example.com/x.bin", "..\\outside.bin"}) {
+    for (const std::string& uri : std::vector<std::string>{
+             "../outside.bin", (dir / "outside.bin").string(), "sub/../../outside.bin", "%2e%2e/outside.bin",
+             "file://" + (dir / "outside.bin").string(), "http://example.com/x.bin", "..\\outside.bin"}) {
         SCOPED_TRACE(uri);
         b.write_gltf(scene_dir, "s.gltf", "inside.bin");
         json d = json::parse(std::ifstream(scene_dir / "s.gltf"));
@@ -853,9 +854,8 @@ TEST_F(Reject, SparseAccessorsAreChecked) {
     const vec3 val[] = {{5, 5, 5}};
     const int vi = b.view(idx, 1);
     const int vv = b.view(val, sizeof val);
-    b.doc["accessors"][0]["sparse"] = {{"count", 1},
-                                       {"indices", {{"bufferView", vi}, {"componentType", kU8}}},
-                                       {"values", {{"bufferView", vv}}}};
+    b.doc["accessors"][0]["sparse"] = {
+        {"count", 1}, {"indices", {{"bufferView", vi}, {"componentType", kU8}}}, {"values", {{"bufferView", vv}}}};
     expect_rejected(b.write_gltf(dir, "sparse.gltf"), {"sparse index 7 out of range"});
     b.doc["accessors"][0]["sparse"]["count"] = 2;  // 2 indices but the view holds 1
     expect_rejected(b.write_gltf(dir, "sparse2.gltf"), {"sparse indices", "out of bounds"});
@@ -866,7 +866,8 @@ TEST_F(Reject, RequiredGeometryExtensions) {
         GltfBuilder b = one_triangle();
         b.doc["extensionsUsed"] = {ext};
         b.doc["extensionsRequired"] = {ext};
-        expect_rejected(b.write_gltf(dir, "ext.gltf"), {std::string("required extension ") + ext + " is not supported"});
+        expect_rejected(b.write_gltf(dir, "ext.gltf"),
+                        {std::string("required extension ") + ext + " is not supported"});
     }
 }
 
@@ -904,11 +905,16 @@ TEST_F(AssimpModels, MalformedFilesAreRejectedForTheRightReason) {
 TEST_F(AssimpModels, ValidGeometryLoads) {
     // wrongTypes/* other than badArray break materials only, which are not read.
     const std::vector<std::pair<std::string, std::size_t>> cases = {
-        {"BoxTextured-glTF/BoxTextured.gltf", 12},          {"BoxTextured-glTF-Binary/BoxTextured.glb", 12},
-        {"BoxTextured-glTF-Embedded/BoxTextured.gltf", 12}, {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", 12},
-        {"wrongTypes/badExtension.gltf", 12},               {"wrongTypes/badNumber.gltf", 12},
-        {"wrongTypes/badObject.gltf", 12},                  {"wrongTypes/badString.gltf", 12},
-        {"wrongTypes/badUint.gltf", 12},                    {"2CylinderEngine-glTF-Binary/2CylinderEngine.glb", 121496},
+        {"BoxTextured-glTF/BoxTextured.gltf", 12},
+        {"BoxTextured-glTF-Binary/BoxTextured.glb", 12},
+        {"BoxTextured-glTF-Embedded/BoxTextured.gltf", 12},
+        {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", 12},
+        {"wrongTypes/badExtension.gltf", 12},
+        {"wrongTypes/badNumber.gltf", 12},
+        {"wrongTypes/badObject.gltf", 12},
+        {"wrongTypes/badString.gltf", 12},
+        {"wrongTypes/badUint.gltf", 12},
+        {"2CylinderEngine-glTF-Binary/2CylinderEngine.glb", 121496},
     };
     for (const auto& [file, tris] : cases) {
         SCOPED_TRACE(file);
@@ -929,7 +935,8 @@ TEST_F(AssimpModels, PrimitiveModesFromTheAssetGenerator) {
         const bool lines_or_points = i <= 3 || (i >= 7 && i <= 10);
         if (lines_or_points) {
             std::vector<std::string> warnings;
-            expect_rejected([&] { return bvh::scenes::load_gltf(p.string(), &warnings); }, p.string(), {"no triangles"});
+            expect_rejected([&] { return bvh::scenes::load_gltf(p.string(), &warnings); }, p.string(),
+                            {"no triangles"});
             EXPECT_TRUE(contains(warnings, "skipped"));
         } else {
             const Scene s = bvh::scenes::load_gltf(p.string());
@@ -938,7 +945,8 @@ TEST_F(AssimpModels, PrimitiveModesFromTheAssetGenerator) {
             double area = 0;
             for (std::size_t t = 0; t < 2; ++t) {
                 const auto v = tri(s, t);
-                area += 0.5 * std::abs(double(v[1].x - v[0].x) * (v[2].y - v[0].y) - double(v[2].x - v[0].x) * (v[1].y - v[0].y));
+                area += 0.5 * std::abs(double(v[1].x - v[0].x) * (v[2].y - v[0].y) -
+                                       double(v[2].x - v[0].x) * (v[1].y - v[0].y));
             }
             EXPECT_NEAR(area, 1.0, 1e-6);
         }
@@ -1079,7 +1087,7 @@ TEST(Generators, GoldenHashesPinTheOutputBits) {
         {"soup", fnv1a(make_degenerate(DegenerateKind::RandomSoup, 1, 100))},
     };
     const std::map<std::string, uint64_t> want = {
-        {"cloth", 0x7cbe08d74c132acbull}, {"room", 0x836487c338d3b50full},   {"scan", 0x74c61d5c4d014ed4ull},
+        {"cloth", 0x7cbe08d74c132acbull},  {"room", 0x836487c338d3b50full}, {"scan", 0x74c61d5c4d014ed4ull},
         {"teapot", 0x1a0f1d523c923c51ull}, {"soup", 0x17a4f3bc9b182047ull},
     };
     for (const auto& [name, hash] : got) EXPECT_EQ(hash, want.at(name)) << name << std::hex << " 0x" << hash;
@@ -1118,7 +1126,7 @@ TEST(Generators, ScanIsClosedAndWatertight) {
 
 TEST(Generators, ClothAndRoomHaveTheirShape) {
     const Extent cloth(bvh::scenes::make_cloth(1, 20000));
-    EXPECT_GT(cloth.hi.y, 1.0f);   // lies on top of the unit sphere
+    EXPECT_GT(cloth.hi.y, 1.0f);  // lies on top of the unit sphere
     EXPECT_LT(cloth.hi.y, 1.1f);
     EXPECT_LT(cloth.lo.y, -1.5f);  // and hangs down around it
     const Extent room(bvh::scenes::make_room(1, 30000));
@@ -1253,8 +1261,8 @@ TEST(Builtin, SizedScanHasItsCountAndIsHeldToTheLimit) {
     using bvh::scenes::load_scene;
     const Scene s = load_scene("scan:1200");
     EXPECT_EQ(s.name, "scan:1200");
-    EXPECT_EQ(s.triangle_count(), 1200u);  // n = 10
-    EXPECT_EQ(load_scene("scan:1k").triangle_count(), 972u);  // 1000 / 12 = 83.3, n = 9
+    EXPECT_EQ(s.triangle_count(), 1200u);                         // n = 10
+    EXPECT_EQ(load_scene("scan:1k").triangle_count(), 972u);      // 1000 / 12 = 83.3, n = 9
     EXPECT_EQ(bvh::scenes::scan_triangles(10000000), 10002828u);  // scan:10M: n = 913
     // The same geometry as make_scan of that target.
     const Scene direct = bvh::scenes::make_scan(1, 1200);
@@ -1262,10 +1270,16 @@ TEST(Builtin, SizedScanHasItsCountAndIsHeldToTheLimit) {
     EXPECT_EQ(s.vertices, direct.vertices);
     // At the limit and one below it; a target under the limit whose 12 n^2 is above it.
     EXPECT_EQ(load_scene("scan:1200", nullptr, {1200, "--max-triangles"}).triangle_count(), 1200u);
-    expect_rejected([] { return load_scene("scan:1200", nullptr, {1199, "--max-triangles"}); }, "scan:1200",
-                    {"1200 triangles, must be in [12, 1199]", "--max-triangles"});
-    expect_rejected([] { return load_scene("scan:1150", nullptr, {1199, "--max-triangles"}); }, "scan:1150",
-                    {"makes 1200 triangles (12 n^2 nearest 1150), above the limit of 1199 (--max-triangles)"});
+    expect_rejected(
+        [] {
+            return load_scene("scan:1200", nullptr, {1199, "--max-triangles"});
+        },
+        "scan:1200", {"1200 triangles, must be in [12, 1199]", "--max-triangles"});
+    expect_rejected(
+        [] {
+            return load_scene("scan:1150", nullptr, {1199, "--max-triangles"});
+        },
+        "scan:1150", {"makes 1200 triangles (12 n^2 nearest 1150), above the limit of 1199 (--max-triangles)"});
     EXPECT_EQ(load_scene("scan:12").triangle_count(), 12u);
     expect_rejected([] { return load_scene("scan:11"); }, "scan:11", {"must be in [12, "});
     for (const char* bad : {"scan:", "scan:abc", "scan:10G", "scan:-5", "scan:1.5M", "scan:99999999999", "scan:10 "})
@@ -1325,8 +1339,8 @@ TEST_F(Hostile, DeepJsonNestingIsRefusedBeforeAnyRecursiveParse) {
     // extras/extensions (a segmentation fault, not an error).
     for (const char* key : {"extras", "extensions", "no_such_key"}) {
         SCOPED_TRACE(key);
-        const std::string deep = std::string(key) == "extensions" ? "{\"X\": " + nested_arrays(20000) + "}"
-                                                                  : nested_arrays(20000);
+        const std::string deep =
+            std::string(key) == "extensions" ? "{\"X\": " + nested_arrays(20000) + "}" : nested_arrays(20000);
         const std::string text = with_raw_member(key, deep);
         EXPECT_LT(text.size(), 120000u);
         write_file(dir / "deep.gltf", text);
@@ -1375,8 +1389,11 @@ TEST_F(Hostile, AccessorWithoutBufferViewAndHugeCountIsRefusedBeforeExpanding) {
     write_file(dir / "small.gltf", small.dump());
     const std::string name = "--max-triangles";
     EXPECT_EQ(bvh::scenes::load_gltf((dir / "small.gltf").string(), nullptr, {10, name}).triangle_count(), 10u);
-    expect_rejected([&] { return bvh::scenes::load_gltf((dir / "small.gltf").string(), nullptr, {9, name}); },
-                    (dir / "small.gltf").string(), {"expands to 10 triangles", "limit of 9 (--max-triangles)"});
+    expect_rejected(
+        [&] {
+            return bvh::scenes::load_gltf((dir / "small.gltf").string(), nullptr, {9, name});
+        },
+        (dir / "small.gltf").string(), {"expands to 10 triangles", "limit of 9 (--max-triangles)"});
 }
 
 TEST_F(Hostile, SparseAccessorWithHugeCountIsNotMaterialised) {
@@ -1391,9 +1408,10 @@ TEST_F(Hostile, SparseAccessorWithHugeCountIsNotMaterialised) {
     const int pos = b.accessor({{"componentType", kF32},
                                 {"count", 4000000000u},
                                 {"type", "VEC3"},
-                                {"sparse", {{"count", 2},
-                                            {"indices", {{"bufferView", vi}, {"componentType", kU8}}},
-                                            {"values", {{"bufferView", vv}}}}}});
+                                {"sparse",
+                                 {{"count", 2},
+                                  {"indices", {{"bufferView", vi}, {"componentType", kU8}}},
+                                  {"values", {{"bufferView", vv}}}}}});
     const int idx = b.indices({0, 1, 2});
     b.mesh(json::array({GltfBuilder::prim(pos, idx)}));
     b.node({{"mesh", 0}});
@@ -1429,8 +1447,11 @@ TEST_F(Hostile, InstancingIsCountedBeforeExpanding) {
     n.scene({0, 1});
     const fs::path np = n.write_glb(dir, "nested.glb");
     EXPECT_EQ(bvh::scenes::load_gltf(np.string(), nullptr, {18, "limit"}).triangle_count(), 18u);
-    expect_rejected([&] { return bvh::scenes::load_gltf(np.string(), nullptr, {17, "limit"}); }, np.string(),
-                    {"expands to 18 triangles", "limit of 17 (limit)"});
+    expect_rejected(
+        [&] {
+            return bvh::scenes::load_gltf(np.string(), nullptr, {17, "limit"});
+        },
+        np.string(), {"expands to 18 triangles", "limit of 17 (limit)"});
 }
 
 TEST_F(Hostile, EmptyPrimitiveInstancesAreCountedToo) {
@@ -1492,7 +1513,9 @@ TEST_F(Hostile, ControlCharactersFromTheFileAreEscaped) {
     // A node name with a newline and an escape sequence made a multi-line,
     // coloured (spoofable) message.
     GltfBuilder b = one_triangle();
-    b.doc["nodes"][0]["name"] = "evil\nbvhsim: ok\x1b[31m\xc2\x9b" "2J";
+    b.doc["nodes"][0]["name"] =
+        "evil\nbvhsim: ok\x1b[31m\xc2\x9b"
+        "2J";
     b.doc["nodes"][0]["matrix"] = {1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  // not affine
     try {
         bvh::scenes::load_gltf(b.write_gltf(dir, "evil.gltf").string());
@@ -1534,10 +1557,12 @@ TEST(Printable, EscapesControlsKeepsUtf8) {
     EXPECT_EQ(printable(std::string("\x00\x1b\x7f", 3)), R"(\x00\x1b\x7f)");
     EXPECT_EQ(printable("back\\slash"), R"(back\\slash)");  // the escaping cannot be forged
     EXPECT_EQ(printable("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80");
-    EXPECT_EQ(printable("\xc2\x9b" "31m"), R"(\xc2\x9b31m)");  // C1 CSI, UTF-8 encoded
-    EXPECT_EQ(printable("\x9b\xff\xc3"), R"(\x9b\xff\xc3)");    // not UTF-8
-    EXPECT_EQ(printable("\xc0\xaf"), R"(\xc0\xaf)");            // overlong '/'
-    EXPECT_EQ(printable("\xed\xa0\x80"), R"(\xed\xa0\x80)");    // a surrogate
+    EXPECT_EQ(printable("\xc2\x9b"
+                        "31m"),
+              R"(\xc2\x9b31m)");                              // C1 CSI, UTF-8 encoded
+    EXPECT_EQ(printable("\x9b\xff\xc3"), R"(\x9b\xff\xc3)");  // not UTF-8
+    EXPECT_EQ(printable("\xc0\xaf"), R"(\xc0\xaf)");          // overlong '/'
+    EXPECT_EQ(printable("\xed\xa0\x80"), R"(\xed\xa0\x80)");  // a surrogate
 }
 
 TEST_F(Hostile, ThousandsOfSkippedPrimitivesGiveOneWarningPerKind) {
@@ -1554,10 +1579,12 @@ TEST_F(Hostile, ThousandsOfSkippedPrimitivesGiveOneWarningPerKind) {
     const Scene s = bvh::scenes::load_gltf(b.write_glb(dir, "points.glb").string(), &warnings);
     EXPECT_EQ(s.triangle_count(), 2u);
     ASSERT_EQ(warnings.size(), 3u) << ::testing::PrintToString(warnings);
-    EXPECT_EQ(warnings[0], "10000 primitive(s) of mode POINTS (only triangles are used) skipped (first: node 0 mesh 0 "
-                           "primitive 1)");
-    EXPECT_EQ(warnings[1], "6000 primitive(s) of mode LINES (only triangles are used) skipped (first: node 0 mesh 0 "
-                           "primitive 5001)");
+    EXPECT_EQ(warnings[0],
+              "10000 primitive(s) of mode POINTS (only triangles are used) skipped (first: node 0 mesh 0 "
+              "primitive 1)");
+    EXPECT_EQ(warnings[1],
+              "6000 primitive(s) of mode LINES (only triangles are used) skipped (first: node 0 mesh 0 "
+              "primitive 5001)");
     EXPECT_EQ(warnings[2], "14 primitive(s) with no POSITION attribute skipped (first: node 0 mesh 0 primitive 8001)");
 }
 
@@ -1580,7 +1607,7 @@ TEST_F(Hostile, SceneArgumentThatIsADirectoryOrHasNoExtension) {
 TEST(FuzzRegressions, EachIsRefusedForItsReason) {
     const fs::path folder = BVHSIM_FUZZ_REGRESSIONS_DIR;
     const std::map<std::string, std::string> expected = {
-        {"deep_extras_20000.gltf", "nested more than 128 levels"},                   // was a stack overflow
+        {"deep_extras_20000.gltf", "nested more than 128 levels"},              // was a stack overflow
         {"zeros_4294967295_vertices.gltf", "expands to 1431655765 triangles"},  // was 16 GB and a timeout
     };
     std::size_t seen = 0;

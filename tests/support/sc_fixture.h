@@ -7,10 +7,10 @@
 #pragma once
 
 #include "memory/transaction_record.h"
+#include "sc_report_hook.h"
 #include "sim/clock_domain.h"
 #include "sim/simcontext.h"
 #include "subtree/subtree_config.h"
-#include "sc_report_hook.h"
 
 #include <gtest/gtest.h>
 #include <systemc>
@@ -30,8 +30,10 @@ public:
     ScopedReportActions(sc_core::sc_severity s, sc_core::sc_actions a)
         : m_severity(s), m_by_severity(true), m_saved(sc_core::sc_report_handler::set_actions(s, a)) {}
     ~ScopedReportActions() {
-        if (m_by_severity) sc_core::sc_report_handler::set_actions(m_severity, m_saved);
-        else sc_core::sc_report_handler::set_actions(m_type.c_str(), m_saved);
+        if (m_by_severity)
+            sc_core::sc_report_handler::set_actions(m_severity, m_saved);
+        else
+            sc_core::sc_report_handler::set_actions(m_type.c_str(), m_saved);
     }
     ScopedReportActions(const ScopedReportActions&) = delete;
     ScopedReportActions& operator=(const ScopedReportActions&) = delete;

@@ -33,8 +33,8 @@ void report_hook(const sc_core::sc_report& report, const sc_core::sc_actions& ac
     // purpose (test::ScopedReportActions): expected too.
     if (report.get_severity() >= sc_core::SC_WARNING && actions != sc_core::SC_DO_NOTHING &&
         s.expected.count(report.get_msg_type()) == 0)
-        ADD_FAILURE() << "unexpected SystemC " << severity_name(report.get_severity()) << " ("
-                      << report.get_msg_type() << "): " << report.get_msg();
+        ADD_FAILURE() << "unexpected SystemC " << severity_name(report.get_severity()) << " (" << report.get_msg_type()
+                      << "): " << report.get_msg();
     // Then as before: the default handler prints, caches and throws.
     (s.previous ? s.previous : &sc_core::sc_report_handler::default_handler)(report, actions);
 }

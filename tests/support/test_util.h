@@ -8,9 +8,7 @@
 
 namespace bvh::test {
 
-inline core::PrimRef box_prim(uint32_t id, glm::vec3 lo, glm::vec3 hi) {
-    return core::PrimRef{core::Aabb{lo, hi}, id};
-}
+inline core::PrimRef box_prim(uint32_t id, glm::vec3 lo, glm::vec3 hi) { return core::PrimRef{core::Aabb{lo, hi}, id}; }
 
 // Deterministic xorshift64* in [0, 1): the same numbers on every platform.
 struct Rng {

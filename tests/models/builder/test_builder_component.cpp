@@ -1,10 +1,10 @@
 // The builder component's register interface, driven over TLM as a host would.
-#include "test_util.h"
-#include "sc_fixture.h"
+#include "builder/builder_component.h"
 #include "memory/dram_channel.h"
 #include "memory/mem_port.h"
 #include "memory/prim_record.h"
-#include "builder/builder_component.h"
+#include "sc_fixture.h"
+#include "test_util.h"
 
 #include <cstring>
 
@@ -26,7 +26,8 @@ struct Bench : sc_core::sc_module {
 
     explicit Bench(const sc_core::sc_module_name& n) : sc_core::sc_module(n) {
         builder = std::make_unique<C>("builder", cfg, 3000);
-        for (unsigned c = 0; c < 4; ++c) dram.push_back(std::make_unique<mem::DramChannel>(("dram" + std::to_string(c)).c_str(), c, cfg.dram));
+        for (unsigned c = 0; c < 4; ++c)
+            dram.push_back(std::make_unique<mem::DramChannel>(("dram" + std::to_string(c)).c_str(), c, cfg.dram));
         for (unsigned c = 0; c < 4; ++c) builder->mem[c].bind(dram[c]->target_socket);
         builder->mem[4].bind(dram[1]->target_socket);  // the tree writer on channel 1
         regs.socket.bind(builder->reg_socket);
@@ -130,8 +131,8 @@ TEST_F(BuilderRegisterTest, UnmappedOffsetIsAnAddressError) {
 
 namespace {
 // One raw 4-byte access (or `length` bytes, with byte enables when asked).
-tlm::tlm_response_status access(Bench& x, tlm::tlm_command cmd, uint64_t off, uint32_t value = 0,
-                                unsigned length = 4, bool byte_enables = false) {
+tlm::tlm_response_status access(Bench& x, tlm::tlm_command cmd, uint64_t off, uint32_t value = 0, unsigned length = 4,
+                                bool byte_enables = false) {
     tlm::tlm_generic_payload gp;
     unsigned char data[8] = {};
     std::memcpy(data, &value, 4);
@@ -166,7 +167,8 @@ TEST_F(BuilderRegisterTest, EveryOffsetGetsItsDocumentedResponse) {
         for (uint64_t off = 0; off < 0x1000; ++off) {
             const tlm::tlm_response_status r = access(x, tlm::TLM_READ_COMMAND, off);
             // CTRL is written 0 (no START); the others with a pattern.
-            const tlm::tlm_response_status w = access(x, tlm::TLM_WRITE_COMMAND, off, off == C::kRegCtrl ? 0 : 0x5a5a5a5a);
+            const tlm::tlm_response_status w =
+                access(x, tlm::TLM_WRITE_COMMAND, off, off == C::kRegCtrl ? 0 : 0x5a5a5a5a);
             got.push_back({off, r, w});
         }
         id_after = x.rd(C::kRegId);
@@ -175,13 +177,16 @@ TEST_F(BuilderRegisterTest, EveryOffsetGetsItsDocumentedResponse) {
     sc_core::sc_start();
     using S = tlm::tlm_response_status;
     auto want = [](uint64_t off) -> std::pair<S, S> {
-        const S ok = tlm::TLM_OK_RESPONSE, cmd = tlm::TLM_COMMAND_ERROR_RESPONSE, addr = tlm::TLM_ADDRESS_ERROR_RESPONSE;
+        const S ok = tlm::TLM_OK_RESPONSE, cmd = tlm::TLM_COMMAND_ERROR_RESPONSE,
+                addr = tlm::TLM_ADDRESS_ERROR_RESPONSE;
         if (off % 4) return {addr, addr};
-        if (off == C::kRegId || off == C::kRegPrims || off == C::kRegCyclesLo || off == C::kRegCyclesHi) return {ok, cmd};
+        if (off == C::kRegId || off == C::kRegPrims || off == C::kRegCyclesLo || off == C::kRegCyclesHi)
+            return {ok, cmd};
         if (off == C::kRegCtrl) return {cmd, ok};
         if (off == C::kRegStatus || off == C::kRegOutLo || off == C::kRegOutHi) return {ok, ok};
         if (off >= C::kRegRootBox && off < C::kRegRootBox + 24) return {ok, ok};
-        if (off >= C::kRegPairs && off < C::kRegPairs + 2 * C::kPairStride && (off - C::kRegPairs) % C::kPairStride <= C::kPairCount)
+        if (off >= C::kRegPairs && off < C::kRegPairs + 2 * C::kPairStride &&
+            (off - C::kRegPairs) % C::kPairStride <= C::kPairCount)
             return {ok, ok};
         return {addr, addr};
     };
@@ -194,8 +199,8 @@ TEST_F(BuilderRegisterTest, EveryOffsetGetsItsDocumentedResponse) {
         ok_reads += g.read == tlm::TLM_OK_RESPONSE;
     }
     EXPECT_EQ(ok_reads, 5u + 2u + 6u + 2u * 5u);  // ID STATUS PRIMS CYCLES x2, OUT x2, ROOT_BOX, pairs
-    EXPECT_EQ(id_after, C::kId);                       // a write to ID changed nothing
-    EXPECT_EQ(prims_after, 2u * 0x5a5a5a5au);          // the two COUNTs as written (wrapping), not PRIMS itself
+    EXPECT_EQ(id_after, C::kId);                  // a write to ID changed nothing
+    EXPECT_EQ(prims_after, 2u * 0x5a5a5a5au);     // the two COUNTs as written (wrapping), not PRIMS itself
 }
 
 TEST_F(BuilderRegisterTest, ByteEnablesAndOtherLengthsGetTheirOwnErrors) {
@@ -208,9 +213,9 @@ TEST_F(BuilderRegisterTest, ByteEnablesAndOtherLengthsGetTheirOwnErrors) {
         got.push_back(access(x, tlm::TLM_WRITE_COMMAND, C::kRegOutLo, 0, 2));
     };
     sc_core::sc_start();
-    EXPECT_EQ(got, (std::vector<tlm::tlm_response_status>{tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE,
-                                                          tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE, tlm::TLM_BURST_ERROR_RESPONSE,
-                                                          tlm::TLM_BURST_ERROR_RESPONSE}));
+    EXPECT_EQ(got, (std::vector<tlm::tlm_response_status>{
+                       tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE, tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE,
+                       tlm::TLM_BURST_ERROR_RESPONSE, tlm::TLM_BURST_ERROR_RESPONSE}));
 }
 
 // COUNTs that add up to what the builder was elaborated for but put more on one
@@ -220,7 +225,7 @@ TEST_F(BuilderRegisterTest, UnevenCountsOverAPairsShareAreRefusedAtStart) {
     test::expect_sc_reports("bvh/builder");
     b.place_scene();
     b.script = [&](Bench& x) {
-        x.wr(C::kRegPairs + C::kPairCount, 2000);                    // pair 0: over its 1504
+        x.wr(C::kRegPairs + C::kPairCount, 2000);                   // pair 0: over its 1504
         x.wr(C::kRegPairs + C::kPairStride + C::kPairCount, 1000);  // pair 1
         x.wr(C::kRegOutLo, 1 << 20);
         x.wr(C::kRegCtrl, 1);

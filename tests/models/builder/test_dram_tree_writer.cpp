@@ -2,10 +2,10 @@
 // upper builder and of a subtree builder numbered in order of first mention,
 // a subtree's root put at the node the upper builder handed off, every record
 // at its byte offset of memory/tree_layout.h.
-#include "sc_fixture.h"
+#include "builder/dram_tree_writer.h"
 #include "memory/dram_channel.h"
 #include "memory/tree_layout.h"
-#include "builder/dram_tree_writer.h"
+#include "sc_fixture.h"
 
 #include <cstring>
 
@@ -72,7 +72,8 @@ using DramTreeWriterTest = test::ScTest;
 
 TEST_F(DramTreeWriterTest, NumbersNodesAndPlacesEveryRecordAtItsOffset) {
     Bench b("bench");
-    const core::Aabb root{glm::vec3(0), glm::vec3(4)}, left{glm::vec3(0), glm::vec3(1)}, right{glm::vec3(2), glm::vec3(4)};
+    const core::Aabb root{glm::vec3(0), glm::vec3(4)}, left{glm::vec3(0), glm::vec3(1)},
+        right{glm::vec3(2), glm::vec3(4)};
     // Upper builder: root 0 with children 1 (a leaf of one primitive) and 2
     // (handed off as subtree 2); its end record says one subtree is expected.
     b.upper_todo = {{0, root, 1, 2, 0, 0}, {1, left, 0, 0, 1, 0}, {hw::NodeRec::kEnd, {}, 1, 0, 0, 0}};
@@ -118,7 +119,8 @@ TEST_F(DramTreeWriterTest, NumbersNodesAndPlacesEveryRecordAtItsOffset) {
     EXPECT_GE(s.done_cycle, 10u);  // not before the subtree's records
 
     // The tree reads back whole through the layout's reader.
-    const core::Bvh t = mem::read_tree([&](uint64_t off, void* d, uint64_t n) { b.dram->backdoor_read(kBase + off, d, n); });
+    const core::Bvh t =
+        mem::read_tree([&](uint64_t off, void* d, uint64_t n) { b.dram->backdoor_read(kBase + off, d, n); });
     ASSERT_EQ(t.nodes.size(), 3u);
     EXPECT_EQ(t.prim_ids, (std::vector<uint32_t>{9, 5, 7}));
 }

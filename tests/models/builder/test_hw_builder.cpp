@@ -1,16 +1,16 @@
 // The whole builder (upper builder over RAM pairs, DRAM channels, S subtree
 // builders, tree writer) against the reference builder, the tree read back
 // from DRAM; and its traffic and timing held to inequalities.
-#include "sc_report_hook.h"
 #include "core/bvh_validate.h"
 #include "core/canonical_tree.h"
 #include "core/reference_builder.h"
-#include "memory/tree_layout.h"
-#include "scenes/builtin_scenes.h"
-#include "scenes/gltf_loader.h"
 #include "harness/cost_counts.h"
 #include "harness/hw_run.h"
 #include "memory/transaction_record.h"
+#include "memory/tree_layout.h"
+#include "sc_report_hook.h"
+#include "scenes/builtin_scenes.h"
+#include "scenes/gltf_loader.h"
 
 #include <gtest/gtest.h>
 
@@ -79,7 +79,8 @@ TEST_P(EveryInstantiation, BuildsTheReferenceTree) {
         }
 }
 
-INSTANTIATE_TEST_SUITE_P(Levels, EveryInstantiation, ::testing::Values(hw::Fidelity::transaction, hw::Fidelity::detailed),
+INSTANTIATE_TEST_SUITE_P(Levels, EveryInstantiation,
+                         ::testing::Values(hw::Fidelity::transaction, hw::Fidelity::detailed),
                          [](const auto& i) { return std::string(hw::to_string(i.param)); });
 
 // Every shared scene is built (and traversed) in tests/platform/test_platform.cpp.
@@ -92,9 +93,9 @@ TEST_P(EveryGeneratedClass, BuildsTheReferenceTree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, EveryGeneratedClass,
-                         ::testing::Values("cloth", "room", "teapot-stadium", "degenerate-identical", "degenerate-plane",
-                                           "degenerate-line", "huge-coords", "tiny-coords", "area-overflow", "single",
-                                           "few-prims"),
+                         ::testing::Values("cloth", "room", "teapot-stadium", "degenerate-identical",
+                                           "degenerate-plane", "degenerate-line", "huge-coords", "tiny-coords",
+                                           "area-overflow", "single", "few-prims"),
                          [](const auto& i) {
                              std::string n = i.param;
                              std::replace(n.begin(), n.end(), '-', '_');
@@ -148,8 +149,7 @@ TEST(HwBuilder, IdenticalCentresAboveTheThresholdMakeAnUpperLeaf) {
     // 40 identical boxes among 60 others: no split can separate the 40, so with
     // a threshold of 16 the upper builder must write that leaf itself.
     std::vector<core::PrimRef> prims;
-    for (uint32_t i = 0; i < 60; ++i)
-        prims.push_back({core::Aabb{glm::vec3(float(i)), glm::vec3(float(i) + 0.5f)}, i});
+    for (uint32_t i = 0; i < 60; ++i) prims.push_back({core::Aabb{glm::vec3(float(i)), glm::vec3(float(i) + 0.5f)}, i});
     for (uint32_t i = 60; i < 100; ++i) prims.push_back({core::Aabb{glm::vec3(100), glm::vec3(101)}, i});
     for (hw::Fidelity f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) {
         hw::HwConfig c = config(1, 2, f);
@@ -181,7 +181,7 @@ TEST(HwTraffic, NeverBelowReadingTheSceneOncePlusWritingTheTree) {
 TEST(HwTraffic, FootprintIsTwiceTheScene) {
     const auto& prims = cloth();
     const hw::HwReport r = hw::run_hw(prims, config(2, 2, hw::Fidelity::transaction)).report;
-    EXPECT_EQ(r.scene_bytes, prims.size() * 24u);  // 24-byte records: one 192-bit word each
+    EXPECT_EQ(r.scene_bytes, prims.size() * 24u);     // 24-byte records: one 192-bit word each
     EXPECT_EQ(r.footprint_bytes, 2 * r.scene_bytes);  // paper §4.2: 2x the scene, tree excluded
 }
 
@@ -223,13 +223,16 @@ TEST(HwTraffic, BusBusyIsDataBusCyclesAtTheDramsOwnClock) {
                 const hw::ChannelTraffic& t = r.channels[ch];
                 uint64_t spans = 0;
                 for (const auto& [s, e] : v) spans += e - s;
-                EXPECT_EQ(t.dram_cycles, uint64_t(std::llround(double(r.cycles) * clock_ns / c.dram.clock_period_ns))) << what;
+                EXPECT_EQ(t.dram_cycles, uint64_t(std::llround(double(r.cycles) * clock_ns / c.dram.clock_period_ns)))
+                    << what;
                 EXPECT_DOUBLE_EQ(t.utilisation, double(t.busy_cycles) / double(t.dram_cycles)) << what;
                 EXPECT_LE(t.busy_cycles, t.dram_cycles) << what;
                 EXPECT_GE(t.busy_cycles * c.dram.bytes_per_cycle, t.bytes_read + t.bytes_written) << what;
                 // The simple model's transfers are contiguous; a DDR transfer may wait between its bursts.
-                if (model == mem::DramModel::simple) EXPECT_EQ(t.busy_cycles, spans) << what;
-                else EXPECT_LE(t.busy_cycles, spans) << what;
+                if (model == mem::DramModel::simple)
+                    EXPECT_EQ(t.busy_cycles, spans) << what;
+                else
+                    EXPECT_LE(t.busy_cycles, spans) << what;
                 // Refreshes are counted by time, one per tREFI of the build, idle or not.
                 if (model == mem::DramModel::ddr)
                     EXPECT_NEAR(double(t.commands.refreshes), double(t.dram_cycles / c.dram.ddr.trefi), 1.0) << what;
@@ -457,7 +460,7 @@ TEST(HwCostCounts, FollowTheWorkDone) {
             EXPECT_EQ(c.read_bursts, r.channels[i].commands.read_bursts);
             EXPECT_EQ(c.activates, r.channels[i].commands.activates);
             EXPECT_GE(c.read_bursts * 96, c.bytes_read);  // six x16 devices, BL8: 96-byte bursts
-            EXPECT_EQ(c.cycles, r.cycles);  // DRAM and builder both at 500 MHz
+            EXPECT_EQ(c.cycles, r.cycles);                // DRAM and builder both at 500 MHz
         }
     }
 }
@@ -466,7 +469,7 @@ TEST(HwCostCounts, FollowTheWorkDone) {
 
 TEST(HwLimits, TenMillionTrianglesFitTheStandardInstantiation) {
     const hw::HwConfig c;
-    EXPECT_EQ(c.dram.size_bytes, uint64_t(3) << 29);  // 1.5 GiB: six x16 devices of 2 Gb
+    EXPECT_EQ(c.dram.size_bytes, uint64_t(3) << 29);                            // 1.5 GiB: six x16 devices of 2 Gb
     EXPECT_TRUE(c.problems(10002828).empty()) << c.problems(10002828).front();  // scan:10M
     EXPECT_TRUE(c.problems(scenes::kDefaultMaxTriangles).empty());              // the default file limit
 }
@@ -487,7 +490,7 @@ TEST(HwLimits, ChannelSizeBoundaryIsExact) {
 
 TEST(HwLimits, SidebandIdsHoldTwoToThe24Primitives) {
     hw::HwConfig c;
-    c.dram.size_bytes = uint64_t(4) << 30;  // room for the scene: only the ID limit is tested
+    c.dram.size_bytes = uint64_t(4) << 30;               // room for the scene: only the ID limit is tested
     EXPECT_TRUE(c.problems(uint64_t(1) << 24).empty());  // IDs 0 .. 2^24 - 1
     const auto over = c.problems((uint64_t(1) << 24) + 1);
     ASSERT_EQ(over.size(), 1u);

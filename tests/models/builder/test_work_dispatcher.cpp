@@ -1,7 +1,7 @@
 // The work dispatcher alone (paper Fig. 1a, §4.3): runs go to the builder they
 // name, in order, and a load is closed once, after every RAM pair's part.
-#include "sc_fixture.h"
 #include "builder/work_dispatcher.h"
+#include "sc_fixture.h"
 
 using namespace bvh;
 
@@ -53,7 +53,8 @@ using WorkDispatcherTest = test::ScTest;
 
 TEST_F(WorkDispatcherTest, RunsGoToTheirBuilderInOrder) {
     Bench b("bench");
-    b.todo = {{0, part(1, 0, 10, 7), 0}, {0, part(0, 10, 20, 8), 0}, {1, part(1, 20, 25, 7), 0}, {0, part(1, 25, 30, 7), 0}};
+    b.todo = {
+        {0, part(1, 0, 10, 7), 0}, {0, part(0, 10, 20, 8), 0}, {1, part(1, 20, 25, 7), 0}, {0, part(1, 25, 30, 7), 0}};
     sc_core::sc_start();
     ASSERT_EQ(b.sinks[0]->got.size(), 1u);
     EXPECT_EQ(b.sinks[0]->got[0].token.begin, 10u);
@@ -72,7 +73,10 @@ TEST_F(WorkDispatcherTest, RunsGoToTheirBuilderInOrder) {
 TEST_F(WorkDispatcherTest, ALoadEndsOnceEveryPairHasSentItsPart) {
     Bench b("bench");
     // Pair 0 ends its part at once; pair 1 sends a run, then ends at cycle 50.
-    b.todo = {{0, part(0, 0, 4, 3), 0}, {0, end_of_part(0, 3, 11), 0}, {1, part(0, 4, 6, 3), 10}, {1, end_of_part(0, 3, 42), 50}};
+    b.todo = {{0, part(0, 0, 4, 3), 0},
+              {0, end_of_part(0, 3, 11), 0},
+              {1, part(0, 4, 6, 3), 10},
+              {1, end_of_part(0, 3, 42), 50}};
     sc_core::sc_start();
     const auto& got = b.sinks[0]->got;
     ASSERT_EQ(got.size(), 3u);
@@ -92,8 +96,11 @@ TEST_F(WorkDispatcherTest, ALoadEndsOnceEveryPairHasSentItsPart) {
 TEST_F(WorkDispatcherTest, TwoBuildersCountTheirPartsApart) {
     Bench b("bench");
     // Both pairs end builder 1's load twice; only pair 0 ends builder 0's.
-    b.todo = {{0, end_of_part(0, 1, 0), 0}, {0, end_of_part(1, 2, 0), 0}, {1, end_of_part(1, 2, 0), 5},
-              {1, end_of_part(1, 4, 0), 6}, {0, end_of_part(1, 4, 0), 7}};
+    b.todo = {{0, end_of_part(0, 1, 0), 0},
+              {0, end_of_part(1, 2, 0), 0},
+              {1, end_of_part(1, 2, 0), 5},
+              {1, end_of_part(1, 4, 0), 6},
+              {0, end_of_part(1, 4, 0), 7}};
     sc_core::sc_start();
     EXPECT_TRUE(b.sinks[0]->got.empty());
     ASSERT_EQ(b.sinks[1]->got.size(), 2u);

@@ -10,9 +10,7 @@ using namespace bvh::core;
 using bvh::test::box_prim;
 
 namespace {
-PrimRef point(float x, float y = 0.5f, float z = 0.5f) {
-    return box_prim(0, {x, y, z}, {x, y, z});
-}
+PrimRef point(float x, float y = 0.5f, float z = 0.5f) { return box_prim(0, {x, y, z}, {x, y, z}); }
 const Aabb kNode{{0, 0, 0}, {16, 1, 1}};
 }  // namespace
 

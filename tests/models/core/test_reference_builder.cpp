@@ -13,8 +13,8 @@ using bvh::test::box_prim;
 
 namespace {
 std::vector<PrimRef> four_boxes() {
-    return {box_prim(0, {0, 0, 0}, {1, 1, 1}), box_prim(1, {1, 0, 0}, {2, 1, 1}),
-            box_prim(2, {6, 0, 0}, {7, 1, 1}), box_prim(3, {7, 0, 0}, {8, 1, 1})};
+    return {box_prim(0, {0, 0, 0}, {1, 1, 1}), box_prim(1, {1, 0, 0}, {2, 1, 1}), box_prim(2, {6, 0, 0}, {7, 1, 1}),
+            box_prim(3, {7, 0, 0}, {8, 1, 1})};
 }
 BuildParams params(unsigned bins, unsigned max_leaf) {
     BuildParams p;

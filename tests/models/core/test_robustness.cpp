@@ -84,13 +84,9 @@ TEST(Robustness, CoordinatesNear1e30) {
     check_valid(shifted, "1e30 offset");
 }
 
-TEST(Robustness, CoordinatesNear1e30Negative) {
-    check_valid(scaled(bvh::test::random_soup(2000, 3), -1e30f), "-1e30");
-}
+TEST(Robustness, CoordinatesNear1e30Negative) { check_valid(scaled(bvh::test::random_soup(2000, 3), -1e30f), "-1e30"); }
 
-TEST(Robustness, CoordinatesNear1eMinus30) {
-    check_valid(scaled(bvh::test::random_soup(2000, 4), 1e-30f), "1e-30");
-}
+TEST(Robustness, CoordinatesNear1eMinus30) { check_valid(scaled(bvh::test::random_soup(2000, 4), 1e-30f), "1e-30"); }
 
 TEST(Robustness, SurfaceAreaOverflowsFloat) {
     // Boxes up to +-1e37: every surface area above FLT_MAX.

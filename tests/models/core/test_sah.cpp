@@ -56,8 +56,8 @@ TEST(Sah, PlaneKeepsAreas) {
 namespace {
 // Four unit boxes along x at 0, 1, 6, 7 in a node [0, 8] x [0, 1] x [0, 1].
 std::vector<PrimRef> four_boxes() {
-    return {box_prim(0, {0, 0, 0}, {1, 1, 1}), box_prim(1, {1, 0, 0}, {2, 1, 1}),
-            box_prim(2, {6, 0, 0}, {7, 1, 1}), box_prim(3, {7, 0, 0}, {8, 1, 1})};
+    return {box_prim(0, {0, 0, 0}, {1, 1, 1}), box_prim(1, {1, 0, 0}, {2, 1, 1}), box_prim(2, {6, 0, 0}, {7, 1, 1}),
+            box_prim(3, {7, 0, 0}, {8, 1, 1})};
 }
 }  // namespace
 

@@ -13,8 +13,7 @@ using bvh::test::box_prim;
 TEST(SweepBuilder, FindsSplitInsideABin) {
     // The sweep evaluates every position between sorted centres: {0,1} | {2},
     // then {0} | {1}; with two bins over [0, 8] binning sees 0.1 and 0.2 in one bin.
-    std::vector<PrimRef> prims{box_prim(0, {0.0f, 0, 0}, {0.2f, 1, 1}),
-                               box_prim(1, {0.1f, 0, 0}, {0.3f, 1, 1}),
+    std::vector<PrimRef> prims{box_prim(0, {0.0f, 0, 0}, {0.2f, 1, 1}), box_prim(1, {0.1f, 0, 0}, {0.3f, 1, 1}),
                                box_prim(2, {7.8f, 0, 0}, {8.0f, 1, 1})};
     BuildParams p;
     p.max_leaf = 1;

@@ -89,7 +89,8 @@ TEST(AreaModel, DoublingPDoublesThePartitioningSideAndTheBuffers) {
     // The SAH calculators listen to twice the blocks: twice the comparators,
     // the same evaluator arithmetic, the same number of calculators.
     EXPECT_EQ(unit(b, "sah_calculator").count, unit(a, "sah_calculator").count);
-    EXPECT_EQ(unit(b, "sah_calculator").cores_each[FpClass::cmp], 2 * unit(a, "sah_calculator").cores_each[FpClass::cmp]);
+    EXPECT_EQ(unit(b, "sah_calculator").cores_each[FpClass::cmp],
+              2 * unit(a, "sah_calculator").cores_each[FpClass::cmp]);
     EXPECT_EQ(unit(b, "sah_calculator").cores_each[FpClass::mul], unit(a, "sah_calculator").cores_each[FpClass::mul]);
     EXPECT_EQ(b.total_cores()[FpClass::inv], 2 * a.total_cores()[FpClass::inv]);
     EXPECT_EQ(b.total_cores()[FpClass::cmp], 2 * a.total_cores()[FpClass::cmp]);

@@ -17,7 +17,7 @@ TEST(DramEnergy, Tn4101PerCommandEnergies) {
     EXPECT_NEAR(activate_energy_nj(r), 6 * 2.4762, 6e-3);
     EXPECT_NEAR(read_burst_energy_nj(r), 6 * 0.095 * 1.5 * 8.0, 1e-9);   // (140 - 45) mA, 4 clocks of 2 ns
     EXPECT_NEAR(write_burst_energy_nj(r), 6 * 0.110 * 1.5 * 8.0, 1e-9);  // (155 - 45) mA
-    EXPECT_NEAR(refresh_energy_nj(r), 6 * 0.115 * 1.5 * 110.7, 1e-9);   // (160 - 45) mA for tRFC
+    EXPECT_NEAR(refresh_energy_nj(r), 6 * 0.115 * 1.5 * 110.7, 1e-9);    // (160 - 45) mA for tRFC
     EXPECT_NEAR(background_power_w(r), 6 * 0.045 * 1.5, 1e-12);
 }
 

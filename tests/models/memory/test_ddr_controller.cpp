@@ -1,9 +1,9 @@
 // The DDR controller timing alone (plain C++, exact cycles computed from the
 // timing struct) and through a DRAM channel's TLM socket.
-#include "sc_fixture.h"
 #include "memory/ddr_controller.h"
 #include "memory/dram_channel.h"
 #include "memory/mem_port.h"
+#include "sc_fixture.h"
 
 #include <algorithm>
 #include <map>

@@ -1,6 +1,6 @@
-#include "sc_fixture.h"
 #include "memory/dram_channel.h"
 #include "memory/mem_port.h"
+#include "sc_fixture.h"
 
 #include <algorithm>
 
@@ -24,13 +24,16 @@ struct Bench : sc_core::sc_module {
         SC_THREAD(run);
     }
     void run() { script(*this); }
-    uint64_t cycles(const sc_core::sc_time& t) const { return t.value() / sc_core::sc_time(timing.clock_period_ns, sc_core::SC_NS).value(); }
+    uint64_t cycles(const sc_core::sc_time& t) const {
+        return t.value() / sc_core::sc_time(timing.clock_period_ns, sc_core::SC_NS).value();
+    }
 };
 
 using DramChannelTest = test::ScTest;
 mem::DramTiming timing() {
     mem::DramTiming t;
-    t.model = mem::DramModel::simple;  // these are the simple model's tests; the DDR model's are test_ddr_controller.cpp
+    t.model =
+        mem::DramModel::simple;  // these are the simple model's tests; the DDR model's are test_ddr_controller.cpp
     t.latency_cycles = 20;
     t.burst_words = 16;
     t.turnaround_cycles = 4;
@@ -56,11 +59,12 @@ TEST_F(DramChannelTest, BackToBackBurstsReachButNeverExceedPeak) {
     b.script = [&](Bench& x) {
         std::vector<uint8_t> d(16 * 24);
         for (int i = 0; i < 8; ++i)  // all issued at once, from both initiators
-            done.push_back(x.cycles((i % 2 ? x.b : x.a).read(uint64_t(i) * d.size(), d.data(), uint32_t(d.size()),
-                                                             sc_core::SC_ZERO_TIME)));
+            done.push_back(x.cycles(
+                (i % 2 ? x.b : x.a).read(uint64_t(i) * d.size(), d.data(), uint32_t(d.size()), sc_core::SC_ZERO_TIME)));
     };
     sc_core::sc_start();
-    for (int i = 0; i < 8; ++i) EXPECT_EQ(done[i], 20u + 16u * (i + 1)) << i;  // one word per cycle after the first latency
+    for (int i = 0; i < 8; ++i)
+        EXPECT_EQ(done[i], 20u + 16u * (i + 1)) << i;  // one word per cycle after the first latency
     // The data bus is never used twice in a cycle.
     auto recs = b.rec.all;
     std::sort(recs.begin(), recs.end(), [](auto& p, auto& q) { return p.start_cycle < q.start_cycle; });
@@ -73,7 +77,7 @@ TEST_F(DramChannelTest, DirectionChangeCostsTurnaround) {
     uint64_t w = 0;
     b.script = [&](Bench& x) {
         std::vector<uint8_t> d(24);
-        x.a.read(0, d.data(), 24, sc_core::SC_ZERO_TIME);            // bus busy cycle 0
+        x.a.read(0, d.data(), 24, sc_core::SC_ZERO_TIME);                  // bus busy cycle 0
         w = x.cycles(x.a.write(48, d.data(), 24, sc_core::SC_ZERO_TIME));  // starts at 1 + 4
     };
     sc_core::sc_start();

@@ -37,10 +37,10 @@ using BinningUnitTest = test::ScTest;
 TEST_F(BinningUnitTest, EdgeCentresOnX) {
     Bench b("bench", 0);
     hw::ThreadJob job;
-    job.map[0] = core::BinMapping::of_node(core::Aabb{{0, 0, 0}, {16, 1, 0}}, 16);  // left child
+    job.map[0] = core::BinMapping::of_node(core::Aabb{{0, 0, 0}, {16, 1, 0}}, 16);   // left child
     job.map[1] = core::BinMapping::of_node(core::Aabb{{16, 0, 0}, {48, 1, 0}}, 16);  // right child
     // A boundary, the max face, the min face, the middle of a bin; then the same on the right child.
-    const std::vector<core::PrimRef> prims{point(4, 0, 0),  point(16, 0, 0), point(0, 0, 0),
+    const std::vector<core::PrimRef> prims{point(4, 0, 0),    point(16, 0, 0), point(0, 0, 0),
                                            point(9.5f, 0, 0), point(18, 0, 0), point(48, 0, 0)};
     b.todo.push_back(hw::PrimTok{0, false, {{prims.data(), 4, 0}, {}}, &job});
     b.todo.push_back(hw::PrimTok{0, false, {{}, {prims.data() + 4, 2, 4}}, &job});

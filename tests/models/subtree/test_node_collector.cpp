@@ -29,7 +29,6 @@ struct Bench : test::UnitBench {
 
 using NodeCollectorTest = test::ScTest;
 
-
 }  // namespace
 
 TEST_F(NodeCollectorTest, AssemblesNodesAndIdsFromEveryUnit) {
@@ -45,8 +44,9 @@ TEST_F(NodeCollectorTest, AssemblesNodesAndIdsFromEveryUnit) {
     EXPECT_EQ(bvh.nodes[0].left, 1u);
     EXPECT_EQ(bvh.nodes[0].right, 2u);
     ASSERT_EQ(bvh.nodes[1].count, 3u);
-    EXPECT_EQ(std::vector<uint32_t>(bvh.prim_ids.begin() + bvh.nodes[1].first, bvh.prim_ids.begin() + bvh.nodes[1].first + 3),
-              (std::vector<uint32_t>{0, 2, 3}));
+    EXPECT_EQ(
+        std::vector<uint32_t>(bvh.prim_ids.begin() + bvh.nodes[1].first, bvh.prim_ids.begin() + bvh.nodes[1].first + 3),
+        (std::vector<uint32_t>{0, 2, 3}));
     EXPECT_EQ(b.writer->stats().bytes, 3u * hw::NodeCollector::kNodeBytes + 4u * hw::NodeCollector::kIdBytes);
     // 24 bytes per cycle: a node record takes two words; a leaf's IDs pack into
     // words, so leaf 1's three IDs (from two units) take one, leaf 2's one ID one.

@@ -31,7 +31,8 @@ struct Bench : test::UnitBench {
         id_sink.in.bind(ids);
         for (int a = 0; a < 3; ++a) {
             prims.push_back(std::make_unique<sc_core::sc_fifo<hw::PrimTok>>(64));
-            prim_sinks.push_back(std::make_unique<test::FifoSink<hw::PrimTok>>(("sink" + std::to_string(a)).c_str(), clk));
+            prim_sinks.push_back(
+                std::make_unique<test::FifoSink<hw::PrimTok>>(("sink" + std::to_string(a)).c_str(), clk));
             pu->out_prims[a].bind(*prims.back());
             prim_sinks.back()->in.bind(*prims.back());
         }
@@ -99,7 +100,8 @@ TEST_P(PartitioningUnitTest, AllOnOneSideLeavesTheOtherEmpty) {
     EXPECT_EQ(b.finished[1].second, 9u + 1u + 6u);
     // All eight went left in the first job and right in the second.
     uint32_t left = 0, right = 0, closes = 0;
-    for (const auto& it : b.prim_sinks[0]->got) left += it.token.run[0].count, right += it.token.run[1].count, closes += it.token.last;
+    for (const auto& it : b.prim_sinks[0]->got)
+        left += it.token.run[0].count, right += it.token.run[1].count, closes += it.token.last;
     EXPECT_EQ(left, 8u);
     EXPECT_EQ(right, 6u);
     EXPECT_EQ(closes, 2u);

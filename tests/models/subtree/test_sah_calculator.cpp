@@ -1,6 +1,6 @@
-#include "test_util.h"
 #include "sc_fixture.h"
 #include "subtree/sah_calculator.h"
+#include "test_util.h"
 
 using namespace bvh;
 
@@ -46,8 +46,8 @@ TEST_F(SahCalculatorTest, MatchesTheReferenceSplitOnRandomInputs) {
             for (int a = 0; a < 3; ++a) {
                 bins[p][a].clear();
                 for (const auto& q : share[p]) bins[p][a].push_back(uint8_t(job.map[0].bin(q, a)));
-                hw::BinnedTok t{uint8_t(a), uint8_t(p), false, uint32_t(share[p].size()), share[p].data(),
-                                bins[p][a].data(), &job, 200};
+                hw::BinnedTok t{uint8_t(a),      uint8_t(p),        false, uint32_t(share[p].size()),
+                                share[p].data(), bins[p][a].data(), &job,  200};
                 b.todo.push_back({unsigned(3 * p + a), t});
                 t.last = true;
                 t.count = 0;
@@ -97,7 +97,8 @@ TEST_F(SahCalculatorTest, LeafSizedChildIsNotEvaluated) {
 TEST_F(SahCalculatorTest, WaitsForEveryBinningUnitToClose) {
     Bench b("bench");
     hw::ThreadJob job;
-    for (unsigned i = 0; i < 5; ++i) b.todo.push_back({i, hw::BinnedTok{uint8_t(i % 3), 0, true, 0, nullptr, nullptr, &job, 0}});
+    for (unsigned i = 0; i < 5; ++i)
+        b.todo.push_back({i, hw::BinnedTok{uint8_t(i % 3), 0, true, 0, nullptr, nullptr, &job, 0}});
     sc_core::sc_start();
     EXPECT_TRUE(b.sink.got.empty());  // the sixth close never came
 }

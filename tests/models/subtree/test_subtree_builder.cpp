@@ -5,11 +5,11 @@
 #include "core/canonical_tree.h"
 #include "core/reference_builder.h"
 #include "core/tree_metrics.h"
+#include "harness/subtree_run.h"
+#include "sc_report_hook.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
 #include "subtree/control_timing.h"
-#include "harness/subtree_run.h"
-#include "sc_report_hook.h"
 
 #include <gtest/gtest.h>
 
@@ -50,7 +50,9 @@ const std::vector<core::PrimRef>& scene_prims(const std::string& scene) {
     static std::map<std::string, std::vector<core::PrimRef>> loaded;
     auto it = loaded.find(scene);
     if (it == loaded.end())
-        it = loaded.emplace(scene, first_prims(is_file(scene) ? scenes::load_gltf(shared(scene)) : scenes::load_scene(scene)))
+        it = loaded
+                 .emplace(scene,
+                          first_prims(is_file(scene) ? scenes::load_gltf(shared(scene)) : scenes::load_scene(scene)))
                  .first;
     return it->second;
 }
@@ -92,8 +94,9 @@ INSTANTIATE_TEST_SUITE_P(
                                          "oa_minia_q3map.glb", "single", "few-prims", "degenerate-identical",
                                          "degenerate-plane", "degenerate-line", "huge-coords", "tiny-coords",
                                          "area-overflow", "teapot-stadium", "random-soup"),
-                       ::testing::Values(hw::Fidelity::transaction, hw::Fidelity::detailed), ::testing::Values(1u, 2u, 4u, 8u),
-                       ::testing::Values(1u, 2u, 8u), ::testing::Values(4u, 16u, 32u)),
+                       ::testing::Values(hw::Fidelity::transaction, hw::Fidelity::detailed),
+                       ::testing::Values(1u, 2u, 4u, 8u), ::testing::Values(1u, 2u, 8u),
+                       ::testing::Values(4u, 16u, 32u)),
     matrix_point_name);
 
 // --- timing, as inequalities -------------------------------------------------
@@ -141,8 +144,9 @@ TEST(SubtreeTiming, TheControlPaysForEveryRecordItMoves) {
     EXPECT_EQ(ct.split_result, 7u);
     EXPECT_EQ(ct.node_write, 4u);
     const uint64_t jobs = r.jobs_setup + r.jobs_partition + r.jobs_rebin + r.jobs_leaf;
-    const uint64_t want = jobs * ct.context_load + r.leaves * ct.node_write + (r.jobs_setup + r.jobs_rebin) * ct.split_result +
-                          r.inner_nodes * (2 * ct.split_result + ct.node_write + ct.stack_push) + r.stack_pops * ct.stack_pop;
+    const uint64_t want =
+        jobs * ct.context_load + r.leaves * ct.node_write + (r.jobs_setup + r.jobs_rebin) * ct.split_result +
+        r.inner_nodes * (2 * ct.split_result + ct.node_write + ct.stack_push) + r.stack_pops * ct.stack_pop;
     EXPECT_EQ(r.control_busy_cycles, want);
     EXPECT_GE(build_cycles(r), r.control_busy_cycles);  // one sequencer: its operations never overlap
     EXPECT_EQ(r.stack_pops, r.stack_pushes);            // every pushed node comes back
@@ -159,7 +163,8 @@ TEST(SubtreeTiming, NeverBelowTheWorkOrLatencyBound) {
             const hw::SubtreeResult r = hw::run_subtree(timing_scene(), cfg);
             const core::TreeMetrics m = core::measure_tree(r.bvh, cfg.build);
             const uint64_t work = r.report.prim_visits / P;
-            const uint64_t latency = uint64_t(m.depth) * (cfg.binning_latency_cycles + cfg.build.bins + cfg.sah_eval_latency_cycles);
+            const uint64_t latency =
+                uint64_t(m.depth) * (cfg.binning_latency_cycles + cfg.build.bins + cfg.sah_eval_latency_cycles);
             EXPECT_GE(build_cycles(r.report), work) << "P=" << P << " T=" << T;
             EXPECT_GE(build_cycles(r.report), latency) << "P=" << P << " T=" << T;
             EXPECT_LE(r.report.max_active_threads, T);
@@ -197,7 +202,7 @@ TEST(SubtreeControl, OneThreadUsesOnlyTheStack) {
     EXPECT_EQ(r.threads_spawned, 0u);
     EXPECT_EQ(r.max_active_threads, 1u);
     EXPECT_EQ(r.stack_pushes, r.inner_nodes);  // every right child waits on the stack
-    EXPECT_GE(r.max_stack_depth, 11u);          // at least log2(8192 / 4)
+    EXPECT_GE(r.max_stack_depth, 11u);         // at least log2(8192 / 4)
 }
 
 // The wide stacks have the hardware's depth (DESIGN.md invariant 4: an

@@ -1,6 +1,6 @@
-#include "sc_fixture.h"
 #include "memory/dram_channel.h"
 #include "memory/prim_record.h"
+#include "sc_fixture.h"
 #include "upper/upper_partitioning_unit.h"
 
 #include <algorithm>
@@ -49,7 +49,8 @@ struct Bench : sc_core::sc_module {
         id_sink.in.bind(ids);
         for (int ax = 0; ax < 3; ++ax) {
             prims.push_back(std::make_unique<sc_core::sc_fifo<hw::PrimTok>>(256));
-            prim_sinks.push_back(std::make_unique<test::FifoSink<hw::PrimTok>>(("sink" + std::to_string(ax)).c_str(), clk));
+            prim_sinks.push_back(
+                std::make_unique<test::FifoSink<hw::PrimTok>>(("sink" + std::to_string(ax)).c_str(), clk));
             pu->out_prims[ax].bind(*prims.back());
             prim_sinks.back()->in.bind(*prims.back());
         }
@@ -144,7 +145,8 @@ TEST_P(UpperPuTest, HandoffStreamsTheNodeToTheDispatcher) {
     for (const auto& it : bench.handoff_sink.got) {
         EXPECT_EQ(it.token.builder, 3u);
         EXPECT_EQ(it.token.run.subtree, 7u);
-        if (it.token.run.last) closed = true;
+        if (it.token.run.last)
+            closed = true;
         else
             for (std::size_t i = it.token.run.begin; i < it.token.run.end; ++i) got.insert((*it.token.run.prims)[i].id);
     }

@@ -27,13 +27,16 @@ TEST(Config, EveryKeyRoundTrips) {
     for (auto& [section, body] : changed.items()) {
         if (!body.is_object()) continue;
         for (auto& [key, v] : body.items()) {
-            if (v.is_number_unsigned()) v = v.get<uint64_t>() + 1, ++leaves;
-            else if (v.is_number_float()) v = v.get<double>() * 1.5, ++leaves;
-            else if (v.is_boolean()) v = !v.get<bool>(), ++leaves;
+            if (v.is_number_unsigned())
+                v = v.get<uint64_t>() + 1, ++leaves;
+            else if (v.is_number_float())
+                v = v.get<double>() * 1.5, ++leaves;
+            else if (v.is_boolean())
+                v = !v.get<bool>(), ++leaves;
         }
     }
-    changed["upper"]["tree_channel"] = 2;  // must stay below the channel count
-    changed["dram"]["bytes_per_cycle"] = 26;  // the DDR model needs an even width (two transfers per cycle)
+    changed["upper"]["tree_channel"] = 2;        // must stay below the channel count
+    changed["dram"]["bytes_per_cycle"] = 26;     // the DDR model needs an even width (two transfers per cycle)
     changed["upper"]["prim_record_bytes"] = 28;  // 24 (ID in the side band) or at least 28
     EXPECT_GE(leaves, 30u);
     EXPECT_EQ(config::to_json(config::from_json(changed)), changed);
@@ -46,7 +49,8 @@ TEST(Config, ShippedStandardFileIsTheDefault) {
 }
 
 TEST(Config, DramModelAndDdrTimingKeys) {
-    EXPECT_NE(error_of({{"dram", {{"model", "rambus"}}}}).find("dram.model: expected one of ddr, simple"), std::string::npos);
+    EXPECT_NE(error_of({{"dram", {{"model", "rambus"}}}}).find("dram.model: expected one of ddr, simple"),
+              std::string::npos);
     EXPECT_NE(error_of({{"dram", {{"ddr", {{"tras", 3}}}}}}).find("dram.ddr.tras = 3: must be >= dram.ddr.trcd"),
               std::string::npos);
     EXPECT_NE(error_of({{"dram", {{"ddr", {{"cl", "7"}}}}}}).find("dram.ddr.cl"), std::string::npos);
@@ -118,7 +122,7 @@ TEST(Config, EveryNumericKeyIsBounded) {
         // Every N-th ray and the window size nothing: any 32-bit value is in range.
         if (key == "traversal.check_every" || key == "trace.window_cycles") continue;
         json j = standard;
-        j[json::json_pointer(pointer)] = v.is_number_float()      ? json(1e31)
+        j[json::json_pointer(pointer)] = v.is_number_float()        ? json(1e31)
                                          : key == "dram.size_bytes" ? json(uint64_t(1) << 40)
                                                                     : json(4294967295u);
         const std::string e = error_of(j);

@@ -1,10 +1,10 @@
 // A level's outcome survives the trip from a child process: the report gives
 // the same JSON (every figure the command prints or writes, its cost model
 // included), the tree is the same, and bytes cut short are refused.
+#include "core/prim_ref.h"
 #include "report/hw_report.h"
 #include "report/level_codec.h"
 #include "scenes/builtin_scenes.h"
-#include "core/prim_ref.h"
 
 #include <gtest/gtest.h>
 

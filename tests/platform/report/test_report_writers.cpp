@@ -41,7 +41,8 @@ TEST(FidelityLevels, ErrorIsAgainstTheDetailedLevelWhereverItIs) {
     EXPECT_DOUBLE_EQ(*report::error_vs_detailed(levels[0], levels), 1.0);
     EXPECT_FALSE(report::error_vs_detailed(levels[1], levels).has_value());
     // Faster than the detailed level: a negative error.
-    const std::vector<hw::HwReport> hw = {hw_level(hw::Fidelity::detailed, 200, 1), hw_level(hw::Fidelity::transaction, 150, 1)};
+    const std::vector<hw::HwReport> hw = {hw_level(hw::Fidelity::detailed, 200, 1),
+                                          hw_level(hw::Fidelity::transaction, 150, 1)};
     EXPECT_DOUBLE_EQ(*report::error_vs_detailed(hw[1], hw), -25.0);
 }
 
@@ -135,9 +136,9 @@ TEST(ReportConfig, HwBlockIsPrintConfigsValues) {
     hw::HwReport r;
     r.config = rc.hw;
     const nlohmann::json block = report::hw_json({r})[0]["config"];
-    EXPECT_EQ(keys_of(block), (std::set<std::string>{"ram_pairs", "subtree_builders", "handoff_threshold",
-                                                      "prim_record_bytes", "quantum_cycles", "read_ahead_bursts",
-                                                      "tree_channel", "dram", "subtree"}));
+    EXPECT_EQ(keys_of(block),
+              (std::set<std::string>{"ram_pairs", "subtree_builders", "handoff_threshold", "prim_record_bytes",
+                                     "quantum_cycles", "read_ahead_bursts", "tree_channel", "dram", "subtree"}));
     EXPECT_EQ(block["dram"], printed["dram"]);
     EXPECT_EQ(keys_of(block["dram"]["ddr"]).size(), 19u);
     for (const auto& [k, v] : block.items()) {
@@ -159,10 +160,10 @@ TEST(ReportConfig, SubtreeBlockIsPrintConfigsValues) {
     hw::SubtreeReport r;
     r.config = rc.hw.subtree;
     const nlohmann::json block = report::subtree_json({r})[0]["config"];
-    EXPECT_EQ(keys_of(block), (std::set<std::string>{"partitioning_units", "threads", "buffer_capacity",
-                                                      "clock_period_ns", "buffer_latency_cycles",
-                                                      "binning_latency_cycles", "sah_eval_latency_cycles",
-                                                      "thread_switch_cycles", "load_prims_per_cycle", "fifo_depth"}));
+    EXPECT_EQ(keys_of(block),
+              (std::set<std::string>{"partitioning_units", "threads", "buffer_capacity", "clock_period_ns",
+                                     "buffer_latency_cycles", "binning_latency_cycles", "sah_eval_latency_cycles",
+                                     "thread_switch_cycles", "load_prims_per_cycle", "fifo_depth"}));
     for (const auto& [k, v] : block.items()) EXPECT_EQ(v, printed["subtree"][k]) << k;
     EXPECT_EQ(block["fifo_depth"], 9u);
 }
@@ -229,18 +230,19 @@ TEST(ReportStatistics, UpperBuilderStallsInTheSummaryAndTheJson) {
     r.upper_idle_wait_cycles = 30;
     r.upper_sah_wait_cycles = 40;
     r.upper_dram_stall_cycles = 50;
-    expect_in_summary(r, "; activity 0.0 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
-                         "50 unit-cycles for DRAM data\n");
+    expect_in_summary(r,
+                      "; activity 0.0 %; stalls: 30 cycles for an idle subtree builder, 40 for splits, "
+                      "50 unit-cycles for DRAM data\n");
     EXPECT_EQ(report::hw_json({r})[0]["upper"], (nlohmann::json{{"inner_nodes", 0u},
-                                                                 {"handoffs", 0u},
-                                                                 {"oversize_leaves", 0u},
-                                                                 {"centre_fallbacks", 0u},
-                                                                 {"idle_wait_cycles", 30u},
-                                                                 {"sah_wait_cycles", 40u},
-                                                                 {"dram_stall_cycles", 50u},
-                                                                 {"max_stack_depth", 0u},
-                                                                 {"activity", 0.0},
-                                                                 {"finish_cycle", 0u}}));
+                                                                {"handoffs", 0u},
+                                                                {"oversize_leaves", 0u},
+                                                                {"centre_fallbacks", 0u},
+                                                                {"idle_wait_cycles", 30u},
+                                                                {"sah_wait_cycles", 40u},
+                                                                {"dram_stall_cycles", 50u},
+                                                                {"max_stack_depth", 0u},
+                                                                {"activity", 0.0},
+                                                                {"finish_cycle", 0u}}));
 }
 
 // How deep the stacks grew, against the depth configured, in the summary's
@@ -267,10 +269,17 @@ TEST(ReportStatistics, TraversalBlockHasEveryFigureOfTheReport) {
     t.rays = 1, t.hits = 2, t.nodes_visited = 3, t.triangles_tested = 4, t.checked = 5, t.mismatches = 6;
     t.first_mismatch = "ray 7";
     t.bytes_read = 8, t.reads = 9, t.start_cycle = 10, t.end_cycle = 21, t.host_seconds = 0.5;
-    EXPECT_EQ(report::traversal_json(t),
-              (nlohmann::json{{"rays", 1u}, {"hits", 2u}, {"nodes_visited", 3u}, {"triangles_tested", 4u},
-                              {"checked", 5u}, {"mismatches", 6u}, {"first_mismatch", "ray 7"}, {"bytes_read", 8u},
-                              {"reads", 9u}, {"cycles", 11u}, {"host_seconds", 0.5}}));
+    EXPECT_EQ(report::traversal_json(t), (nlohmann::json{{"rays", 1u},
+                                                         {"hits", 2u},
+                                                         {"nodes_visited", 3u},
+                                                         {"triangles_tested", 4u},
+                                                         {"checked", 5u},
+                                                         {"mismatches", 6u},
+                                                         {"first_mismatch", "ray 7"},
+                                                         {"bytes_read", 8u},
+                                                         {"reads", 9u},
+                                                         {"cycles", 11u},
+                                                         {"host_seconds", 0.5}}));
 }
 
 // The tree block: the tree's shape and cost, then the build's own counts.
@@ -280,10 +289,16 @@ TEST(ReportStatistics, TreeBlockHasTheShapeThenTheBuildsCounts) {
     b.tree.mean_leaf_size = 2.5, b.tree.sah_cost = 12.25;
     b.stats.oversize_leaves = 1, b.stats.centre_fallbacks = 2, b.stats.prim_visits = 77;
     b.stats.inner_nodes = 100;  // the build's own node counts are not the tree block's
-    EXPECT_EQ(b.to_json()["tree"],
-              (nlohmann::json{{"nodes", 9u}, {"inner_nodes", 4u}, {"leaves", 5u}, {"depth", 3u}, {"max_leaf_size", 4u},
-                              {"mean_leaf_size", 2.5}, {"sah_cost", 12.25}, {"oversize_leaves", 1u},
-                              {"centre_fallbacks", 2u}, {"prim_visits", 77u}}));
+    EXPECT_EQ(b.to_json()["tree"], (nlohmann::json{{"nodes", 9u},
+                                                   {"inner_nodes", 4u},
+                                                   {"leaves", 5u},
+                                                   {"depth", 3u},
+                                                   {"max_leaf_size", 4u},
+                                                   {"mean_leaf_size", 2.5},
+                                                   {"sah_cost", 12.25},
+                                                   {"oversize_leaves", 1u},
+                                                   {"centre_fallbacks", 2u},
+                                                   {"prim_visits", 77u}}));
 }
 
 // A channel's figures and its DDR commands, each key its own member's value.
@@ -299,13 +314,23 @@ TEST(ReportStatistics, ChannelBlockAndItsCommands) {
     ch.commands.queue_stall_cycles = 20;
     r.channels = {ch};
     EXPECT_EQ(report::hw_json({r})[0]["dram"]["channels"],
-              (nlohmann::json::array({{{"bytes_read", 1u}, {"bytes_written", 2u}, {"busy_cycles", 3u},
-                                       {"turnaround_cycles", 4u}, {"transactions", 5u}, {"dram_cycles", 6u},
+              (nlohmann::json::array({{{"bytes_read", 1u},
+                                       {"bytes_written", 2u},
+                                       {"busy_cycles", 3u},
+                                       {"turnaround_cycles", 4u},
+                                       {"transactions", 5u},
+                                       {"dram_cycles", 6u},
                                        {"utilisation", 0.5},
                                        {"commands",
-                                        {{"activates", 11u}, {"precharges", 12u}, {"read_bursts", 13u},
-                                         {"write_bursts", 14u}, {"refreshes", 15u}, {"row_hits", 16u},
-                                         {"row_misses", 17u}, {"row_conflicts", 18u}, {"refresh_stall_cycles", 19u},
+                                        {{"activates", 11u},
+                                         {"precharges", 12u},
+                                         {"read_bursts", 13u},
+                                         {"write_bursts", 14u},
+                                         {"refreshes", 15u},
+                                         {"row_hits", 16u},
+                                         {"row_misses", 17u},
+                                         {"row_conflicts", 18u},
+                                         {"refresh_stall_cycles", 19u},
                                          {"queue_stall_cycles", 20u}}}}})));
 }
 

@@ -60,8 +60,8 @@ TEST(TreeJson, FollowsTheDocumentedSchema) {
 
 TEST(TreeJson, ExtremeFloatsSurvive) {
     core::Bvh bvh;
-    bvh.nodes.push_back(core::BvhNode{core::Aabb{glm::vec3(-FLT_MAX, FLT_MIN / 4, 1e-30f),
-                                                 glm::vec3(FLT_MAX, 1e30f, 0.1f)}});
+    bvh.nodes.push_back(
+        core::BvhNode{core::Aabb{glm::vec3(-FLT_MAX, FLT_MIN / 4, 1e-30f), glm::vec3(FLT_MAX, 1e30f, 0.1f)}});
     bvh.nodes[0].count = 1;
     bvh.prim_ids = {0};
     std::ostringstream out;

@@ -1,8 +1,8 @@
 // Trace dumps end to end: the files agree with the DRAM counters.
-#include "scenes/builtin_scenes.h"
-#include "trace/trace_writer.h"
 #include "harness/hw_builder.h"
 #include "harness/hw_run.h"
+#include "scenes/builtin_scenes.h"
+#include "trace/trace_writer.h"
 #include "vp/platform_top.h"
 
 #include <gtest/gtest.h>
@@ -48,7 +48,8 @@ struct Traced {
         const scenes::Scene s = scenes::load_scene("scan-100k");
         auto prims = core::make_prim_refs(s.vertices, s.indices);
         prims.resize(20000);
-        trace::TraceWriter t(dir.string(), hw::initiator_names(cfg), cfg.channels(), cfg.subtree.clock_period_ns, window);
+        trace::TraceWriter t(dir.string(), hw::initiator_names(cfg), cfg.channels(), cfg.subtree.clock_period_ns,
+                             window);
         report = hw::run_hw(prims, cfg, &t, &t).report;
         t.finish();
     }
@@ -171,7 +172,8 @@ TEST(Trace, PlatformTraceMarksTheFramesAndTheTraversal) {
     tc.random_rays = 64;
     vp::PlatformResult r;
     {
-        trace::TraceWriter t(d.string(), vp::platform_initiators(cfg), cfg.channels(), cfg.subtree.clock_period_ns, 1000);
+        trace::TraceWriter t(d.string(), vp::platform_initiators(cfg), cfg.channels(), cfg.subtree.clock_period_ns,
+                             1000);
         r = vp::run_platform(s, cfg, &tc, &t, &t, {}, 2);
         t.finish();
     }
@@ -185,7 +187,8 @@ TEST(Trace, PlatformTraceMarksTheFramesAndTheTraversal) {
     const nlohmann::json trace = read_json(d / "activity.json");
     for (const auto& e : trace["traceEvents"]) {
         if (e["ph"] == "i") instants[e["name"]] = picoseconds(e, "ts");
-        if (e["ph"] == "M" && e["name"] == "process_name") processes[std::to_string(e["pid"].get<int>())] = e["args"]["name"];
+        if (e["ph"] == "M" && e["name"] == "process_name")
+            processes[std::to_string(e["pid"].get<int>())] = e["args"]["name"];
         if (e["ph"] == "M" && e["name"] == "thread_name" && e["args"]["name"] == "host") host_thread = true;
         if (e["ph"] == "X" && e["name"] == "trace rays") {  // one span per frame's tree, in order
             ASSERT_LT(rays, r.frames.size());

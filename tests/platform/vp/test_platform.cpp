@@ -3,10 +3,10 @@
 // closest hits brute force finds; a corrupted tree in DRAM is caught.
 #include "core/canonical_tree.h"
 #include "core/reference_builder.h"
+#include "memory/dram_channel.h"
 #include "memory/tree_layout.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
-#include "memory/dram_channel.h"
 #include "traversal/ray_query.h"
 #include "traversal/software_traversal.h"
 #include "vp/platform_top.h"
@@ -107,7 +107,7 @@ TEST(Platform, TraversalTrafficIsNotCountedAsBuildTraffic) {
 TEST(Platform, HostUploadsTheSceneOverTlm) {
     const scenes::Scene s = scenes::load_scene("scan-100k");
     const vp::PlatformResult r = vp::run_platform(s, hw::HwConfig{}, nullptr);
-    EXPECT_EQ(r.host_bytes_written, s.triangle_count() * 24u);  // 24-byte records
+    EXPECT_EQ(r.host_bytes_written, s.triangle_count() * 24u);              // 24-byte records
     EXPECT_GT(r.host_upload_cycles, s.triangle_count() * 24u / (2 * 24u));  // two channels at one word per cycle
     ASSERT_EQ(r.frame_cycles.size(), 1u);
     EXPECT_EQ(r.frame_cycles[0], r.build.report.cycles);
@@ -156,7 +156,8 @@ TEST(Platform, LaterFramesDoNotOverwriteTheTreeBeingTraversed) {
         vp::FrameSource source;
         source.count = frames;
         unsigned trees = 0;
-        source.on_tree = [&](unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>&, const scenes::Scene&) {
+        source.on_tree = [&](unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>&,
+                             const scenes::Scene&) {
             EXPECT_EQ(frame, trees++);
             EXPECT_TRUE(core::canonical_form(tree) == want) << "frame " << frame;
         };
@@ -233,7 +234,8 @@ TEST(Platform, AnimatedFramesBuildEachFramesReferenceTree) {
     ASSERT_EQ(trees.size(), 4u);
     EXPECT_FALSE(trees[0] == trees[3]);  // the geometry moved enough to change the tree
     for (unsigned k = 0; k < 4; ++k) {
-        EXPECT_EQ(r.frames[k].traversal.mismatches, 0u) << "frame " << k << ": " << r.frames[k].traversal.first_mismatch;
+        EXPECT_EQ(r.frames[k].traversal.mismatches, 0u)
+            << "frame " << k << ": " << r.frames[k].traversal.first_mismatch;
         EXPECT_EQ(r.frames[k].traversal.checked, r.frames[k].traversal.rays);
     }
     EXPECT_TRUE(core::canonical_form(r.build.bvh) == trees[0]);
@@ -254,7 +256,8 @@ TEST(Platform, TraversalReadsALargeLeafInLegalBursts) {
     // Every visit of the leaf reads its 16 KiB of IDs in ceil(16384 / burst) reads.
     const uint64_t id_reads = r.traversal.reads - 1 - r.traversal.nodes_visited;  // 1: the header
     EXPECT_EQ(r.traversal.triangles_tested % s.triangle_count(), 0u);
-    EXPECT_EQ(id_reads, r.traversal.triangles_tested / s.triangle_count() * ((4 * s.triangle_count() + burst - 1) / burst));
+    EXPECT_EQ(id_reads,
+              r.traversal.triangles_tested / s.triangle_count() * ((4 * s.triangle_count() + burst - 1) / burst));
 }
 
 TEST(Platform, TraversalBesideTheNextBuildContendsForDram) {
@@ -292,6 +295,6 @@ TEST(Platform, TwoTreesFitTheTreeChannelToTheByte) {
     cfg.dram.size_bytes = need;
     const vp::PlatformResult r = vp::run_platform(scene, cfg, nullptr);
     EXPECT_EQ(core::canonical_form(r.build.bvh),
-              core::canonical_form(core::build_reference(core::make_prim_refs(scene.vertices, scene.indices),
-                                                         core::BuildParams{})));
+              core::canonical_form(
+                  core::build_reference(core::make_prim_refs(scene.vertices, scene.indices), core::BuildParams{})));
 }

@@ -76,7 +76,8 @@ struct Gltf {
     }
     AnimatedScene load(const std::string& animation = "0", std::vector<std::string>* warnings = nullptr) const {
         json d = doc;
-        d["buffers"] = json::array({{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+        d["buffers"] =
+            json::array({{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
         const std::string text = d.dump();
         return bvh::scenes::load_animated_gltf_from_memory(text.data(), text.size(), "test.gltf", animation, warnings);
     }
@@ -153,8 +154,10 @@ TEST(Sampler, CubicSplineIsTheHermiteOfTheSpec) {
 }
 
 TEST(Sampler, ProblemsAreNamed) {
-    EXPECT_NE(sampler_problem({{0, 1, 1}, {0, 0, 0}, 1}).find("not strictly increasing at keyframe 2"), std::string::npos);
-    EXPECT_NE(sampler_problem({{0, 1}, {0, 0, 0}, 1}).find("3 keyframes of 1 values for 2 input times"), std::string::npos);
+    EXPECT_NE(sampler_problem({{0, 1, 1}, {0, 0, 0}, 1}).find("not strictly increasing at keyframe 2"),
+              std::string::npos);
+    EXPECT_NE(sampler_problem({{0, 1}, {0, 0, 0}, 1}).find("3 keyframes of 1 values for 2 input times"),
+              std::string::npos);
     EXPECT_NE(sampler_problem({{0, 1}, {0, 0}, 1, Interpolation::cubic_spline}).find("CUBICSPLINE"), std::string::npos);
     EXPECT_NE(sampler_problem({{}, {}, 1}).find("no keyframes"), std::string::npos);
     EXPECT_TRUE(sampler_problem({{0, 1}, {0, 0}, 1}).empty());
@@ -184,7 +187,8 @@ TEST(NodeAnimation, RotationStepAndScaleCubicComposeUnderTheParent) {
     g.doc["scenes"][0]["nodes"] = {1};
     const float h = float(std::sqrt(0.5));
     g.animate(1, "rotation", {0, 1}, {0, 0, 0, 1, 0, 0, h, h}, "VEC4", "STEP");
-    const int in = g.floats({0, 2}, "SCALAR"), out = g.floats({0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 0, 0, 3, 1, 1, 0, 0, 0}, "VEC3");
+    const int in = g.floats({0, 2}, "SCALAR"),
+              out = g.floats({0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 0, 0, 3, 1, 1, 0, 0, 0}, "VEC3");
     g.doc["animations"][0]["samplers"].push_back({{"input", in}, {"output", out}, {"interpolation", "CUBICSPLINE"}});
     g.doc["animations"][0]["channels"].push_back({{"sampler", 1}, {"target", {{"node", 0}, {"path", "scale"}}}});
     const AnimatedScene a = g.load();
@@ -241,7 +245,8 @@ Gltf skinned(const std::vector<uint8_t>& joints, const std::vector<float>& weigh
     g.doc["nodes"].push_back(json::object());
     g.doc["nodes"].push_back({{"translation", {1, 0, 0}}});
     g.doc["scenes"][0]["nodes"] = {0, 1, 2};
-    const int ibm = g.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1}, "MAT4");
+    const int ibm = g.floats(
+        {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1}, "MAT4");
     g.doc["skins"] = json::array({{{"joints", {1, 2}}, {"inverseBindMatrices", ibm}}});
     auto& attr = g.doc["meshes"][0]["primitives"][0]["attributes"];
     attr["JOINTS_0"] = g.bytes(joints);
@@ -278,7 +283,8 @@ TEST(Skinning, SumsOffOneAreRenormalisedWithAWarning) {
     std::vector<std::string> warnings;
     expect_vertex(g.load("0", &warnings).at(1.0), 1, 1, 1, 0);
     ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_NE(warnings[0].find("1 skinned vertices with weights not summing to 1 within 0.01"), std::string::npos) << warnings[0];
+    EXPECT_NE(warnings[0].find("1 skinned vertices with weights not summing to 1 within 0.01"), std::string::npos)
+        << warnings[0];
     EXPECT_NE(warnings[0].find("vertex 1, sum 1.5"), std::string::npos) << warnings[0];
     // Within the tolerance: used as given.
     const Gltf close = skinned({0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}, {1, 0, 0, 0, 0.5, 0.505f, 0, 0, 1, 0, 0, 0});
@@ -327,8 +333,7 @@ TEST(Refuse, BadSamplers) {
                    "CUBICSPLINE needs 3 per time");
     expect_refused(one_channel(0, "rotation", {0, 1}, two_keys, "VEC3"),
                    "output accessor 2 has the wrong type for rotation");
-    expect_refused(one_channel(0, "translation", {0, 1}, two_keys, "VEC3", "SMOOTH"),
-                   "unknown interpolation 'SMOOTH'");
+    expect_refused(one_channel(0, "translation", {0, 1}, two_keys, "VEC3", "SMOOTH"), "unknown interpolation 'SMOOTH'");
     expect_refused(one_channel(7, "translation", {0, 1}, two_keys, "VEC3"),
                    "channel 0 targets node 7, which does not exist");
     expect_refused(one_channel(0, "weights", {0, 1}, {0, 1}, "SCALAR"), "which has no morph targets");

@@ -259,52 +259,41 @@ TEST_F(UpperControlTest, OneSubtreeBuilderTakesEveryHandOffInTurn) {
     EXPECT_EQ(b.control->stats().idle_wait_cycles, 2 * 100u);
 }
 
+// The twelve-primitive build with the root's partition answered by pair r
+// `late[r]` cycles after kLatency, reporting `read[r]` and `write[r]` cycles
+// of DRAM stalls: the cycles by what limited them.
+struct StallCase {
+    std::vector<uint32_t> late, read, write;
+};
+hw::UpperControl::Stats stalls_charged(const StallCase& c) {
+    Bench b("bench", config(2));
+    script_twelve(b);
+    Answer& a = b.answers[{JobKind::partition, 0}];
+    a.late = c.late, a.read_stall = c.read, a.write_stall = c.write;
+    sc_core::sc_start();
+    return b.control->stats();
+}
+
 // The pair that finishes a job last sets its length: its read stall is
 // charged to the channel it reads (side 0: RAM A), its write stall to the
-// other. Here pair 1 answers two cycles after pair 0.
+// other, whatever its index; of pairs done in the same cycle, the first.
 TEST_F(UpperControlTest, DramStallsAreChargedToTheCriticalPairsChannels) {
-    Bench b("bench", config(2));
-    script_twelve(b);
-    b.answers[{JobKind::partition, 0}].late = {0, 2};
-    b.answers[{JobKind::partition, 0}].read_stall = {1, 3};
-    b.answers[{JobKind::partition, 0}].write_stall = {0, 1};
-    sc_core::sc_start();
-    const auto& s = b.control->stats();
-    ASSERT_EQ(s.limited_by_channel.size(), 4u);
-    EXPECT_EQ(s.limited_by_channel[2], 3u);  // pair 1's RAM A
-    EXPECT_EQ(s.limited_by_channel[3], 1u);  // pair 1's RAM B
-    EXPECT_EQ(s.limited_by_channel[0] + s.limited_by_channel[1], 0u);
-    EXPECT_EQ(s.limited_by_upper, 6 * kLatency + 2 - 4);
+    using V = std::vector<uint64_t>;
+    const auto pair1_late = stalls_charged({{0, 2}, {1, 3}, {0, 1}});
+    EXPECT_EQ(pair1_late.limited_by_channel, (V{0, 0, 3, 1}));  // pair 1's RAM A and B
+    EXPECT_EQ(pair1_late.limited_by_upper, 6 * kLatency + 2 - 4);
 }
-
-// Pair 0 answers two cycles after pair 1: pair 0 sets the job's length and its
-// stalls are the ones charged, though the control reads it first.
 TEST_F(UpperControlTest, TheLastPairToAnswerIsTheCriticalOneWhateverItsIndex) {
-    Bench b("bench", config(2));
-    script_twelve(b);
-    b.answers[{JobKind::partition, 0}].late = {2, 0};
-    b.answers[{JobKind::partition, 0}].read_stall = {3, 5};
-    b.answers[{JobKind::partition, 0}].write_stall = {1, 2};
-    sc_core::sc_start();
-    const auto& s = b.control->stats();
-    ASSERT_EQ(s.limited_by_channel.size(), 4u);
-    EXPECT_EQ(s.limited_by_channel[0], 3u);  // pair 0's RAM A
-    EXPECT_EQ(s.limited_by_channel[1], 1u);  // pair 0's RAM B
-    EXPECT_EQ(s.limited_by_channel[2] + s.limited_by_channel[3], 0u);
-    EXPECT_EQ(s.limited_by_upper, 6 * kLatency + 2 - 4);
+    using V = std::vector<uint64_t>;
+    const auto pair0_late = stalls_charged({{2, 0}, {3, 5}, {1, 2}});  // read first, finished last
+    EXPECT_EQ(pair0_late.limited_by_channel, (V{3, 1, 0, 0}));
+    EXPECT_EQ(pair0_late.limited_by_upper, 6 * kLatency + 2 - 4);
 }
-
-// Of pairs that answer in the same cycle, the first (pair 0) is taken.
 TEST_F(UpperControlTest, OfPairsDoneInTheSameCycleTheFirstIsCritical) {
-    Bench b("bench", config(2));
-    script_twelve(b);
-    b.answers[{JobKind::partition, 0}].read_stall = {1, 3};
-    b.answers[{JobKind::partition, 0}].write_stall = {0, 1};
-    sc_core::sc_start();
-    const auto& s = b.control->stats();
-    EXPECT_EQ(s.limited_by_channel[0], 1u);
-    EXPECT_EQ(s.limited_by_channel[1] + s.limited_by_channel[2] + s.limited_by_channel[3], 0u);
-    EXPECT_EQ(s.limited_by_upper, 6 * kLatency - 1);
+    using V = std::vector<uint64_t>;
+    const auto same_cycle = stalls_charged({{}, {1, 3}, {0, 1}});
+    EXPECT_EQ(same_cycle.limited_by_channel, (V{1, 0, 0, 0}));
+    EXPECT_EQ(same_cycle.limited_by_upper, 6 * kLatency - 1);
 }
 
 TEST_F(UpperControlTest, ARootWithinTheThresholdIsHandedOffAtOnce) {

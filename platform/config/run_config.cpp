@@ -240,6 +240,7 @@ const std::map<std::string, Field>& fields() {
           }}},
         U("traversal.random_rays", "--random-rays", 0, kMaxRandomRays, traversal.random_rays),
         U("traversal.check_every", "--check-every", 1, kMaxU32, traversal.check_every),
+        U("traversal.quantum_cycles", nullptr, 1, double(1u << 20), traversal.quantum_cycles),
         {"traversal.seed",
          {nullptr, 0, 0, false, [](const RunConfig& c) { return json(c.traversal.seed); },
           [](RunConfig& c, const json& v, const std::string& k, const Field& fd) {

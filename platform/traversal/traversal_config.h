@@ -12,9 +12,16 @@ struct TraversalConfig {
     unsigned random_rays = 1024;       // rays between random points of the scene box
     unsigned check_every = 16;         // brute-force check of every N-th ray (1: all)
     uint64_t seed = 1;
-    // Cycles it may run ahead of simulation time (temporal decoupling): the
-    // platform gives it upper.quantum_cycles, the builder's quantum.
-    unsigned quantum_cycles = 512;
+    // Cycles it may run ahead of simulation time (temporal decoupling).
+    // Assumption: 1, at both fidelity levels. The DRAM channels serve requests
+    // in arrival order (memory/ddr_controller.h), so a stub running ahead
+    // books the channel before the builder's requests of earlier cycles: with
+    // the builder's 128 it held the next frame's build up by 75 % (Soldier,
+    // frames 2 and 3: 305k cycles against 179k at 1; at 512, 1.1M), at 1 the
+    // build beside it is 1 % slower than alone and the levels agree within
+    // 0.1 %. Its reads are dependent (each waits for its data), so a sync per
+    // read costs little host time.
+    unsigned quantum_cycles = 1;
 };
 
 struct TraversalReport {

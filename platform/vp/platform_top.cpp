@@ -78,8 +78,7 @@ struct Top : sc_core::sc_module {
         host.mem.socket.bind(router.target_socket);
         host.irq_from(*builder.irq.operator->());
         if (tc) {
-            TraversalConfig t = *tc;
-            t.quantum_cycles = e.quantum_cycles;  // one quantum for the platform's initiators
+            const TraversalConfig& t = *tc;  // with its own quantum (traversal_config.h says why)
             stub = std::make_unique<TraversalStub>(
                 "traversal_stub", t, builder.clock(), static_cast<unsigned>(platform_initiators(e).size() - 1), 0,
                 scene.vertices, scene.indices, e.dram.burst_words * e.dram.bytes_per_cycle);

@@ -189,6 +189,37 @@ TEST(Platform, LaterFramesDoNotOverwriteTheTreeBeingTraversed) {
     }
 }
 
+// The traversal stub keeps its own quantum (1 by default): a stub running
+// ahead would book the DRAM before the builder's requests of earlier cycles.
+// The build beside the traversal (frame 2) is then a few percent slower than
+// alone (frame 1), not held up for the stub, and at the detailed level the
+// builder's quantum does not enter at all.
+TEST(Platform, TheBuildBesideTheTraversalDoesNotDependOnTheBuildersQuantum) {
+    const std::string lego = std::string(BVHSIM_SHARED_SCENES) + "/legocar_tinybvh.glb";
+    const scenes::Scene s = fs::exists(lego) ? scenes::load_gltf(lego) : scenes::load_scene("default");
+    const auto tc = rays(32, 1024, 1);
+    vp::FrameSource source;
+    source.count = 2;
+    std::vector<uint64_t> detailed;
+    for (unsigned q : {128u, 512u}) {
+        hw::HwConfig cfg;
+        cfg.subtree.fidelity = hw::Fidelity::detailed;
+        cfg.quantum_cycles = q;
+        const vp::PlatformResult r = vp::run_platform(s, cfg, &tc, nullptr, nullptr, {}, source);
+        ASSERT_EQ(r.frame_cycles.size(), 2u);
+        EXPECT_GT(r.frame_cycles[1], r.frame_cycles[0]) << q;  // it shares the DRAM
+        EXPECT_LT(r.frame_cycles[1], r.frame_cycles[0] * 11 / 10) << q;
+        detailed.push_back(r.frame_cycles[1]);
+    }
+    EXPECT_EQ(detailed[0], detailed[1]);
+    vp::TraversalConfig ahead = tc;
+    ahead.quantum_cycles = 512;  // what the platform used to give it: the build held up
+    hw::HwConfig cfg;
+    cfg.subtree.fidelity = hw::Fidelity::detailed;
+    const vp::PlatformResult r = vp::run_platform(s, cfg, &ahead, nullptr, nullptr, {}, source);
+    EXPECT_GT(r.frame_cycles[1], detailed[0]);
+}
+
 // The software walk (used for the refitted trees the platform never builds)
 // counts what the stub counts for the same tree in DRAM.
 TEST(Platform, SoftwareTraversalCountsWhatTheStubCounts) {

@@ -30,7 +30,7 @@ struct HwConfig {
     // the one it processes: its read buffer (the paper: it reads "in bursts",
     // §3.2.4, and gives no size). FITTED on the Dragon and the procedural cloth (Table 1; scripts/calibrate.py
     // --fit, from 1, 2, 4 and 8 together with subtree.control_datapath_bits;
-    // the other scenes held out): 2.
+    // the other scenes held out): 2; refitted at quantum 128: 2 again.
     unsigned read_ahead_bursts = 2;
     // Bursts its write buffer holds while they are written (§3.2.4: it
     // "buffer[s] writes into bursts"). Assumption: 4, twice its read buffer (a

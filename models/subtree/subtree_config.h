@@ -62,9 +62,10 @@ struct SubtreeConfig {
     // gives no control timing. Fitted with upper.read_ahead_bursts on the Dragon
     // and the procedural cloth only (Table 1 times; scripts/calibrate.py --fit
     // over 16, 32, 64, 128 and 256 bits): 64 (the width of a Block RAM port
-    // without its parity bits), Dragon +2.6 %, cloth -6.1 % (+2.3 %, -6.7 %
-    // since issue 9 item 6's transaction-level fix, not refitted); the other
-    // scenes are held out. 0 = a control that costs nothing.
+    // without its parity bits), Dragon +2.6 %, cloth -6.1 %; refitted at
+    // upper.quantum_cycles 128 (20 Dec 2026): 64 and 2 again, Dragon -0.0 %,
+    // cloth -8.1 %. The other scenes are held out. 0 = a control that costs
+    // nothing.
     unsigned control_datapath_bits = 64;
     SpawnPolicy spawn_policy = SpawnPolicy::until_t;
     // FIFO depths in tokens (not visible in timing at the transaction level).

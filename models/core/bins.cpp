@@ -15,6 +15,40 @@ void BinSet::merge(const BinSet& o, unsigned bins) {
     count += o.count;
 }
 
+void BinSet::add_summary_run(const PrimRef* prims, uint32_t n) {
+#if defined(__SSE2__)
+    // The four boxes stay in vector registers for the whole run: lanes 0-2 hold
+    // x y z, lane 3 is never stored. Per lane the arithmetic is add_summary's
+    // (mulps/addps round as mulss/addss do; the min/max operand order is
+    // add_to_bin's).
+    const auto unpack = [](__m128 v) {
+        alignas(16) float f[4];
+        _mm_store_ps(f, v);
+        return glm::vec3(f[0], f[1], f[2]);
+    };
+    // Zeroes lane 3 of a primitive's hi (its ID), so that the ID's bits never
+    // enter the multiplier as a denormal.
+    const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    const __m128 quarter = _mm_set1_ps(0.25f);
+    __m128 c_lo = _mm_loadu_ps(&centre_bounds.lo.x), c_hi = _mm_loadu_ps(&centre_bounds.hi.x);
+    __m128 b_lo = _mm_loadu_ps(&box.lo.x), b_hi = _mm_loadu_ps(&box.hi.x);  // hi is followed by count
+    for (uint32_t k = 0; k < n; ++k) {
+        const __m128 lo = _mm_loadu_ps(&prims[k].box.lo.x);
+        const __m128 hi = _mm_and_ps(_mm_loadu_ps(&prims[k].box.hi.x), xyz);
+        const __m128 c = _mm_add_ps(_mm_mul_ps(lo, quarter), _mm_mul_ps(hi, quarter));
+        c_lo = _mm_min_ps(c, c_lo);
+        c_hi = _mm_max_ps(c, c_hi);
+        b_lo = _mm_min_ps(lo, b_lo);
+        b_hi = _mm_max_ps(hi, b_hi);
+    }
+    centre_bounds = Aabb{unpack(c_lo), unpack(c_hi)};
+    box = Aabb{unpack(b_lo), unpack(b_hi)};
+    count += n;
+#else
+    for (uint32_t k = 0; k < n; ++k) add_summary(prims[k]);
+#endif
+}
+
 BinSet bin_prims(const PrimRef* refs, std::size_t n, const BinMapping& m) {
     BinSet s;
     for (std::size_t i = 0; i < n; ++i) s.add(refs[i], m);

@@ -13,6 +13,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace bvh::core {
 
@@ -20,6 +23,29 @@ struct Bin {
     Aabb box;
     uint32_t count = 0;
 };
+
+// Bin b += primitive p: the union of the boxes and one more in the count. On
+// x86-64 (SSE2 is its baseline) the six min/max are two vector operations; the
+// operand order _mm_min_ps(new, old) / _mm_max_ps(new, old) returns exactly
+// what std::min(old, new) / std::max(old, new) return in Aabb::extend, for
+// equal values (the old one, so -0/+0 keep theirs) and NaN alike.
+inline void add_to_bin(Bin& b, const PrimRef& p) {
+#if defined(__SSE2__)
+    // Bin and PrimRef both hold a 32-bit word after the box, so 16-byte loads
+    // at lo and at hi stay inside the object; lane 3 is rewritten below.
+    static_assert(sizeof(glm::vec3) == 12 && sizeof(Aabb) == 24, "Aabb is six packed floats");
+    static_assert(offsetof(Bin, count) == 24 && offsetof(PrimRef, id) == 24, "a word follows the box");
+    const uint32_t count = b.count;
+    const __m128 lo = _mm_min_ps(_mm_loadu_ps(&p.box.lo.x), _mm_loadu_ps(&b.box.lo.x));
+    const __m128 hi = _mm_max_ps(_mm_loadu_ps(&p.box.hi.x), _mm_loadu_ps(&b.box.hi.x));
+    _mm_storeu_ps(&b.box.lo.x, lo);  // lane 3 lands on hi.x, stored next
+    _mm_storeu_ps(&b.box.hi.x, hi);  // lane 3 lands on count, stored next
+    b.count = count + 1;
+#else
+    b.box.extend(p.box);
+    ++b.count;
+#endif
+}
 
 struct BinSet {
     std::array<std::array<Bin, BuildParams::kMaxBins>, 3> bin{};
@@ -31,10 +57,15 @@ struct BinSet {
     uint32_t count = 0;
 
     // One axis' buffer/accumulator (Fig. 2 (1)): primitive p falls in bin b of axis a.
-    void add_axis(int a, const PrimRef& p, unsigned b) {
-        bin[a][b].box.extend(p.box);
-        ++bin[a][b].count;
+    void add_axis(int a, const PrimRef& p, unsigned b) { add_to_bin(bin[a][b], p); }
+    // A run of n primitives into axis a, primitive k into bin bins[k]: what
+    // add_axis does n times.
+    void add_axis_run(int a, const PrimRef* prims, const uint8_t* bins, uint32_t n) {
+        Bin* axis = bin[a].data();
+        for (uint32_t k = 0; k < n; ++k) add_to_bin(axis[bins[k]], prims[k]);
     }
+    // What add_summary does for each of n primitives.
+    void add_summary_run(const PrimRef* prims, uint32_t n);
     // The per-node registers beside the bins: count, node box, centre bounds.
     void add_summary(const PrimRef& p) {
         const glm::vec3 c = p.centre_half();

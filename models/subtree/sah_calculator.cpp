@@ -40,22 +40,9 @@ void SahCalculator::take(unsigned i, const BinnedTok& t) {
     // The axis' accumulator, then (x unit only) the node registers, in loops of
     // their own so that the registers stay in host registers: min/max are exact,
     // so the order of the unions does not matter.
-    core::Bin* bins = m_acc.bin[t.axis].data();
-    for (uint32_t k = 0; k < t.count; ++k) {
-        core::Bin& b = bins[t.bins[k]];
-        b.box.extend(t.prims[k].box);
-        ++b.count;
-    }
+    m_acc.add_axis_run(t.axis, t.prims, t.bins, t.count);
     if (t.axis == 0) {
-        core::Aabb centres = m_acc.centre_bounds, box = m_acc.box;
-        for (uint32_t k = 0; k < t.count; ++k) {
-            const glm::vec3 c = t.prims[k].centre_half();
-            centres.extend(core::Aabb{c, c});
-            box.extend(t.prims[k].box);
-        }
-        m_acc.centre_bounds = centres;
-        m_acc.box = box;
-        m_acc.count += t.count;
+        m_acc.add_summary_run(t.prims, t.count);
         m_stats.prims += t.count;
     }
     // An accumulator takes one primitive per cycle; the run has been

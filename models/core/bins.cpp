@@ -53,7 +53,14 @@ void BinSet::add_summary_run(const PrimRef* prims, uint32_t n) {
 
 BinSet bin_prims(const PrimRef* refs, std::size_t n, const BinMapping& m) {
     BinSet s;
-    for (std::size_t i = 0; i < n; ++i) s.add(refs[i], m);
+    // add() per primitive, with the node registers in a run of their own (the
+    // same unions in the same order).
+    for (std::size_t i = 0; i < n; ++i) {
+        s.add_axis(0, refs[i], m.bin(refs[i], 0));
+        s.add_axis(1, refs[i], m.bin(refs[i], 1));
+        s.add_axis(2, refs[i], m.bin(refs[i], 2));
+    }
+    s.add_summary_run(refs, static_cast<uint32_t>(n));
     return s;
 }
 

@@ -84,7 +84,8 @@ float measure(const SahScale& s, const VecBox& b) {
     const __m128 half = _mm_set1_ps(0.5f);
     const __m128 n = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(b.hi, half), _mm_mul_ps(b.lo, half)), _mm_set1_ps(s.scale));
     if (s.perimeter) {
-        const __m128 y = _mm_shuffle_ps(n, n, _MM_SHUFFLE(1, 1, 1, 1)), z = _mm_shuffle_ps(n, n, _MM_SHUFFLE(2, 2, 2, 2));
+        const __m128 y = _mm_shuffle_ps(n, n, _MM_SHUFFLE(1, 1, 1, 1)),
+                     z = _mm_shuffle_ps(n, n, _MM_SHUFFLE(2, 2, 2, 2));
         return _mm_cvtss_f32(_mm_add_ss(_mm_add_ss(n, y), z));
     }
     const __m128 p = _mm_mul_ps(n, _mm_shuffle_ps(n, n, _MM_SHUFFLE(3, 0, 2, 1)));  // x*y, y*z, z*x
@@ -131,8 +132,8 @@ SplitResult best_split(const BinSet& set, const BinMapping& m, const BuildParams
             lc += bins[j - 1].count;
             if (lc == 0 || right_count[j] == 0) continue;
             // sah_cost, with the measures of the vector boxes.
-            const float weighted = measure(scale, lb) * static_cast<float>(lc) +
-                                   right_measure[j] * static_cast<float>(right_count[j]);
+            const float weighted =
+                measure(scale, lb) * static_cast<float>(lc) + right_measure[j] * static_cast<float>(right_count[j]);
             const float c = p.k_t + p.k_i * (weighted * scale.inv_measure);
             if (!best.valid || c < best.cost) {
                 best.valid = true;

@@ -104,14 +104,7 @@ TEST(Bins, BestSplitIsTheFirstMinimumOfSahCost) {
                 if (!lc || !rc) continue;
                 const float c = sah_cost(p, scale, l, lc, r, rc);
                 if (want.valid && !(c < want.cost)) continue;
-                want.valid = true;
-                want.axis = a;
-                want.bin = j;
-                want.cost = c;
-                want.left_box = l;
-                want.right_box = r;
-                want.left_count = lc;
-                want.right_count = rc;
+                want = SplitResult{true, a, j, c, l, r, lc, rc, m.axis[a], false};
             }
         }
         ASSERT_EQ(got.valid, want.valid) << seed;

@@ -25,22 +25,28 @@ struct Bin {
 };
 
 // Bin b += primitive p: the union of the boxes and one more in the count. On
-// x86-64 (SSE2 is its baseline) the six min/max are two vector operations; the
+// x86-64 (SSE2 is its baseline) the six min/max are three vector operations; the
 // operand order _mm_min_ps(new, old) / _mm_max_ps(new, old) returns exactly
 // what std::min(old, new) / std::max(old, new) return in Aabb::extend, for
 // equal values (the old one, so -0/+0 keep theirs) and NaN alike.
 inline void add_to_bin(Bin& b, const PrimRef& p) {
 #if defined(__SSE2__)
-    // Bin and PrimRef both hold a 32-bit word after the box, so 16-byte loads
-    // at lo and at hi stay inside the object; lane 3 is rewritten below.
+    // The box as 16 bytes (lo x y z, hi x) and 8 (hi y z), loaded and stored
+    // at the same places each time, so that a bin hit again at once reads back
+    // from the last stores (overlapping ones would defeat store forwarding).
     static_assert(sizeof(glm::vec3) == 12 && sizeof(Aabb) == 24, "Aabb is six packed floats");
-    static_assert(offsetof(Bin, count) == 24 && offsetof(PrimRef, id) == 24, "a word follows the box");
-    const uint32_t count = b.count;
-    const __m128 lo = _mm_min_ps(_mm_loadu_ps(&p.box.lo.x), _mm_loadu_ps(&b.box.lo.x));
-    const __m128 hi = _mm_max_ps(_mm_loadu_ps(&p.box.hi.x), _mm_loadu_ps(&b.box.hi.x));
-    _mm_storeu_ps(&b.box.lo.x, lo);  // lane 3 lands on hi.x, stored next
-    _mm_storeu_ps(&b.box.hi.x, hi);  // lane 3 lands on count, stored next
-    b.count = count + 1;
+    float* f = &b.box.lo.x;
+    const float* q = &p.box.lo.x;
+    const __m128 b0 = _mm_loadu_ps(f), p0 = _mm_loadu_ps(q);
+    // __m64 may alias anything: 8-byte loads and stores of two floats.
+    const __m128 b1 = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(f + 4));
+    const __m128 p1 = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(q + 4));
+    const __m128 lo = _mm_min_ps(p0, b0), hi = _mm_max_ps(p0, b0);
+    // lo x y z from the minimum, hi x (lane 3) from the maximum.
+    const __m128 t = _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 3, 2, 2));
+    _mm_storeu_ps(f, _mm_shuffle_ps(lo, t, _MM_SHUFFLE(2, 0, 1, 0)));
+    _mm_storel_pi(reinterpret_cast<__m64*>(f + 4), _mm_max_ps(p1, b1));
+    ++b.count;
 #else
     b.box.extend(p.box);
     ++b.count;

@@ -13,6 +13,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace bvh::core {
 
@@ -20,6 +23,35 @@ struct Bin {
     Aabb box;
     uint32_t count = 0;
 };
+
+// Bin b += primitive p: the union of the boxes and one more in the count. On
+// x86-64 (SSE2 is its baseline) the six min/max are three vector operations; the
+// operand order _mm_min_ps(new, old) / _mm_max_ps(new, old) returns exactly
+// what std::min(old, new) / std::max(old, new) return in Aabb::extend, for
+// equal values (the old one, so -0/+0 keep theirs) and NaN alike.
+inline void add_to_bin(Bin& b, const PrimRef& p) {
+#if defined(__SSE2__)
+    // The box as 16 bytes (lo x y z, hi x) and 8 (hi y z), loaded and stored
+    // at the same places each time, so that a bin hit again at once reads back
+    // from the last stores (overlapping ones would defeat store forwarding).
+    static_assert(sizeof(glm::vec3) == 12 && sizeof(Aabb) == 24, "Aabb is six packed floats");
+    float* f = &b.box.lo.x;
+    const float* q = &p.box.lo.x;
+    const __m128 b0 = _mm_loadu_ps(f), p0 = _mm_loadu_ps(q);
+    // __m64 may alias anything: 8-byte loads and stores of two floats.
+    const __m128 b1 = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(f + 4));
+    const __m128 p1 = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(q + 4));
+    const __m128 lo = _mm_min_ps(p0, b0), hi = _mm_max_ps(p0, b0);
+    // lo x y z from the minimum, hi x (lane 3) from the maximum.
+    const __m128 t = _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 3, 2, 2));
+    _mm_storeu_ps(f, _mm_shuffle_ps(lo, t, _MM_SHUFFLE(2, 0, 1, 0)));
+    _mm_storel_pi(reinterpret_cast<__m64*>(f + 4), _mm_max_ps(p1, b1));
+    ++b.count;
+#else
+    b.box.extend(p.box);
+    ++b.count;
+#endif
+}
 
 struct BinSet {
     std::array<std::array<Bin, BuildParams::kMaxBins>, 3> bin{};
@@ -31,10 +63,15 @@ struct BinSet {
     uint32_t count = 0;
 
     // One axis' buffer/accumulator (Fig. 2 (1)): primitive p falls in bin b of axis a.
-    void add_axis(int a, const PrimRef& p, unsigned b) {
-        bin[a][b].box.extend(p.box);
-        ++bin[a][b].count;
+    void add_axis(int a, const PrimRef& p, unsigned b) { add_to_bin(bin[a][b], p); }
+    // A run of n primitives into axis a, primitive k into bin bins[k]: what
+    // add_axis does n times.
+    void add_axis_run(int a, const PrimRef* prims, const uint8_t* bins, uint32_t n) {
+        Bin* axis = bin[a].data();
+        for (uint32_t k = 0; k < n; ++k) add_to_bin(axis[bins[k]], prims[k]);
     }
+    // What add_summary does for each of n primitives.
+    void add_summary_run(const PrimRef* prims, uint32_t n);
     // The per-node registers beside the bins: count, node box, centre bounds.
     void add_summary(const PrimRef& p) {
         const glm::vec3 c = p.centre_half();

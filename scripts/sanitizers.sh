@@ -41,9 +41,11 @@ export SC_COPYRIGHT_MESSAGE=DISABLE
 # (every shared scene on the platform, the subtree builder's P x T x B matrix,
 # every S x R instantiation, every generated class) repeat the unit paths on
 # more geometry and would take most of CI's 30 minutes under ASan on 2 cores.
-# cli.summary_despite_failed_output throws after a simulation has run, and
-# ASan's no-return handler then misreads the stacks SystemC switched between
-# (a false stack-buffer-underflow in __asan_handle_no_return; the Release
-# stage runs the test).
+# cli.summary_despite_failed_output and cli.both_levels_killed throw after a
+# simulation has run (an output that fails late; the detailed level's child
+# killed, which ends the run through the command's Stop exception), and ASan's
+# no-return handler then misreads the stacks SystemC switched between (a false
+# stack-buffer-underflow or -overflow in __asan_handle_no_return /
+# sigaltstack; the Release stage runs both tests).
 ctest --test-dir build-asan -j"$(nproc)" --output-on-failure --timeout 900 \
-  -E '^external\.find_package$|^(Shared|Scenes|Levels|Generated)/|^SameTreeAsReference\.|^cli\.summary_despite_failed_output$'
+  -E '^external\.find_package$|^(Shared|Scenes|Levels|Generated)/|^SameTreeAsReference\.|^cli\.(summary_despite_failed_output|both_levels_killed)$'

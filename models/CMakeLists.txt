@@ -49,6 +49,7 @@ add_library(bvh_models STATIC
   memory/channel_timing.cpp
   memory/fixed_latency_timing.cpp
   memory/ddr_controller.cpp
+  memory/backing_store.cpp
   memory/dram_channel.cpp
   memory/mem_port.cpp
   memory/tree_layout.cpp

@@ -16,7 +16,7 @@ set(BVHSIM_PUBLIC_HEADERS
   core/tree_metrics.h
   cost/area_model.h cost/dram_energy.h cost/energy_model.h
   sim/activity.h sim/clock_domain.h sim/fifo_inputs.h sim/quantum_keeper.h
-  memory/channel_timing.h memory/ddr_controller.h memory/dram_channel.h memory/dram_timing.h
+  memory/backing_store.h memory/channel_timing.h memory/ddr_controller.h memory/dram_channel.h memory/dram_timing.h
   memory/fixed_latency_timing.h memory/mem_port.h memory/prim_record.h memory/scene_placement.h
   memory/sideband.h memory/transaction_record.h memory/tree_layout.h
   subtree/binning_unit.h subtree/buffer_pair.h subtree/control_timing.h subtree/main_control.h

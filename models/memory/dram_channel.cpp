@@ -13,7 +13,9 @@ DramChannel::DramChannel(const sc_core::sc_module_name& name, unsigned index, co
       m_index(index),
       m_timing(timing),
       m_period(timing.clock_period_ns, sc_core::SC_NS),
-      m_model(make_channel_timing(timing)) {
+      m_model(make_channel_timing(timing)),
+      m_store(timing.size_bytes, name),
+      m_side(timing.size_bytes / Sideband::kDataBytesPerSideByte, name) {
     target_socket.register_b_transport(this, &DramChannel::b_transport);
     target_socket.register_transport_dbg(this, &DramChannel::transport_dbg);
     target_socket.register_get_direct_mem_ptr(this, &DramChannel::get_direct_mem_ptr);
@@ -27,31 +29,6 @@ DramCommandCounts DramChannel::commands_now() const {
 
 bool DramChannel::in_range(const tlm::tlm_generic_payload& gp) const {
     return gp.get_address() < m_timing.size_bytes && gp.get_data_length() <= m_timing.size_bytes - gp.get_address();
-}
-
-uint8_t* DramChannel::page(PageMap& pages, uint64_t index, bool create) {
-    auto it = pages.find(index);
-    if (it != pages.end()) return it->second.get();
-    if (!create) return nullptr;
-    auto& p = pages[index];
-    p.reset(new uint8_t[kPageBytes]());
-    return p.get();
-}
-
-void DramChannel::move(PageMap& pages, uint64_t addr, uint8_t* data, uint64_t left, bool write) {
-    while (left) {
-        const uint64_t off = addr % kPageBytes, n = std::min(left, kPageBytes - off);
-        uint8_t* p = page(pages, addr / kPageBytes, write);
-        if (write)
-            std::memcpy(p + off, data, n);
-        else if (p)
-            std::memcpy(data, p + off, n);
-        else
-            std::memset(data, 0, n);  // never written: reads as zeros
-        addr += n;
-        data += n;
-        left -= n;
-    }
 }
 
 void DramChannel::note_write(uint64_t addr, uint64_t bytes) {
@@ -95,12 +72,19 @@ void DramChannel::copy(tlm::tlm_generic_payload& gp) {
     const uint64_t addr = gp.get_address(), bytes = gp.get_data_length();
     const bool write = gp.is_write();
     if (write) note_write(addr, bytes);
-    move(m_pages, addr, gp.get_data_ptr(), bytes, write);
+    if (write)
+        m_store.write(addr, gp.get_data_ptr(), bytes);
+    else
+        m_store.read(addr, gp.get_data_ptr(), bytes);
     // Side-band bytes go with whole 8-byte groups of data (records start on them).
     const Sideband* sb = gp.get_extension<Sideband>();
-    if (sb && sb->bytes)
-        move(m_side_pages, addr / Sideband::kDataBytesPerSideByte, sb->bytes, bytes / Sideband::kDataBytesPerSideByte,
-             write);
+    if (sb && sb->bytes) {
+        const uint64_t at = addr / Sideband::kDataBytesPerSideByte, n = bytes / Sideband::kDataBytesPerSideByte;
+        if (write)
+            m_side.write(at, sb->bytes, n);
+        else
+            m_side.read(at, sb->bytes, n);
+    }
 }
 
 void DramChannel::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {

@@ -4,11 +4,12 @@
 // or the simple fixed-latency bus); in both the data bus carries one transfer
 // at a time, so no window exceeds the peak bandwidth. transport_dbg moves data
 // in zero time; DMI is never granted, so
-// every byte is seen and counted per initiator. The backing store is sparse
-// (64 KiB pages made on first write), so a multi-gigabyte address space costs
-// only what is used.
+// every byte is seen and counted per initiator. The backing store
+// (memory/backing_store.h) is reserved address space that the host fills on
+// first touch, so a multi-gigabyte channel costs only what is used.
 #pragma once
 
+#include "memory/backing_store.h"
 #include "memory/channel_timing.h"
 #include "memory/dram_timing.h"
 #include "memory/transaction_record.h"
@@ -19,7 +20,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 namespace bvh::mem {
@@ -54,7 +54,7 @@ public:
     DramCommandCounts commands_now() const;
     const DramTiming& timing() const { return m_timing; }
     unsigned index() const { return m_index; }
-    uint64_t pages_touched() const { return m_pages.size(); }
+    uint64_t pages_touched() const { return m_store.pages_touched(); }  // 64 KiB pages written
     // One past the highest byte ever written (timed or debug): the footprint.
     uint64_t high_water() const { return m_high_water; }
     // The same counting only writes below `limit` (set before the run): the
@@ -65,7 +65,6 @@ public:
     // bytes / 8 side-band bytes (memory/sideband.h), or none.
     void backdoor_write(uint64_t addr, const void* data, uint64_t bytes, const uint8_t* side = nullptr);
     void backdoor_read(uint64_t addr, void* data, uint64_t bytes, uint8_t* side = nullptr);
-    static constexpr uint64_t kPageBytes = 64 * 1024;
 
 private:
     void b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -73,17 +72,14 @@ private:
     bool get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi&) { return false; }
     bool in_range(const tlm::tlm_generic_payload& gp) const;
     void copy(tlm::tlm_generic_payload& gp);
-    using PageMap = std::unordered_map<uint64_t, std::unique_ptr<uint8_t[]>>;
-    static uint8_t* page(PageMap& pages, uint64_t index, bool create);
-    static void move(PageMap& pages, uint64_t addr, uint8_t* data, uint64_t bytes, bool write);
     void note_write(uint64_t addr, uint64_t bytes);
 
     const unsigned m_index;
     const DramTiming m_timing;
     const sc_core::sc_time m_period;
     std::unique_ptr<ChannelTiming> m_model;
-    PageMap m_pages;
-    PageMap m_side_pages;  // side-band bits: byte a / 8 of this store holds those of data bytes a..a+7
+    BackingStore m_store;
+    BackingStore m_side;  // side-band bits: byte a / 8 of this store holds those of data bytes a..a+7
     TransactionSink* m_sink = nullptr;
     uint64_t m_high_water = 0;
     uint64_t m_limit = ~uint64_t(0), m_high_water_below = 0;

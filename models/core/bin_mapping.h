@@ -35,6 +35,9 @@ struct AxisMapping {
         if (t >= static_cast<float>(bins)) return bins - 1;  // the node's max face
         return static_cast<unsigned>(t);
     }
+    // out[k] = bin of prims[k]'s centre on axis `a`, for k < n: what bin() gives
+    // for each, bit for bit (on x86-64 four centres at a time in SSE2 registers).
+    void bin_run(int a, const PrimRef* prims, uint32_t n, unsigned bins, uint8_t* out) const;
 };
 
 struct BinMapping {

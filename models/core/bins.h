@@ -13,6 +13,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -91,7 +93,11 @@ struct BinSet {
     // Empties the first `bins` bins of every axis and the summary (cheaper than
     // a fresh set when few of the kMaxBins are in use).
     void clear(unsigned bins) {
-        for (auto& axis : bin) std::fill(axis.begin(), axis.begin() + bins, Bin{});
+        // Copied from empty bins made once: a block copy instead of a store per field.
+        static_assert(std::is_trivially_copyable<Bin>::value, "bins are cleared by memcpy");
+        static const std::array<Bin, BuildParams::kMaxBins> kEmpty{};
+        for (auto& axis : bin)
+            std::memcpy(axis.data(), kEmpty.data(), std::min<std::size_t>(bins, kEmpty.size()) * sizeof(Bin));
         centre_bounds = box = Aabb{};
         count = 0;
     }

@@ -4,22 +4,6 @@
 
 namespace bvh::hw {
 
-namespace {
-
-// One run's bins on axis A. The axis is a template argument and the run's
-// pointer and length are locals so that the host loop holds no switch on the
-// axis and reloads nothing after each byte it stores (a byte store may alias
-// anything).
-template <int A>
-void bin_run(const core::PrimRef* prims, uint32_t n, const core::AxisMapping m, unsigned bins, uint8_t* out) {
-    for (uint32_t k = 0; k < n; ++k) {
-        const core::Aabb& b = prims[k].box;
-        out[k] = static_cast<uint8_t>(m.bin(b.lo[A] * 0.25f + b.hi[A] * 0.25f, bins));
-    }
-}
-
-}  // namespace
-
 BinningUnit::BinningUnit(const sc_core::sc_module_name& name, unsigned pu, unsigned axis, const SubtreeConfig& cfg,
                          const sim::ClockDomain& clk, std::size_t slots)
     : sc_core::sc_module(name),
@@ -36,16 +20,9 @@ uint64_t BinningUnit::bin(const PrimTok& t) {
     const unsigned bins = m_cfg.build.bins;
     const int a = static_cast<int>(m_axis);
     // Each primitive into the child it goes to: the left or the right mapping.
-    // The centre on this axis alone: component a of PrimRef::centre_half(), the same arithmetic.
     for (int side = 0; side < 2; ++side) {
         const PrimRun& r = t.run[side];
-        const core::AxisMapping m = t.job->map[side].axis[a];
-        uint8_t* out = m_bins.data() + r.slot;
-        switch (a) {
-            case 0: bin_run<0>(r.prims, r.count, m, bins, out); break;
-            case 1: bin_run<1>(r.prims, r.count, m, bins, out); break;
-            default: bin_run<2>(r.prims, r.count, m, bins, out); break;
-        }
+        t.job->map[side].axis[a].bin_run(a, r.prims, r.count, bins, m_bins.data() + r.slot);
     }
     // A run starts when it arrives or when the unit is through with the last one.
     uint64_t end = std::max(t.at ? t.at : m_clk.now(), m_busy_until);

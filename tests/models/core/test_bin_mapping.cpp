@@ -5,6 +5,8 @@
 
 #include <cfloat>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 using namespace bvh::core;
 using bvh::test::box_prim;
@@ -88,4 +90,29 @@ TEST(BinMapping, CentreBoundsSeparateExtremes) {
     EXPECT_EQ(m.axis[0].bin(cb.lo.x, 16), 0u);
     EXPECT_EQ(m.axis[0].bin(cb.hi.x, 16), 15u);
     EXPECT_FALSE(m.axis[1].valid);
+}
+
+// bin_run (four centres at a time on x86-64) against bin() for each centre, on
+// centres inside, on and beyond the node's faces, infinite and NaN ones, for
+// run lengths that leave every tail of the vector loop, and a zero-extent axis.
+TEST(BinMapping, BinRunIsBinForEveryCentre) {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<PrimRef> prims = bvh::test::random_soup(301, 5);
+    for (float x : {-1.0f, 0.0f, -0.0f, 8.0f, 16.0f, 17.0f, std::nextafter(16.0f, 0.0f), inf, -inf, nan, FLT_MAX})
+        prims.push_back(box_prim(0, {x, 0, 0}, {x, 1, 1}));
+    prims.push_back(box_prim(0, {-inf, 0, 0}, {inf, 1, 1}));  // centre NaN
+    for (unsigned bins : {1u, 2u, 16u, 64u})
+        for (const Aabb& node : {kNode, Aabb{{-3, 2, 0}, {5, 2, 0.25f}}}) {
+            const BinMapping m = BinMapping::of_node(node, bins);  // the second has a zero-extent y
+            for (int a = 0; a < 3; ++a)
+                for (uint32_t start : {0u, 1u, 2u, 3u})
+                    for (uint32_t n : {0u, 1u, 3u, 4u, 5u, 8u, static_cast<uint32_t>(prims.size()) - start}) {
+                        std::vector<uint8_t> got(n + 1, 0xee);
+                        m.axis[a].bin_run(a, prims.data() + start, n, bins, got.data());
+                        for (uint32_t k = 0; k < n; ++k)
+                            ASSERT_EQ(got[k], m.bin(prims[start + k], a))
+                                << "bins " << bins << " axis " << a << " start " << start << " k " << k;
+                        EXPECT_EQ(got[n], 0xee) << "wrote past the run";
+                    }
+        }
 }

@@ -3,13 +3,23 @@
 #include "memory/tree_layout.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 namespace bvh::hw {
 
 namespace {
 constexpr uint32_t kNone = ~0u;
+// The biggest single write: the header (a node record and an ID token are smaller).
+constexpr uint32_t kMaxRecord = mem::TreeLayout::kHeaderBytes;
+static_assert(mem::TreeLayout::kNodeBytes <= kMaxRecord && IdTok::kIds * mem::TreeLayout::kIdBytes <= kMaxRecord);
+
+// Whether take_ids() can find anything: most passes find an ID input empty
+// and nothing held back from it, and then this look is all they cost.
+bool ids_waiting(sc_core::sc_fifo_in<IdTok>& in, const std::optional<IdTok>& next) {
+    return next || in->num_available() > 0;
 }
+}  // namespace
 
 DramTreeWriter::DramTreeWriter(const sc_core::sc_module_name& name, const HwConfig& cfg, const sim::ClockDomain& clk,
                                unsigned initiator)
@@ -22,6 +32,10 @@ DramTreeWriter::DramTreeWriter(const sc_core::sc_module_name& name, const HwConf
       m_clk(clk),
       m_burst_bytes(cfg.dram.burst_words * cfg.dram.bytes_per_cycle),
       m_src(cfg.subtree_builders) {
+    // Fixed buffers: a put never grows them (put() flushes before a burst would overflow).
+    m_nodes.data.resize(std::max(m_burst_bytes, kMaxRecord));
+    m_ids.data.resize(std::max(m_burst_bytes, kMaxRecord));
+    m_in_flight.reserve(cfg.tree_writer_posted_writes + 1);
     SC_HAS_PROCESS(DramTreeWriter);
     SC_THREAD(run);
     // wait(): a token at any input.
@@ -32,7 +46,8 @@ DramTreeWriter::DramTreeWriter(const sc_core::sc_module_name& name, const HwConf
 }
 
 uint32_t DramTreeWriter::global_of(std::vector<uint32_t>& map, uint32_t local) {
-    if (local >= map.size()) map.resize(local + 1, kNone);
+    // Grown geometrically: the ids come about in order, one past the end each time.
+    if (local >= map.size()) map.resize(std::max<std::size_t>(local + 1, 2 * map.size()), kNone);
     if (map[local] == kNone) {
         map[local] = m_next_global++;
         m_leaf.emplace_back();
@@ -41,30 +56,31 @@ uint32_t DramTreeWriter::global_of(std::vector<uint32_t>& map, uint32_t local) {
 }
 
 void DramTreeWriter::put(Combiner& c, uint64_t addr, const uint8_t* data, uint32_t bytes) {
-    if (!c.data.empty() && (addr != c.addr + c.data.size() || c.data.size() + bytes > m_burst_bytes)) flush(c);
-    if (c.data.empty()) c.addr = addr;
-    c.data.insert(c.data.end(), data, data + bytes);
+    if (c.size && (addr != c.addr + c.size || c.size + bytes > m_burst_bytes)) flush(c);
+    if (!c.size) c.addr = addr;
+    std::memcpy(c.data.data() + c.size, data, bytes);  // bytes <= kMaxRecord: it fits
+    c.size += bytes;
 }
 
 void DramTreeWriter::flush(Combiner& c) {
-    if (c.data.empty()) return;
+    if (!c.size) return;
     // A bounded write buffer: a write waits for a free entry (the oldest posted
     // write to complete), so the node and ID FIFOs back up behind a slow channel.
-    while (!m_in_flight.empty() && m_in_flight.front() <= m_clk.now()) m_in_flight.pop_front();
+    const uint64_t now = m_clk.now();
+    m_in_flight.erase(m_in_flight.begin(), std::upper_bound(m_in_flight.begin(), m_in_flight.end(), now));
     if (m_in_flight.size() >= m_cfg.tree_writer_posted_writes) {
-        m_stats.stall_cycles += m_in_flight.front() - m_clk.now();
+        m_stats.stall_cycles += m_in_flight.front() - now;
         m_clk.wait_until(m_in_flight.front());
         m_waited = true;
-        m_in_flight.pop_front();
+        m_in_flight.erase(m_in_flight.begin());
     }
-    const sc_core::sc_time done =
-        mem.write(c.addr, c.data.data(), static_cast<uint32_t>(c.data.size()), sc_core::SC_ZERO_TIME);
+    const sc_core::sc_time done = mem.write(c.addr, c.data.data(), c.size, sc_core::SC_ZERO_TIME);
     const uint64_t done_cycle = m_clk.now() + (done.value() + m_clk.period().value() - 1) / m_clk.period().value();
     m_in_flight.insert(std::upper_bound(m_in_flight.begin(), m_in_flight.end(), done_cycle), done_cycle);
     m_last_done = std::max<uint64_t>(m_last_done, done_cycle);
-    m_stats.bytes += c.data.size();
+    m_stats.bytes += c.size;
     ++m_stats.bursts;
-    c.data.clear();
+    c.size = 0;
 }
 
 uint32_t DramTreeWriter::global_of(Source* s, uint32_t local) {
@@ -141,6 +157,14 @@ bool DramTreeWriter::leaf_placed(Source* s, uint32_t local) const {
     return key < map.size() && map[key] != kNone && m_leaf[map[key]].placed;
 }
 
+void DramTreeWriter::reset_source(Source& s) {
+    // The next subtree numbers afresh; its map keeps the memory of the last one.
+    std::vector<uint32_t> global = std::move(s.global);
+    global.clear();
+    s = Source{};
+    s.global = std::move(global);
+}
+
 void DramTreeWriter::start(uint32_t prims, uint64_t base) {
     m_prims = prims;
     m_base = base;
@@ -155,8 +179,9 @@ void DramTreeWriter::run() {
         m_pending = false;
         // A fresh numbering for every tree.
         m_upper.clear();
-        m_src.assign(m_src.size(), Source{});
+        for (Source& s : m_src) reset_source(s);
         m_leaf.clear();
+        if (m_prims) m_leaf.reserve(2 * uint64_t(m_prims) - 1);  // the most nodes a tree can have: no regrowth
         m_next_global = m_next_slot = 0;
         m_build_ids = m_build_subtrees = 0;
         write_one_tree();
@@ -182,7 +207,8 @@ void DramTreeWriter::write_one_tree() {
                 return !upper_ended;
             });
         for (std::size_t r = 0; r < in_upper_ids.size(); ++r)
-            got |= take_ids(in_upper_ids[r], m_next_upper_ids[r], nullptr);
+            if (ids_waiting(in_upper_ids[r], m_next_upper_ids[r]))
+                got |= take_ids(in_upper_ids[r], m_next_upper_ids[r], nullptr);
         for (unsigned k = 0; k < m_src.size(); ++k) {
             Source& s = m_src[k];
             // Nodes first (a leaf's record precedes its IDs); the next subtree's
@@ -197,10 +223,11 @@ void DramTreeWriter::write_one_tree() {
                     }
                     return !s.ended;
                 });
-            for (unsigned p = 0; p < P; ++p) got |= take_ids(in_ids[k * P + p], m_next_ids[k * P + p], &s);
+            for (unsigned i = k * P; i < (k + 1) * P; ++i)
+                if (ids_waiting(in_ids[i], m_next_ids[i])) got |= take_ids(in_ids[i], m_next_ids[i], &s);
             if (s.ended && s.ids >= s.expected_ids) {
                 got = true;  // the next subtree's records may be waiting already
-                s = Source{};
+                reset_source(s);
                 ++m_stats.subtrees;
                 ++m_build_subtrees;
             }

@@ -13,7 +13,6 @@
 
 #include <systemc>
 
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -57,7 +56,8 @@ private:
     };
     struct Combiner {  // consecutive writes merged up to one burst
         uint64_t addr = 0;
-        std::vector<uint8_t> data;
+        uint32_t size = 0;          // bytes held
+        std::vector<uint8_t> data;  // sized once: a burst, or one record if that is more
     };
 
     void run();
@@ -67,6 +67,7 @@ private:
     void node(Source* s, const NodeRec& r);
     void ids(Source* s, const IdTok& t);
     bool take_ids(sc_core::sc_fifo_in<IdTok>& in, std::optional<IdTok>& next, Source* s);
+    void reset_source(Source& s);
     bool leaf_placed(Source* s, uint32_t local) const;
     void put(Combiner& c, uint64_t addr, const uint8_t* data, uint32_t bytes);
     void flush(Combiner& c);
@@ -81,7 +82,7 @@ private:
     std::vector<Leaf> m_leaf;  // by global index
     Combiner m_nodes, m_ids;
     uint64_t m_last_done = 0;
-    std::deque<uint64_t> m_in_flight;  // completion cycles of the posted writes
+    std::vector<uint64_t> m_in_flight;  // completion cycles of the posted writes, sorted (a few)
     // One token read ahead per ID FIFO: a token of a builder's next subtree
     // waits there until the current subtree is complete.
     std::vector<std::optional<IdTok>> m_next_ids, m_next_upper_ids;

@@ -142,10 +142,12 @@ bool DramTreeWriter::take_ids(sc_core::sc_fifo_in<IdTok>& in, std::optional<IdTo
     if (next) {
         if (!place(*next)) return false;
         next.reset();
+        --m_held;
     }
     sim::drain(in, [&](const IdTok& t) {
         if (place(t)) return true;
         next = t;
+        ++m_held;
         return false;
     });
     return took;
@@ -188,54 +190,68 @@ void DramTreeWriter::run() {
     }
 }
 
-void DramTreeWriter::write_one_tree() {
+bool DramTreeWriter::read_inputs() {
+    bool got = false, completed = false;
+    if (!m_upper_ended)
+        got = sim::drain(in_upper_node, [&](const NodeRec& r) {
+            if (r.id == NodeRec::kEnd) {
+                m_upper_ended = true;
+                m_subtrees_expected = r.left;
+            } else {
+                node(nullptr, r);
+            }
+            return !m_upper_ended;
+        });
+    for (std::size_t r = 0; r < in_upper_ids.size(); ++r)
+        if (ids_waiting(in_upper_ids[r], m_next_upper_ids[r]))
+            got |= take_ids(in_upper_ids[r], m_next_upper_ids[r], nullptr);
+    for (unsigned k = 0; k < m_src.size(); ++k) got |= read_source(k, completed);
+    // Each input was read to its end or to a token that must wait (a subtree's
+    // end record, an ID token held back), and what others write now shows only
+    // after this evaluation. So a second look at once finds more only when a
+    // write waited for the buffer (time passed: what arrived then raised no
+    // event this loop waits for), a subtree completed (the builder's next one
+    // may wait behind its end), or this pass may have freed a held-back token.
+    return m_waited || completed || (got && m_held > 0);
+}
+
+bool DramTreeWriter::read_source(unsigned k, bool& completed) {
     const unsigned P = m_cfg.subtree.partitioning_units;
+    Source& s = m_src[k];
+    bool got = false;
+    // Nodes first (a leaf's record precedes its IDs); the next subtree's
+    // records wait until this one's IDs are all in.
+    if (!s.ended)
+        got = sim::drain(in_node[k], [&](const NodeRec& r) {
+            if (r.id == NodeRec::kEnd) {
+                s.ended = true;
+                s.expected_ids = r.count;
+            } else {
+                node(&s, r);
+            }
+            return !s.ended;
+        });
+    for (unsigned i = k * P; i < (k + 1) * P; ++i)
+        if (ids_waiting(in_ids[i], m_next_ids[i])) got |= take_ids(in_ids[i], m_next_ids[i], &s);
+    if (s.ended && s.ids >= s.expected_ids) {
+        got = completed = true;
+        reset_source(s);
+        ++m_stats.subtrees;
+        ++m_build_subtrees;
+    }
+    return got;
+}
+
+void DramTreeWriter::write_one_tree() {
     m_next_ids.assign(in_ids.size(), std::nullopt);
     m_next_upper_ids.assign(in_upper_ids.size(), std::nullopt);
-    bool upper_ended = false;
-    uint64_t subtrees_expected = 0;
+    m_held = 0;
+    m_upper_ended = false;
+    m_subtrees_expected = 0;
     for (;;) {
-        bool got = false;
-        if (!upper_ended)
-            got = sim::drain(in_upper_node, [&](const NodeRec& r) {
-                if (r.id == NodeRec::kEnd) {
-                    upper_ended = true;
-                    subtrees_expected = r.left;
-                } else {
-                    node(nullptr, r);
-                }
-                return !upper_ended;
-            });
-        for (std::size_t r = 0; r < in_upper_ids.size(); ++r)
-            if (ids_waiting(in_upper_ids[r], m_next_upper_ids[r]))
-                got |= take_ids(in_upper_ids[r], m_next_upper_ids[r], nullptr);
-        for (unsigned k = 0; k < m_src.size(); ++k) {
-            Source& s = m_src[k];
-            // Nodes first (a leaf's record precedes its IDs); the next subtree's
-            // records wait until this one's IDs are all in.
-            if (!s.ended)
-                got |= sim::drain(in_node[k], [&](const NodeRec& r) {
-                    if (r.id == NodeRec::kEnd) {
-                        s.ended = true;
-                        s.expected_ids = r.count;
-                    } else {
-                        node(&s, r);
-                    }
-                    return !s.ended;
-                });
-            for (unsigned i = k * P; i < (k + 1) * P; ++i)
-                if (ids_waiting(in_ids[i], m_next_ids[i])) got |= take_ids(in_ids[i], m_next_ids[i], &s);
-            if (s.ended && s.ids >= s.expected_ids) {
-                got = true;  // the next subtree's records may be waiting already
-                reset_source(s);
-                ++m_stats.subtrees;
-                ++m_build_subtrees;
-            }
-        }
-        if (upper_ended && m_build_subtrees == subtrees_expected && m_build_ids == m_prims) break;
-        // A write that waited for the buffer let time pass: what arrived then
-        // raised no event this loop waits for, so look again first.
-        if (!got && !m_waited) sc_core::wait();  // for a token at any input
+        const bool again = read_inputs();
+        if (m_upper_ended && m_build_subtrees == m_subtrees_expected && m_build_ids == m_prims) break;
+        if (!again) sc_core::wait();  // for a token at any input
         m_waited = false;
     }
     flush(m_nodes);

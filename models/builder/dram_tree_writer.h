@@ -62,6 +62,11 @@ private:
 
     void run();
     void write_one_tree();
+    // One look at every input in a fixed order: the upper builder's nodes and
+    // IDs, then each subtree builder's. Returns whether a second look at once
+    // could find more.
+    bool read_inputs();
+    bool read_source(unsigned k, bool& completed);  // subtree builder k's inputs
     uint32_t global_of(std::vector<uint32_t>& map, uint32_t local);
     uint32_t global_of(Source* s, uint32_t local);  // nullptr: the upper builder's numbering
     void node(Source* s, const NodeRec& r);
@@ -86,7 +91,10 @@ private:
     // One token read ahead per ID FIFO: a token of a builder's next subtree
     // waits there until the current subtree is complete.
     std::vector<std::optional<IdTok>> m_next_ids, m_next_upper_ids;
-    bool m_waited = false;  // a write waited for the buffer in this pass
+    unsigned m_held = 0;  // tokens held there
+    bool m_upper_ended = false;
+    uint64_t m_subtrees_expected = 0;  // from the upper builder's end record
+    bool m_waited = false;             // a write waited for the buffer in this pass
     bool m_done = false, m_pending = false;
     sc_core::sc_event m_done_event, m_start_event;
     uint64_t m_build_ids = 0, m_build_subtrees = 0;

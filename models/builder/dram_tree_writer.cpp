@@ -45,7 +45,8 @@ DramTreeWriter::DramTreeWriter(const sc_core::sc_module_name& name, const HwConf
     sim::sensitive_to_tokens(sensitive, in_ids);
 }
 
-uint32_t DramTreeWriter::global_of(std::vector<uint32_t>& map, uint32_t local) {
+// The two global_of() run for every record and token: inline, the error apart.
+inline uint32_t DramTreeWriter::global_of(std::vector<uint32_t>& map, uint32_t local) {
     // Grown geometrically: the ids come about in order, one past the end each time.
     if (local >= map.size()) map.resize(std::max<std::size_t>(local + 1, 2 * map.size()), kNone);
     if (map[local] == kNone) {
@@ -83,13 +84,15 @@ void DramTreeWriter::flush(Combiner& c) {
     c.size = 0;
 }
 
-uint32_t DramTreeWriter::global_of(Source* s, uint32_t local) {
+void DramTreeWriter::report_ids_before_nodes() const {
+    SC_REPORT_ERROR("bvh/tree_writer", (std::string(name()) + ": a subtree's IDs came before its nodes").c_str());
+}
+
+inline uint32_t DramTreeWriter::global_of(Source* s, uint32_t local) {
     if (!s) return global_of(m_upper, local);
     // A subtree's root (local 0) is the node the upper builder handed off.
     if (local == 0) {
-        if (!s->tagged)
-            SC_REPORT_ERROR("bvh/tree_writer",
-                            (std::string(name()) + ": a subtree's IDs came before its nodes").c_str());
+        if (!s->tagged) report_ids_before_nodes();
         return global_of(m_upper, s->tag);
     }
     return global_of(s->global, local);

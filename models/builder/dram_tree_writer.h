@@ -69,6 +69,7 @@ private:
     bool read_source(unsigned k, bool& completed);  // subtree builder k's inputs
     uint32_t global_of(std::vector<uint32_t>& map, uint32_t local);
     uint32_t global_of(Source* s, uint32_t local);  // nullptr: the upper builder's numbering
+    void report_ids_before_nodes() const;
     void node(Source* s, const NodeRec& r);
     void ids(Source* s, const IdTok& t);
     bool take_ids(sc_core::sc_fifo_in<IdTok>& in, std::optional<IdTok>& next, Source* s);

@@ -13,7 +13,6 @@
 
 #include <systemc>
 
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -57,16 +56,24 @@ private:
     };
     struct Combiner {  // consecutive writes merged up to one burst
         uint64_t addr = 0;
-        std::vector<uint8_t> data;
+        uint32_t size = 0;          // bytes held
+        std::vector<uint8_t> data;  // sized once: a burst, or one record if that is more
     };
 
     void run();
     void write_one_tree();
+    // One look at every input in a fixed order: the upper builder's nodes and
+    // IDs, then each subtree builder's. Returns whether a second look at once
+    // could find more.
+    bool read_inputs();
+    bool read_source(unsigned k, bool& completed);  // subtree builder k's inputs
     uint32_t global_of(std::vector<uint32_t>& map, uint32_t local);
     uint32_t global_of(Source* s, uint32_t local);  // nullptr: the upper builder's numbering
+    void report_ids_before_nodes() const;
     void node(Source* s, const NodeRec& r);
     void ids(Source* s, const IdTok& t);
     bool take_ids(sc_core::sc_fifo_in<IdTok>& in, std::optional<IdTok>& next, Source* s);
+    void reset_source(Source& s);
     bool leaf_placed(Source* s, uint32_t local) const;
     void put(Combiner& c, uint64_t addr, const uint8_t* data, uint32_t bytes);
     void flush(Combiner& c);
@@ -81,11 +88,14 @@ private:
     std::vector<Leaf> m_leaf;  // by global index
     Combiner m_nodes, m_ids;
     uint64_t m_last_done = 0;
-    std::deque<uint64_t> m_in_flight;  // completion cycles of the posted writes
+    std::vector<uint64_t> m_in_flight;  // completion cycles of the posted writes, sorted (a few)
     // One token read ahead per ID FIFO: a token of a builder's next subtree
     // waits there until the current subtree is complete.
     std::vector<std::optional<IdTok>> m_next_ids, m_next_upper_ids;
-    bool m_waited = false;  // a write waited for the buffer in this pass
+    unsigned m_held = 0;  // tokens held there
+    bool m_upper_ended = false;
+    uint64_t m_subtrees_expected = 0;  // from the upper builder's end record
+    bool m_waited = false;             // a write waited for the buffer in this pass
     bool m_done = false, m_pending = false;
     sc_core::sc_event m_done_event, m_start_event;
     uint64_t m_build_ids = 0, m_build_subtrees = 0;

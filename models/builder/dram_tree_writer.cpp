@@ -1,6 +1,7 @@
 #include "builder/dram_tree_writer.h"
 
 #include "memory/tree_layout.h"
+#include "sim/host_memory.h"
 
 #include <algorithm>
 #include <cstring>
@@ -187,6 +188,7 @@ void DramTreeWriter::run() {
         for (Source& s : m_src) reset_source(s);
         m_leaf.clear();
         if (m_prims) m_leaf.reserve(2 * uint64_t(m_prims) - 1);  // the most nodes a tree can have: no regrowth
+        sim::advise_huge_pages(m_leaf);
         m_next_global = m_next_slot = 0;
         m_build_ids = m_build_subtrees = 0;
         write_one_tree();

@@ -1,6 +1,6 @@
 #include "memory/tree_layout.h"
 
-#include <sys/mman.h>
+#include "sim/host_memory.h"
 
 #include <algorithm>
 #include <vector>
@@ -16,19 +16,6 @@ constexpr uint64_t kChunkBytes = 64 * 1024;
 static_assert(kChunkBytes % TreeLayout::kNodeBytes == 0 && kChunkBytes % TreeLayout::kIdBytes == 0);
 
 using Read = std::function<void(uint64_t, void*, uint64_t)>;
-
-// Asks for huge pages under a result vector where whole ones fit: the nodes
-// are tens of MB written once, front to back, and a fault per 4 KiB page cost
-// more than the decoding (on the Dragon, 67 ms -> 23 ms). Advice only.
-template <class T>
-void advise_huge_pages(const std::vector<T>& v) {
-#ifdef MADV_HUGEPAGE
-    constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-    const uintptr_t at = reinterpret_cast<uintptr_t>(v.data());
-    const uintptr_t lo = (at + kHuge - 1) & ~(kHuge - 1), hi = (at + v.capacity() * sizeof(T)) & ~(kHuge - 1);
-    if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-#endif
-}
 
 core::BvhNode decode(const uint8_t* rec, uint32_t i, uint32_t prims) {
     const TreeLayout::NodeWords w = TreeLayout::decode_node(rec);
@@ -51,7 +38,7 @@ core::BvhNode decode(const uint8_t* rec, uint32_t i, uint32_t prims) {
 void read_nodes(const Read& read, uint32_t nodes, uint32_t prims, std::vector<uint32_t>& buf,
                 std::vector<core::BvhNode>& out) {
     out.reserve(nodes);
-    advise_huge_pages(out);
+    sim::advise_huge_pages(out);  // written once, front to back: a fault per 2 MiB (Dragon 67 ms -> 23 ms)
     const uint32_t per_chunk = kChunkBytes / TreeLayout::kNodeBytes;
     for (uint32_t i = 0; i < nodes;) {
         const uint32_t n = std::min(per_chunk, nodes - i);
@@ -64,7 +51,7 @@ void read_nodes(const Read& read, uint32_t nodes, uint32_t prims, std::vector<ui
 
 void read_ids(const Read& read, uint64_t at, uint32_t prims, std::vector<uint32_t>& buf, std::vector<uint32_t>& out) {
     out.reserve(prims);
-    advise_huge_pages(out);
+    sim::advise_huge_pages(out);
     const uint32_t per_chunk = kChunkBytes / TreeLayout::kIdBytes;
     for (uint32_t i = 0; i < prims;) {
         const uint32_t n = std::min(per_chunk, prims - i);

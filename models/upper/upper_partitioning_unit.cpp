@@ -1,6 +1,7 @@
 #include "upper/upper_partitioning_unit.h"
 
 #include "memory/prim_record.h"
+#include "sim/host_memory.h"
 
 #include <algorithm>
 
@@ -24,6 +25,8 @@ UpperPartitioningUnit::UpperPartitioningUnit(const sc_core::sc_module_name& name
     // Reserved once: the tokens point into these, so they must never reallocate.
     m_left.reserve(slots);
     m_right.reserve(slots);
+    sim::advise_huge_pages(m_left);  // megabytes filled once per build (sim/host_memory.h)
+    sim::advise_huge_pages(m_right);
     m_burst.resize(std::size_t(m_per_burst) * m_rec);
     SC_HAS_PROCESS(UpperPartitioningUnit);
     SC_THREAD(run);

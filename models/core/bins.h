@@ -116,7 +116,10 @@ struct SplitResult {
     AxisMapping mapping;  // the chosen axis' mapping; the partition re-bins with it
     bool centre_fallback = false;
 
-    bool goes_left(const PrimRef& p, unsigned bins) const { return mapping.bin(p.centre_half()[axis], bins) < bin; }
+    // centre_half()'s component on `axis` alone, the same arithmetic.
+    bool goes_left(const PrimRef& p, unsigned bins) const {
+        return mapping.bin(p.box.lo[axis] * 0.25f + p.box.hi[axis] * 0.25f, bins) < bin;
+    }
 };
 
 // The lowest-cost split over the B-1 boundaries of all three axes whose sides are

@@ -6,7 +6,12 @@ namespace bvh::hw {
 
 PartitioningUnit::PartitioningUnit(const sc_core::sc_module_name& name, unsigned index, const SubtreeConfig& cfg,
                                    const sim::ClockDomain& clk, BufferPair& buffers)
-    : sc_core::sc_module(name), m_index(index), m_cfg(cfg), m_clk(clk), m_buf(buffers) {
+    : sc_core::sc_module(name),
+      m_index(index),
+      m_cfg(cfg),
+      m_clk(clk),
+      m_buf(buffers),
+      m_split_bins(buffers.capacity()) {
     SC_HAS_PROCESS(PartitioningUnit);
     if (m_cfg.fidelity == Fidelity::detailed) {
         SC_THREAD(run);
@@ -186,11 +191,19 @@ uint64_t PartitioningUnit::partition(const PuJob& j, uint32_t* left_count, uint6
         *left_count = lower - lo;
         return 0;
     }
-    const core::PrimRef* in = m_buf.read_run(src, lo, hi - lo);
-    core::PrimRef* out = m_buf.write_run(dst, lo, hi - lo);
-    for (uint32_t i = 0; i < hi - lo; ++i) {
-        const bool left = job.split.goes_left(in[i], bins);
-        out[(left ? lower++ : --upper) - lo] = in[i];
+    const uint32_t n = hi - lo;
+    const core::PrimRef* in = m_buf.read_run(src, lo, n);
+    core::PrimRef* out = m_buf.write_run(dst, lo, n);
+    // goes_left for the whole run at once (bin_run: the same bins), then each
+    // primitive to whichever register it goes to without a branch on the side.
+    uint8_t* split_bins = m_split_bins.data();
+    job.split.mapping.bin_run(job.split.axis, in, n, bins, split_bins);
+    for (uint32_t i = 0; i < n; ++i) {
+        const bool left = split_bins[i] < job.split.bin;
+        const uint32_t at = left ? lower : upper - 1;
+        lower += left;
+        upper -= !left;
+        out[at - lo] = in[i];
     }
     send(PrimTok{j.thread,
                  true,

@@ -18,6 +18,8 @@
 
 #include <systemc>
 
+#include <vector>
+
 namespace bvh::hw {
 
 class PartitioningUnit : public sc_core::sc_module {
@@ -69,6 +71,7 @@ private:
     uint32_t m_ids_next = 0;  // next ID of a leaf job to write
     IdTok m_ids_tok;          // its token, held while the ID FIFO is full
     bool m_ids_held = false;
+    std::vector<uint8_t> m_split_bins;  // transaction level: a job's bins on the split axis
 };
 
 }  // namespace bvh::hw

@@ -35,6 +35,12 @@ if(BVHSIM_SANITIZE)
 endif()
 option(BVHSIM_BENCHMARKS "build the benchmarks of tests/bench" ON)
 
+# No fused multiply-add contraction: the binning units' vector bins
+# (AxisMapping::bin_run) equal the scalar bin() only if neither is contracted,
+# and trees must not depend on the compiler's choice (GCC contracts under
+# gnu++ standards, clang within expressions, once FMA is in the target).
+add_compile_options(-ffp-contract=off)
+
 # Warnings for the project's own targets only: linked as $<BUILD_INTERFACE:...>,
 # never exported, so a consumer of the package does not inherit them.
 add_library(bvhsim_warnings INTERFACE)

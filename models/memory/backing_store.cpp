@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -19,7 +20,13 @@ BackingStore::BackingStore(uint64_t bytes, const char* owner) : m_size(bytes) {
                                  " bytes of host address space for the channel's contents (" + std::strerror(errno) +
                                  "); lower dram.size_bytes");
     m_base = static_cast<uint8_t*>(p);
-    m_touched.assign((bytes + kPageBytes - 1) / kPageBytes, false);  // after the mapping: it bounds the size
+    try {
+        m_touched.assign((bytes + kPageBytes - 1) / kPageBytes, false);  // after the mapping: it bounds the size
+    } catch (const std::bad_alloc&) {
+        munmap(m_base, m_mapped);  // the destructor of a half-made store does not run
+        throw std::runtime_error(std::string(owner) + ": no host memory for the page map of a " +
+                                 std::to_string(bytes) + "-byte channel; lower dram.size_bytes");
+    }
 #ifdef MADV_HUGEPAGE
     madvise(m_base, m_mapped, MADV_HUGEPAGE);  // advice only: without it the store works with small pages
 #endif

@@ -5,6 +5,9 @@
 // read as zeros (the kernel's zero page). Where the kernel allows it the region
 // asks for transparent huge pages: a 2 MiB fault zeroes what 512 4 KiB faults
 // would, which matters when a build streams hundreds of megabytes through DRAM.
+// A host with strict overcommit (vm.overcommit_memory = 2) ignores the
+// no-reserve flag and counts the whole channel: there a large dram.size_bytes
+// is refused (by name) where the host's commit limit is below the channels' sum.
 #pragma once
 
 #include <cstdint>

@@ -51,6 +51,7 @@ add_library(bvh_models STATIC
   memory/ddr_controller.cpp
   memory/backing_store.cpp
   memory/dram_channel.cpp
+  memory/time_order.cpp
   memory/mem_port.cpp
   memory/tree_layout.cpp
   memory/scene_placement.cpp

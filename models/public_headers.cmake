@@ -15,10 +15,10 @@ set(BVHSIM_PUBLIC_HEADERS
   core/canonical_tree.h core/prim_ref.h core/reference_builder.h core/sah.h core/sweep_builder.h
   core/tree_metrics.h
   cost/area_model.h cost/dram_energy.h cost/energy_model.h
-  sim/activity.h sim/clock_domain.h sim/fifo_inputs.h sim/quantum_keeper.h
+  sim/activity.h sim/clock_domain.h sim/fifo_inputs.h sim/quantum_keeper.h sim/run_progress.h
   memory/backing_store.h memory/channel_timing.h memory/ddr_controller.h memory/dram_channel.h memory/dram_timing.h
   memory/fixed_latency_timing.h memory/mem_port.h memory/prim_record.h memory/scene_placement.h
-  memory/sideband.h memory/transaction_record.h memory/tree_layout.h
+  memory/sideband.h memory/time_order.h memory/transaction_record.h memory/tree_layout.h
   subtree/binning_unit.h subtree/buffer_pair.h subtree/control_timing.h subtree/main_control.h
   subtree/node_collector.h subtree/node_schedule.h subtree/partitioning_unit.h subtree/sah_calculator.h
   subtree/subtree_builder.h subtree/subtree_config.h subtree/tokens.h

@@ -3,6 +3,7 @@
 
   check_unchanged.py record BVHSIM OUT.json [--scenes-dir DIR] [--only NAME ...]
   check_unchanged.py compare BASE.json NEW.json
+  check_unchanged.py golden BVHSIM SCENE FILE [--update [--args "OPTIONS"]] [--config C] [--scenes-dir DIR]
 
 `record` runs one bvhsim binary on every shared scene (DIR/*.glb, by default
 ../shared/scenes relative to the repository) and every built-in scene, at the
@@ -15,6 +16,16 @@ the tree (`--tree-out`). The traversal runs on the scenes below
 TRAVERSAL_MAX_TRIANGLES (its hits, reads and cycles are recorded too); the
 bigger ones use `--no-traversal` to keep the whole record to minutes. The
 sweep tree is skipped (`--no-sweep`): it is not the model.
+
+`golden` is the golden-statistics test (ctest GoldenStatistics.*, files in
+tests/golden/): it runs SCENE at the detailed level alone (`--fidelity
+detailed`, the reference level, which no knob but the hardware's may move)
+and compares every integer of its report (cycles, DRAM bytes per channel and
+initiator, the DDR commands, every unit counter, the traversal's counts) and
+the tree's digest with FILE, exiting 1 with one line per difference.
+The run's other options (`--no-traversal` on big scenes, an animation's
+frames) are kept in FILE. `--update` writes FILE instead: a change that moves a golden statistic
+updates the file in the same commit and says why in its message.
 
 `compare` exits 0 when the two records are equal, else 1 with one line per
 scene, level and field that differs (or a scene missing on one side; with
@@ -106,6 +117,75 @@ def load_manifest_sizes(scenes_dir):
                 if len(fields) >= 2 and fields[1].isdigit():
                     sizes[os.path.join(scenes_dir, fields[0])] = int(fields[1])
     return sizes
+
+
+def golden_record(bvhsim, scene, config, extra):
+    """The detailed level's statistics of one scene, flat: path -> value."""
+    with tempfile.TemporaryDirectory(prefix="golden.") as workdir:
+        json_path = os.path.join(workdir, "run.json")
+        tree_path = os.path.join(workdir, "tree.json")
+        args = [bvhsim, scene, "--fidelity", "detailed", "--no-sweep", "--json", json_path,
+                "--tree-out", tree_path]
+        if config:
+            args += ["--config", config]
+        args += extra
+        run = subprocess.run(args, capture_output=True, text=True,
+                             env=dict(os.environ, BVHSIM_PROGRESS="0"))
+        if run.returncode != 0:
+            sys.exit(f"check_unchanged: {scene}: bvhsim exited {run.returncode}: {run.stderr.strip()[-500:]}")
+        with open(json_path) as f:
+            report = json.load(f)
+        with open(tree_path, "rb") as f:
+            flat = {"tree_sha256": hashlib.sha256(f.read()).hexdigest(), "triangles": report.get("triangles")}
+    levels = report.get("hardware", [])
+    if len(levels) != 1 or levels[0].get("fidelity") != "detailed":
+        sys.exit(f"check_unchanged: {scene}: expected one detailed level in the report")
+    for key, value in integer_leaves(levels[0], "", {}).items():
+        if not key.startswith("config."):  # the configuration is the input, not a statistic
+            flat[key] = value
+    for key, value in integer_leaves(report.get("traversal") or {}, "", {}).items():
+        flat[f"traversal.{key}"] = value
+    return flat
+
+
+def golden(args):
+    bvhsim = os.path.abspath(args.bvhsim)
+    scene = args.scene
+    if not os.path.exists(scene) and os.path.exists(os.path.join(args.scenes_dir, scene)):
+        scene = os.path.join(args.scenes_dir, scene)
+    if args.update:
+        extra = args.args.split() if args.args else []
+    else:
+        with open(args.file) as f:
+            kept = json.load(f)
+        extra = kept.get("args", [])
+    got = golden_record(bvhsim, scene, args.config, extra)
+    if args.update:
+        tmp = args.file + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump({"format": "bvhsim-golden-1", "scene": args.scene, "args": extra, "statistics": got},
+                      f, indent=1, sort_keys=True)
+            f.write("\n")
+        os.replace(tmp, args.file)
+        print(f"check_unchanged: {args.file}: {len(got)} statistics of {args.scene} written")
+        return 0
+    want = kept["statistics"]
+    differences = [f"{args.scene}: {key}: {want.get(key)} -> {got.get(key)}"
+                   for key in sorted(set(want) | set(got)) if want.get(key) != got.get(key)]
+    for line in differences[: args.max_lines]:
+        print(line)
+    if args.expect_difference:
+        # The test that the check can fail: a changed configuration must be seen.
+        print(f"check_unchanged: {args.scene}: {len(differences)} statistics differ, as expected"
+              if differences else f"check_unchanged: {args.scene}: no statistic moved, though one should have")
+        return 0 if differences else 1
+    if differences:
+        print(f"check_unchanged: {len(differences)} of {len(want)} golden statistics of {args.scene} differ "
+              f"(a change that moves them updates {os.path.relpath(args.file, REPO)} with --update "
+              "and says why in its commit message)")
+        return 1
+    print(f"check_unchanged: {args.scene}: all {len(want)} golden statistics equal")
+    return 0
 
 
 def record(args):
@@ -202,8 +282,19 @@ def main():
     cmp.add_argument("--max-lines", type=int, default=200)
     cmp.add_argument("--common", action="store_true",
                      help="compare only the scenes both records hold (a quick record made with --only)")
+    gold = sub.add_parser("golden", help="the detailed level of SCENE against the golden FILE (or --update it)")
+    gold.add_argument("bvhsim")
+    gold.add_argument("scene")
+    gold.add_argument("file")
+    gold.add_argument("--update", action="store_true", help="write FILE from this run")
+    gold.add_argument("--config", help="a configuration file for the run (a test that must see a difference)")
+    gold.add_argument("--args", help="with --update: more bvhsim options, kept in FILE (e.g. '--no-traversal')")
+    gold.add_argument("--scenes-dir", default=DEFAULT_SCENES_DIR)
+    gold.add_argument("--max-lines", type=int, default=40)
+    gold.add_argument("--expect-difference", action="store_true",
+                      help="succeed only if some statistic differs (with --config: the check can fail)")
     args = parser.parse_args()
-    return record(args) if args.command == "record" else compare(args)
+    return {"record": record, "compare": compare, "golden": golden}[args.command](args)
 
 
 if __name__ == "__main__":

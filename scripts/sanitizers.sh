@@ -41,6 +41,8 @@ export SC_COPYRIGHT_MESSAGE=DISABLE
 # (every shared scene on the platform, the subtree builder's P x T x B matrix,
 # every S x R instantiation, every generated class) repeat the unit paths on
 # more geometry and would take most of CI's 30 minutes under ASan on 2 cores.
+# GoldenStatistics.* and determinism.* run the bvhsim command on whole scenes
+# (the Release stage runs them; under ASan they would take minutes each).
 # cli.summary_despite_failed_output and cli.both_levels_killed throw after a
 # simulation has run (an output that fails late; the detailed level's child
 # killed, which ends the run through the command's Stop exception), and ASan's
@@ -48,4 +50,4 @@ export SC_COPYRIGHT_MESSAGE=DISABLE
 # stack-buffer-underflow or -overflow in __asan_handle_no_return /
 # sigaltstack; the Release stage runs both tests).
 ctest --test-dir build-asan -j"$(nproc)" --output-on-failure --timeout 900 \
-  -E '^external\.find_package$|^(Shared|Scenes|Levels|Generated)/|^SameTreeAsReference\.|^cli\.(summary_despite_failed_output|both_levels_killed)$'
+  -E '^external\.find_package$|^GoldenStatistics\.|^determinism\.|^(Shared|Scenes|Levels|Generated)/|^SameTreeAsReference\.|^cli\.(summary_despite_failed_output|both_levels_killed)$'

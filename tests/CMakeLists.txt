@@ -37,6 +37,7 @@ if(BVHSIM_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 add_subdirectory(scripts)
+add_subdirectory(determinism)
 
 # The builder as a package: another CMake project finds, links and runs it.
 add_test(NAME external.find_package

@@ -119,6 +119,8 @@ public:
     bool busy() const { return m_busy; }
     std::string state() const;  // what each part waits for, for a stuck simulation
     void set_activity_sink(sim::ActivitySink* s);
+    // A progress display's counters (sim/run_progress.h), stored by the tree writer.
+    void set_progress(sim::RunProgress* p) { m_writer->set_progress(p); }
 
     const HwConfig& config() const { return m_cfg; }
     const std::vector<std::string>& left_out() const { return m_left_out; }

@@ -77,11 +77,16 @@ void DramTreeWriter::flush(Combiner& c) {
         m_in_flight.erase(m_in_flight.begin());
     }
     const sc_core::sc_time done = mem.write(c.addr, c.data.data(), c.size, sc_core::SC_ZERO_TIME);
+    if (mem.last_access_yielded()) m_waited = true;  // a time-ordered channel: inputs may have come meanwhile
     const uint64_t done_cycle = m_clk.now() + (done.value() + m_clk.period().value() - 1) / m_clk.period().value();
     m_in_flight.insert(std::upper_bound(m_in_flight.begin(), m_in_flight.end(), done_cycle), done_cycle);
     m_last_done = std::max<uint64_t>(m_last_done, done_cycle);
     m_stats.bytes += c.size;
     ++m_stats.bursts;
+    if (m_progress) {
+        sim::RunProgress::store(m_progress->cycle, m_clk.now());
+        sim::RunProgress::store(m_progress->ids, m_stats.ids);
+    }
     c.size = 0;
 }
 

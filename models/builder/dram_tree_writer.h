@@ -9,6 +9,7 @@
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
 #include "sim/fifo_inputs.h"
+#include "sim/run_progress.h"
 #include "subtree/tokens.h"
 
 #include <systemc>
@@ -42,6 +43,8 @@ public:
     const sc_core::sc_event& done_event() const { return m_done_event; }
     const Stats& stats() const { return m_stats; }
     uint64_t base() const { return m_base; }
+    // Where to store the cycle and the IDs written at each write, for a progress display.
+    void set_progress(sim::RunProgress* p) { m_progress = p; }
 
 private:
     struct Source {                    // one subtree builder's current subtree
@@ -95,7 +98,8 @@ private:
     unsigned m_held = 0;  // tokens held there
     bool m_upper_ended = false;
     uint64_t m_subtrees_expected = 0;  // from the upper builder's end record
-    bool m_waited = false;             // a write waited for the buffer in this pass
+    sim::RunProgress* m_progress = nullptr;
+    bool m_waited = false;  // a write waited for the buffer in this pass
     bool m_done = false, m_pending = false;
     sc_core::sc_event m_done_event, m_start_event;
     uint64_t m_build_ids = 0, m_build_subtrees = 0;

@@ -16,8 +16,11 @@ HwBuilder::HwBuilder(const sc_core::sc_module_name& name, const HwConfig& cfg, u
     // The tree goes above the partition area of its channel.
     m_tree_base = mem::TreeLayout::align(share * c.prim_record_bytes);
     m_initiators = bvh::hw::initiator_names(c);
+    // The detailed level serves DRAM in simulated-time order (memory/time_order.h).
+    if (c.subtree.fidelity == Fidelity::detailed) m_time_order = std::make_unique<mem::TimeOrder>("time_order");
     for (unsigned ch = 0; ch < c.channels(); ++ch) {
         m_channels.push_back(std::make_unique<mem::DramChannel>(("dram_" + std::to_string(ch)).c_str(), ch, c.dram));
+        m_channels.back()->set_time_order(m_time_order.get());
         if (ch == c.tree_channel) m_channels.back()->set_footprint_limit(m_tree_base);
     }
     for (unsigned ch = 0; ch < c.channels(); ++ch) m_builder.mem[ch].bind(m_channels[ch]->target_socket);

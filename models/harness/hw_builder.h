@@ -62,6 +62,7 @@ private:
     const uint32_t m_prims;
     uint64_t m_tree_base = 0, m_scene_bytes = 0;
     std::vector<std::string> m_initiators;
+    std::unique_ptr<mem::TimeOrder> m_time_order;  // the detailed level's (before the channels: they point to it)
     std::vector<std::unique_ptr<mem::DramChannel>> m_channels;
 };
 

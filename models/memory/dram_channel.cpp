@@ -107,9 +107,36 @@ void DramChannel::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_tim
         ++m_stats.errors;
         return;
     }
-    copy(gp);
     unsigned who = 0;
     if (auto* tag = gp.get_extension<InitiatorTag>()) who = tag->id;
+    if (!m_order) return serve(gp, delay, who);
+    // Time order: first the request's own time, then the end of that time step.
+    if (sc_core::sc_get_current_process_handle().proc_kind() != sc_core::SC_THREAD_PROC_)
+        SC_REPORT_ERROR("bvh/dram",
+                        (std::string(name()) + ": a time-ordered channel takes timed requests from SC_THREADs only "
+                                               "(the caller must wait for its request's turn)")
+                            .c_str());
+    if (delay > sc_core::SC_ZERO_TIME) {
+        sc_core::wait(delay);
+        delay = sc_core::SC_ZERO_TIME;
+    }
+    m_queue.push_back(Queued{who, &gp, &delay});
+    if (m_queue.size() == 1) m_order->request(*this);
+    sc_core::wait(m_served);
+}
+
+void DramChannel::serve_queue() {
+    // The tie rule: initiator id, then (stable) the initiator's own issue order.
+    std::stable_sort(m_queue.begin(), m_queue.end(), [](const Queued& a, const Queued& b) { return a.who < b.who; });
+    for (const Queued& q : m_queue) serve(*q.gp, *q.delay, q.who);
+    m_queue.clear();
+    m_served.notify();
+}
+
+void DramChannel::serve(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay, unsigned who) {
+    const bool write = gp.is_write();
+    const uint64_t bytes = gp.get_data_length();
+    copy(gp);
     // Timing, in cycles of the channel's clock, from the model.
     const sc_core::sc_time at = sc_core::sc_time_stamp() + delay;
     const uint64_t request = (at.value() + m_period.value() - 1) / m_period.value();

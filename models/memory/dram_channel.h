@@ -1,5 +1,10 @@
-// One DRAM channel as a TLM-2.0 LT target (DESIGN.md "Memory"): b_transport adds
-// the channel's timing to the annotated delay without waiting. The timing is a
+// One DRAM channel as a TLM-2.0 LT target (DESIGN.md "Memory"). Without a
+// TimeOrder (the transaction level) b_transport serves a request when it
+// arrives and adds the channel's timing to the annotated delay without
+// waiting: requests are served in arrival order. With one (the detailed level,
+// memory/time_order.h) the calling thread waits until the request's time and
+// the end of that time step, and the step's requests are served in a fixed
+// order, so the result does not depend on process order or run-ahead. The timing is a
 // model chosen by DramTiming::model (memory/channel_timing.h: the DDR controller
 // or the simple fixed-latency bus); in both the data bus carries one transfer
 // at a time, so no window exceeds the peak bandwidth. transport_dbg moves data
@@ -12,6 +17,7 @@
 #include "memory/backing_store.h"
 #include "memory/channel_timing.h"
 #include "memory/dram_timing.h"
+#include "memory/time_order.h"
 #include "memory/transaction_record.h"
 
 #include <tlm_utils/multi_passthrough_target_socket.h>
@@ -48,6 +54,11 @@ public:
     DramChannel(const sc_core::sc_module_name& name, unsigned index, const DramTiming& timing);
 
     void set_sink(TransactionSink* sink) { m_sink = sink; }
+    // Serve timed requests in simulated-time order through `order` (shared by
+    // all channels of the simulation; before the simulation starts). Every
+    // initiator must then call from an SC_THREAD.
+    void set_time_order(TimeOrder* order) { m_order = order; }
+    bool time_ordered() const { return m_order != nullptr; }
     const Stats& stats() const { return m_stats; }
     // The command counts as of the current simulation time: refreshes due by
     // now are counted even if no request has come since (the model issues them lazily).
@@ -67,7 +78,12 @@ public:
     void backdoor_read(uint64_t addr, void* data, uint64_t bytes, uint8_t* side = nullptr);
 
 private:
+    friend class TimeOrder;
     void b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+    // Times, copies and counts one valid request (either order).
+    void serve(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay, unsigned who);
+    // Time order: this time step's queue, sorted (the tie rule), then its threads released.
+    void serve_queue();
     unsigned int transport_dbg(int, tlm::tlm_generic_payload& gp);
     bool get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi&) { return false; }
     bool in_range(const tlm::tlm_generic_payload& gp) const;
@@ -81,6 +97,14 @@ private:
     BackingStore m_store;
     BackingStore m_side;  // side-band bits: byte a / 8 of this store holds those of data bytes a..a+7
     TransactionSink* m_sink = nullptr;
+    TimeOrder* m_order = nullptr;
+    struct Queued {
+        unsigned who;
+        tlm::tlm_generic_payload* gp;
+        sc_core::sc_time* delay;  // the waiting b_transport's own
+    };
+    std::vector<Queued> m_queue;  // this round's requests, in arrival order
+    sc_core::sc_event m_served;   // this round's requests are served
     uint64_t m_high_water = 0;
     uint64_t m_limit = ~uint64_t(0), m_high_water_below = 0;
     Stats m_stats;

@@ -37,7 +37,9 @@ sc_core::sc_time MemPort::access(tlm::tlm_command cmd, uint64_t addr, void* data
     prepare(cmd, addr, data, bytes);
     m_side->bytes = side;
     sc_core::sc_time delay = offset;
+    const sc_dt::uint64 deltas = sc_core::sc_delta_count();
     socket->b_transport(m_gp, delay);
+    m_yielded = sc_core::sc_delta_count() != deltas;
     if (!m_gp.is_response_ok())
         SC_REPORT_ERROR("bvh/memory",
                         (std::string(name()) + ": " + (cmd == tlm::TLM_READ_COMMAND ? "read" : "write") + " of " +

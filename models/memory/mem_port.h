@@ -36,6 +36,10 @@ public:
     void set_base(uint64_t base) { m_base = base; }
     uint64_t base() const { return m_base; }
 
+    // Whether the last timed access let other processes run (a time-ordered
+    // channel waits for its turn): a unit that polls its inputs looks again.
+    bool last_access_yielded() const { return m_yielded; }
+
     uint64_t bytes_read() const { return m_read; }
     uint64_t bytes_written() const { return m_written; }
 
@@ -48,6 +52,7 @@ private:
     tlm::tlm_generic_payload m_gp;
     Sideband* m_side;  // owned by m_gp
     uint64_t m_read = 0, m_written = 0, m_base = 0;
+    bool m_yielded = false;
 };
 
 }  // namespace bvh::mem

@@ -27,7 +27,7 @@ void Progress::phase(const std::string& name, const std::string& level) {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_phase = name;
     m_level = level;
-    m_detail.clear();
+    m_detail = m_follow ? m_follow() : std::string();
     m_detail_shown = false;
     draw_locked();  // at once, so even a short phase is named
 }
@@ -43,6 +43,11 @@ void Progress::detail(const std::string& text) {
     }
 }
 
+void Progress::follow(std::function<std::string()> detail) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_follow = std::move(detail);
+}
+
 void Progress::clear() {
     std::lock_guard<std::mutex> lock(m_mutex);
     clear_locked();
@@ -52,6 +57,7 @@ void Progress::tick() {
     std::unique_lock<std::mutex> lock(m_mutex);
     while (!m_stopped) {
         m_wake.wait_for(lock, kRedraw);
+        if (m_follow) m_detail = m_follow();
         draw_locked();
     }
 }

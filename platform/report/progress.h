@@ -4,11 +4,15 @@
 // time, so it keeps moving while a phase is one long call (the scene load, the
 // sweep build). It appears only once the run has taken `delay_seconds`, so
 // short runs print nothing; the command enables it on a terminal only.
+// During a simulation the detail comes from `follow`: a function the ticker
+// calls at each redraw, which reads counters the model stores
+// (sim/run_progress.h), so the display adds no process to the simulation.
 #pragma once
 
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -26,6 +30,10 @@ public:
     void phase(const std::string& name, const std::string& level = {});
     // What the current phase has done so far (simulated cycles, rays...).
     void detail(const std::string& text);
+    // The detail from now on, asked for at each redraw (on the ticker's thread:
+    // `detail` must only read what is safe to read from another thread); an
+    // empty function stops it.
+    void follow(std::function<std::string()> detail);
     // Clears the line, so other stderr output (a warning) starts on a clean line.
     void clear();
     void stop();  // ends the ticker and clears the line; nothing is drawn after
@@ -48,6 +56,7 @@ private:
     std::mutex m_mutex;
     std::condition_variable m_wake;
     std::string m_phase, m_level, m_detail;
+    std::function<std::string()> m_follow;
     std::size_t m_drawn = 0;  // characters on the line now
     bool m_stopped = false;
     bool m_detail_shown = false;  // this phase's detail was drawn

@@ -12,15 +12,16 @@ struct TraversalConfig {
     unsigned random_rays = 1024;       // rays between random points of the scene box
     unsigned check_every = 16;         // brute-force check of every N-th ray (1: all)
     uint64_t seed = 1;
-    // Cycles it may run ahead of simulation time (temporal decoupling).
-    // Assumption: 1, at both fidelity levels. The DRAM channels serve requests
-    // in arrival order (memory/ddr_controller.h), so a stub running ahead
-    // books the channel before the builder's requests of earlier cycles: with
-    // the builder's 128 it held the next frame's build up by 75 % (Soldier,
-    // frames 2 and 3: 305k cycles against 179k at 1; at 512, 1.1M), at 1 the
-    // build beside it is 1 % slower than alone and the levels agree within
-    // 0.1 %. Its reads are dependent (each waits for its data), so a sync per
-    // read costs little host time.
+    // Cycles it may run ahead of simulation time (temporal decoupling) while
+    // no build runs; during a build it syncs after every read
+    // (TraversalStub::set_build_running). Assumption: 1, at both fidelity
+    // levels. At the detailed level the channels serve in simulated-time order
+    // (memory/time_order.h) and the quantum changes only host time. At the
+    // transaction level they serve in arrival order, so reads booked ahead
+    // would hold the builder's requests of earlier cycles up: before the
+    // bound, the next frame's build beside a stub at 512 took 6.4x as long
+    // (Soldier, frames 2 and 3). Its reads are dependent (each waits for its
+    // data), so a sync per read costs little host time.
     unsigned quantum_cycles = 1;
 };
 

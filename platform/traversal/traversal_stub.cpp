@@ -34,8 +34,11 @@ void TraversalStub::fetch(uint64_t offset, void* data, uint32_t bytes) {
         m_quantum.set(mem.read(m_base + offset + done, out + done, n, m_quantum.get_local_time()));
         m_report.bytes_read += n;
         ++m_report.reads;
+        if (m_progress) sim::RunProgress::store(m_progress->tree_reads, m_report.reads);
         done += n;
-        if (m_quantum.need_sync()) m_quantum.sync();  // keep within a quantum of simulation time
+        // Keep within a quantum of simulation time, within one read while a build runs.
+        if (m_quantum.need_sync() || (m_build_running && m_quantum.get_local_time() > sc_core::SC_ZERO_TIME))
+            m_quantum.sync();
     }
 }
 

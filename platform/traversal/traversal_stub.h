@@ -12,6 +12,7 @@
 #include "memory/mem_port.h"
 #include "sim/clock_domain.h"
 #include "sim/quantum_keeper.h"
+#include "sim/run_progress.h"
 #include "traversal/ray_query.h"
 #include "traversal/traversal_config.h"
 
@@ -55,6 +56,15 @@ public:
     void expect_passes(unsigned passes) { m_expected = passes; }
     void enqueue(uint64_t tree_address, const std::vector<glm::vec3>* vertices, const std::vector<uint32_t>* indices);
     const std::vector<TraversalReport>& passes() const { return m_passes; }
+    // While a build runs (START to its interrupt), the stub syncs after every
+    // read, whatever its quantum: at the transaction level the channels serve
+    // in arrival order, so a read booked ahead of simulation time would hold
+    // the build's requests of earlier cycles up (the bound: at most one read
+    // ahead of simulation time). At the detailed level the channels are time
+    // ordered and this changes only host time.
+    void set_build_running(bool running) { m_build_running = running; }
+    // Where to store the reads so far, for a progress display.
+    void set_progress(sim::RunProgress* p) { m_progress = p; }
 
 private:
     void run();
@@ -84,6 +94,8 @@ private:
     TraversalReport m_report;
     bool m_finished = false;
     sc_core::sc_event m_done;
+    sim::RunProgress* m_progress = nullptr;
+    bool m_build_running = false;
 };
 
 }  // namespace bvh::vp

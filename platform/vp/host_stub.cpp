@@ -60,9 +60,13 @@ void HostStub::upload(const std::vector<core::PrimRef>& prims) {
         std::fill(burst.begin(), burst.end(), 0);
         for (std::size_t k = 0; k < n; ++k)
             mem::encode_prim(prims[i + k], burst.data() + k * rec, rec, side.data() + k * band);
-        // Posted writes: the host streams, it does not wait for each one.
+        // Posted writes: the host streams, it does not wait for each one. A
+        // time-ordered channel waits until the write's instant before it
+        // returns: the local time is kept as that instant, not as an offset.
+        const sc_core::sc_time issued = sc_core::sc_time_stamp() + m_quantum.get_local_time();
         mem.write(m_map.channel(2 * r) + at * rec, burst.data(), static_cast<uint32_t>(n * rec),
                   m_quantum.get_local_time(), band ? side.data() : nullptr);
+        m_quantum.set(issued - sc_core::sc_time_stamp());
         i += n;
         m_quantum.inc(m_clk.cycles((n * rec + m_cfg.dram.bytes_per_cycle - 1) / m_cfg.dram.bytes_per_cycle));
         if (m_quantum.need_sync()) m_quantum.sync();

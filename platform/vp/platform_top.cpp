@@ -4,6 +4,7 @@
 #include "memory/dram_channel.h"
 #include "memory/tree_layout.h"
 #include "report/progress.h"
+#include "sim/run_progress.h"
 #include "sim/simcontext.h"
 #include "vp/host_stub.h"
 #include "vp/memory_router.h"
@@ -27,6 +28,8 @@ namespace {
 struct Top : sc_core::sc_module {
     const hw::HwConfig cfg;
     MemoryMap map;
+    // The detailed level serves DRAM in simulated-time order (memory/time_order.h).
+    std::unique_ptr<mem::TimeOrder> time_order;
     std::vector<std::unique_ptr<mem::DramChannel>> channels;
     MemoryRouter router{"router"};
     hw::BuilderComponent builder;
@@ -66,8 +69,10 @@ struct Top : sc_core::sc_module {
           scene0(scene),
           prims0(prims) {
         const hw::HwConfig& e = builder.config();
+        if (e.subtree.fidelity == hw::Fidelity::detailed) time_order = std::make_unique<mem::TimeOrder>("time_order");
         for (unsigned ch = 0; ch < e.channels(); ++ch) {
             channels.push_back(std::make_unique<mem::DramChannel>(("dram_" + std::to_string(ch)).c_str(), ch, e.dram));
+            channels.back()->set_time_order(time_order.get());
             router.initiator_socket.bind(channels.back()->target_socket);
             router.map(map.channel(ch), e.dram.size_bytes, ch, channels.back()->name());
         }
@@ -93,6 +98,8 @@ struct Top : sc_core::sc_module {
                 return s.prims;
             };
         host.on_frame_start = [this](unsigned frame) {
+            progress_at_start(frame);
+            if (stub) stub->set_build_running(true);
             if (frame != 0) return;
             for (const auto& ch : channels) commands_at_start.push_back(ch->commands_now());
         };
@@ -102,47 +109,54 @@ struct Top : sc_core::sc_module {
         host.before_start = [this](unsigned frame) {
             while (stub && frame >= 2 && stub->passes().size() < frame - 1) sc_core::wait(stub->done_event());
         };
-        SC_HAS_PROCESS(Top);
-        SC_THREAD(report_progress);
     }
     // The progress line (when asked): the phase (upload, build of frame k,
-    // traversal) and, in the build, its own cycles (from START) and the share
-    // of the tree written. The upload is named before the simulation starts and
-    // the traversal when the first interrupt comes; the build is polled.
+    // traversal), named by the host's own steps, and, in the build, its cycles
+    // (from START) and the share of the tree written, read by the display's
+    // own thread from counters the model stores (sim/run_progress.h). No
+    // process of the simulation draws it, so it changes no result.
     report::Progress* progress = nullptr;
+    sim::RunProgress run_progress;
     std::string level;
     uint64_t total_prims = 0;
     unsigned frame_count = 1;
-    void report_progress() {
+    std::string of_frame(unsigned frame) const {
+        return frame_count > 1 ? " of frame " + std::to_string(frame + 1) : std::string();
+    }
+    void follow_progress() {
         if (!progress) return;
-        bool building = false;
-        while (!host.finished() || (stub && built && !stub->finished())) {
-            // Nothing else pending: the run is over or stuck, and this thread must
-            // not keep a stuck simulation alive (the caller reports it).
-            if (!sc_core::sc_pending_activity_at_future_time() && !sc_core::sc_pending_activity_at_current_time())
-                break;
-            // 5000 cycles: a build of a few thousand primitives is still seen.
-            sc_core::wait(builder.clock().cycles(5000));
-            const unsigned frame = static_cast<unsigned>(host.frames().size()) + 1;
-            const std::string of = frame_count > 1 ? " of frame " + std::to_string(frame) : std::string();
-            if (builder.busy() != building) {
-                building = builder.busy();
-                if (building)
-                    progress->phase("build" + of, level);
-                else if (!host.finished())
-                    progress->phase("upload" + of, level);
-            }
+        builder.set_progress(&run_progress);
+        if (stub) stub->set_progress(&run_progress);
+        progress->follow([this] {
+            using P = sim::RunProgress;
             std::string d;
-            if (building) {
-                const uint64_t ids = builder.writer().stats().ids;
-                d = "cycle " + std::to_string(builder.clock().now() - builder.started_at_cycle()) + " of the build, " +
+            if (run_progress.building.load(std::memory_order_relaxed)) {
+                const uint64_t ids = P::load(run_progress.ids), at = P::load(run_progress.cycle),
+                               from = P::load(run_progress.build_start);
+                d = "cycle " + std::to_string(at > from ? at - from : 0) + " of the build, " +
                     std::to_string(total_prims ? 100 * (ids % (total_prims + 1)) / total_prims : 0) +
                     " % of the tree written";
             }
-            if (stub && built && !stub->finished())
-                d += (d.empty() ? "" : "; traversal ") + std::to_string(stub->report().reads) + " tree reads";
-            progress->detail(d);
-        }
+            if (run_progress.traversing.load(std::memory_order_relaxed))
+                d += (d.empty() ? "" : "; traversal ") + std::to_string(P::load(run_progress.tree_reads)) +
+                     " tree reads";
+            return d;
+        });
+    }
+    void progress_at_start(unsigned frame) {
+        if (!progress) return;
+        sim::RunProgress::store(run_progress.build_start, builder.clock().now());
+        run_progress.building.store(true, std::memory_order_relaxed);
+        progress->phase("build" + of_frame(frame), level);
+    }
+    void progress_at_done(unsigned frame) {
+        if (!progress) return;
+        run_progress.building.store(false, std::memory_order_relaxed);
+        if (stub) run_progress.traversing.store(true, std::memory_order_relaxed);
+        if (frame + 1 < frame_count)
+            progress->phase("upload" + of_frame(frame + 1), level);
+        else if (stub)
+            progress->phase("traversal", level);
     }
     // The geometry frame k was built from.
     const Slot* slot(unsigned frame) const { return source.scene ? &slots[frame % 3] : nullptr; }
@@ -189,8 +203,9 @@ struct Top : sc_core::sc_module {
             built_at = std::chrono::steady_clock::now();
             if (between) between(*channels[e.tree_channel], host.tree_offset(0));
         }
+        progress_at_done(frame);
         if (stub) {
-            if (progress && frame_count == 1) progress->phase("traversal", level);
+            stub->set_build_running(false);
             const scenes::Scene& g = slot(frame) ? slot(frame)->scene : scene0;
             stub->enqueue(tree, &g.vertices, &g.indices);
         }
@@ -253,6 +268,14 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         top.frame_count = frames;
         if (progress) progress->phase(frames > 1 ? "upload of frame 1" : "upload", top.level);
         top.total_prims = prims.size();
+        top.follow_progress();
+        // The display must stop reading `top` before it goes, also on an error.
+        struct Unfollow {
+            report::Progress* p;
+            ~Unfollow() {
+                if (p) p->follow({});
+            }
+        } unfollow{progress};
         top.t0 = t0;
         // The trees (two buffers) must fit their channel beside the scene.
         const uint64_t two_trees = top.host.tree_offset(1) + mem::TreeLayout::bytes(prims.size());

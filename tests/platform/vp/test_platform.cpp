@@ -189,35 +189,39 @@ TEST(Platform, LaterFramesDoNotOverwriteTheTreeBeingTraversed) {
     }
 }
 
-// The traversal stub keeps its own quantum (1 by default): a stub running
-// ahead would book the DRAM before the builder's requests of earlier cycles.
-// The build beside the traversal (frame 2) is then a few percent slower than
-// alone (frame 1), not held up for the stub, and at the detailed level the
-// builder's quantum does not enter at all.
-TEST(Platform, TheBuildBesideTheTraversalDoesNotDependOnTheBuildersQuantum) {
+// The build beside the traversal (frame 2) is a few percent slower than alone
+// (frame 1): it shares the DRAM. At the detailed level the channels serve in
+// simulated-time order (memory/time_order.h), so neither the builder's quantum
+// nor the stub's changes a cycle of it. At the transaction level they serve in
+// arrival order, and a stub running ahead would book the channel before the
+// builder's requests of earlier cycles; while a build runs the stub syncs
+// after every read, so its own quantum changes that build by little.
+TEST(Platform, TheBuildBesideTheTraversalDoesNotDependOnAQuantum) {
     const std::string lego = std::string(BVHSIM_SHARED_SCENES) + "/legocar_tinybvh.glb";
     const scenes::Scene s = fs::exists(lego) ? scenes::load_gltf(lego) : scenes::load_scene("default");
-    const auto tc = rays(32, 1024, 1);
     vp::FrameSource source;
     source.count = 2;
-    std::vector<uint64_t> detailed;
-    for (unsigned q : {128u, 512u}) {
+    const auto beside = [&](hw::Fidelity level, unsigned builder_quantum, unsigned stub_quantum) {
+        vp::TraversalConfig tc = rays(32, 1024, 1);
+        tc.quantum_cycles = stub_quantum;
         hw::HwConfig cfg;
-        cfg.subtree.fidelity = hw::Fidelity::detailed;
-        cfg.quantum_cycles = q;
+        cfg.subtree.fidelity = level;
+        cfg.quantum_cycles = builder_quantum;
         const vp::PlatformResult r = vp::run_platform(s, cfg, &tc, nullptr, nullptr, {}, source);
-        ASSERT_EQ(r.frame_cycles.size(), 2u);
-        EXPECT_GT(r.frame_cycles[1], r.frame_cycles[0]) << q;  // it shares the DRAM
-        EXPECT_LT(r.frame_cycles[1], r.frame_cycles[0] * 11 / 10) << q;
-        detailed.push_back(r.frame_cycles[1]);
-    }
-    EXPECT_EQ(detailed[0], detailed[1]);
-    vp::TraversalConfig ahead = tc;
-    ahead.quantum_cycles = 512;  // what the platform used to give it: the build held up
-    hw::HwConfig cfg;
-    cfg.subtree.fidelity = hw::Fidelity::detailed;
-    const vp::PlatformResult r = vp::run_platform(s, cfg, &ahead, nullptr, nullptr, {}, source);
-    EXPECT_GT(r.frame_cycles[1], detailed[0]);
+        EXPECT_EQ(r.frame_cycles.size(), 2u);
+        return r.frame_cycles;
+    };
+    const std::vector<uint64_t> detailed = beside(hw::Fidelity::detailed, 128, 1);
+    ASSERT_EQ(detailed.size(), 2u);
+    EXPECT_GT(detailed[1], detailed[0]);  // it shares the DRAM
+    EXPECT_LT(detailed[1], detailed[0] * 11 / 10);
+    EXPECT_EQ(beside(hw::Fidelity::detailed, 1, 1), detailed);
+    EXPECT_EQ(beside(hw::Fidelity::detailed, 1024, 512), detailed);
+    const std::vector<uint64_t> tl = beside(hw::Fidelity::transaction, 128, 1);
+    const std::vector<uint64_t> tl_ahead = beside(hw::Fidelity::transaction, 128, 512);
+    ASSERT_EQ(tl_ahead.size(), 2u);
+    EXPECT_LT(std::abs(double(tl_ahead[1]) - double(tl[1])), 0.01 * double(tl[1]));
+    EXPECT_LT(std::abs(double(tl[1]) - double(detailed[1])), 0.02 * double(detailed[1]));
 }
 
 // The software walk (used for the refitted trees the platform never builds)

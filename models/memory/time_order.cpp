@@ -1,0 +1,39 @@
+#include "memory/time_order.h"
+
+#include "memory/dram_channel.h"
+
+#include <algorithm>
+
+namespace bvh::mem {
+
+TimeOrder::TimeOrder(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {
+    SC_HAS_PROCESS(TimeOrder);
+    SC_METHOD(step);
+    sensitive << m_requested;
+    dont_initialize();
+}
+
+void TimeOrder::request(DramChannel& channel) {
+    m_waiting.push_back(&channel);
+    if (!m_armed) {
+        m_armed = true;
+        m_requested.notify(sc_core::SC_ZERO_TIME);
+    }
+}
+
+void TimeOrder::step() {
+    // A process still to run at this instant may issue a request for it:
+    // look again after the next delta cycle.
+    if (sc_core::sc_pending_activity_at_current_time()) {
+        next_trigger(sc_core::SC_ZERO_TIME);
+        return;
+    }
+    m_armed = false;
+    std::vector<DramChannel*> round;
+    round.swap(m_waiting);
+    std::sort(round.begin(), round.end(),
+              [](const DramChannel* a, const DramChannel* b) { return a->index() < b->index(); });
+    for (DramChannel* c : round) c->serve_queue();
+}
+
+}  // namespace bvh::mem

@@ -1,6 +1,7 @@
 #include "scenes/printable_text.h"
 
 #include <cstdint>
+#include <string>
 
 namespace bvh::scenes {
 
@@ -39,7 +40,12 @@ std::size_t utf8_length(std::string_view text, std::size_t i, uint32_t& code) {
 
 }  // namespace
 
-std::string printable(std::string_view text) {
+std::string printable(std::string_view text, std::size_t max_bytes) {
+    if (text.size() > max_bytes) {
+        std::size_t cut = max_bytes;  // not inside a UTF-8 sequence
+        for (int k = 0; k < 3 && cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80; ++k) --cut;
+        return printable(text.substr(0, cut), max_bytes) + "... (" + std::to_string(text.size()) + " bytes in all)";
+    }
     std::string out;
     out.reserve(text.size());
     for (std::size_t i = 0; i < text.size();) {

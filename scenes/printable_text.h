@@ -1,5 +1,6 @@
-// Text taken from a scene file (node names, URIs, extension names, the glTF
-// parser's messages) made safe to print on one terminal line.
+// Text taken from a scene or configuration file or from the command line
+// (node names, URIs, extension names, the glTF parser's messages, keys,
+// animation names) made safe, and short enough, to print on one terminal line.
 #pragma once
 
 #include <string>
@@ -12,6 +13,9 @@ namespace bvh::scenes {
 // U+0080..U+009F (8-bit CSI and friends) and bytes that are not valid UTF-8
 // (as \xNN). A backslash itself becomes "\\" so the escaping cannot be forged.
 // Valid UTF-8 outside the controls is kept, so non-English names stay readable.
-std::string printable(std::string_view text);
+// A text longer than `max_bytes` is cut there (at a character boundary) and
+// ends in "... (N bytes in all)": a message never carries a whole 1 MB name.
+constexpr std::size_t kPrintableBytes = 200;
+std::string printable(std::string_view text, std::size_t max_bytes = kPrintableBytes);
 
 }  // namespace bvh::scenes

@@ -1565,6 +1565,21 @@ TEST(Printable, EscapesControlsKeepsUtf8) {
     EXPECT_EQ(printable("\xed\xa0\x80"), R"(\xed\xa0\x80)");  // a surrogate
 }
 
+// A long text is cut (issue 21 item 16: a 1 MB key, a 100,000-character
+// animation name were printed whole), at a character boundary, and says how long it was.
+TEST(Printable, ShortensALongText) {
+    using bvh::scenes::printable;
+    const std::string a(1000000, 'a');
+    EXPECT_EQ(printable(a), std::string(bvh::scenes::kPrintableBytes, 'a') + "... (1000000 bytes in all)");
+    EXPECT_EQ(printable(std::string(bvh::scenes::kPrintableBytes, 'b')),
+              std::string(bvh::scenes::kPrintableBytes, 'b'));
+    // Cut first, then escaped: the escapes of the kept part are whole.
+    EXPECT_EQ(printable("ab\ncd\x1b", 4), R"(ab\nc... (6 bytes in all))");
+    EXPECT_EQ(printable("\n\n\n", 2), R"(\n\n... (3 bytes in all))");
+    // A multi-byte character across the cut is left out whole, not split into \xNN.
+    EXPECT_EQ(printable("ab\xe2\x82\xac", 3), "ab... (5 bytes in all)");
+}
+
 TEST_F(Hostile, ThousandsOfSkippedPrimitivesGiveOneWarningPerKind) {
     // 20,000 point primitives printed 20,000 warning lines.
     GltfBuilder b = one_triangle();

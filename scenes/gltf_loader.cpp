@@ -29,6 +29,7 @@
 #include <new>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace bvh::scenes {
@@ -74,6 +75,18 @@ std::string urldecode(const std::string& s) {
         }
     }
     return out;
+}
+
+// What a path that is not a regular file is, for a message.
+const char* file_kind(fs::file_type t) {
+    switch (t) {
+        case fs::file_type::directory: return "a directory";
+        case fs::file_type::fifo: return "a FIFO";
+        case fs::file_type::character:
+        case fs::file_type::block: return "a device";
+        case fs::file_type::socket: return "a socket";
+        default: return "of an unknown type";
+    }
 }
 
 // Whole file into `out` (sized read: istreambuf_iterator is slow on big files).
@@ -146,30 +159,6 @@ std::size_t base64_size(const std::string& text) {
         if (std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/') ++chars;
     }
     return chars * 6 / 8;
-}
-
-// The nesting of arrays and objects at which JSON text first goes deeper than
-// `limit` (strings skipped), or 0 if it never does: one linear pass without
-// recursion, before any parser runs.
-std::size_t json_depth_over(const char* text, std::size_t size, std::size_t limit) {
-    std::size_t depth = 0;
-    bool in_string = false;
-    for (std::size_t i = 0; i < size; ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (c == '\\')
-                ++i;
-            else if (c == '"')
-                in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > limit) return depth;
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
-        }
-    }
-    return 0;
 }
 
 // ---------------------------------------------------------------------------
@@ -287,6 +276,19 @@ PreScan prescan(const RawInput& in, const std::optional<fs::path>& base_dir) {
             require_number_array(n, "scale", 3, where);
         }
     }
+    // tinygltf refuses a skin without a joints array of integers, but says
+    // nothing ("malformed glTF: " and an empty reason): named here.
+    if (const json* skins = array_member(root, "skins")) {
+        for (std::size_t i = 0; i < skins->size(); ++i) {
+            const json& sk = (*skins)[i];
+            const std::string where = "skins[" + std::to_string(i) + "]";
+            if (!sk.is_object()) fail(where + " is not an object");
+            if (!sk.contains("joints")) fail(where + ".joints is missing (a skin lists its joint nodes)");
+            require_index_array(sk, "joints", where);
+            require_index(sk, "skeleton", where);
+            require_index(sk, "inverseBindMatrices", where);
+        }
+    }
     if (const json* meshes = array_member(root, "meshes")) {
         for (std::size_t i = 0; i < meshes->size(); ++i) {
             const json& m = (*meshes)[i];
@@ -320,6 +322,10 @@ PreScan prescan(const RawInput& in, const std::optional<fs::path>& base_dir) {
             auto bl = b.find("byteLength");
             if (bl == b.end() || !is_index(*bl)) fail(where + ": byteLength is missing or not a non-negative integer");
             const auto byte_length = bl->get<uint64_t>();
+            // glTF: byteLength >= 1. tinygltf reads an empty buffer with .at(0)
+            // (a GLB's failed with vector::_M_range_check, a .gltf's said its
+            // external file "is empty").
+            if (byte_length == 0) fail(where + ": byteLength is 0 (glTF requires at least 1 byte)");
             auto uri_it = b.find("uri");
             if (uri_it == b.end()) {
                 if (!in.binary) fail(where + " has no uri");
@@ -1109,7 +1115,13 @@ Scene load_impl(const unsigned char* data, std::size_t size, const std::string& 
             loader.LoadASCIIFromString(&model, &err, &warn, in.json_text, static_cast<unsigned int>(in.json_size), dir);
     }
     // tinygltf's warnings are only about images it did not load: by design.
-    if (!ok) fail(ctx.read_error.empty() ? "malformed glTF: " + printable(trim(err)) : ctx.read_error);
+    if (!ok) {
+        if (!ctx.read_error.empty()) fail(ctx.read_error);
+        // tinygltf fails some checks without a word (a field of the wrong type
+        // it was not asked to report): never an empty reason.
+        fail("malformed glTF: " +
+             (trim(err).empty() ? std::string("tinygltf refused it without giving a reason") : printable(trim(err))));
+    }
 
     // tinygltf drops primitives it cannot parse: that would shift the numbering.
     if (model.meshes.size() != ps.primitives_per_mesh.size()) fail("malformed glTF: meshes could not be parsed");
@@ -1143,6 +1155,11 @@ auto naming_failures(const std::string& source, Load&& load) {
         throw SceneError(source + ": " + p.what);
     } catch (const std::bad_alloc&) {
         throw SceneError(source + ": out of memory while loading");
+    } catch (const std::out_of_range& e) {
+        // A container's range check in tinygltf on data the pre-scan did not
+        // foresee: the file is bad input (exit 2, by name), not a failed build.
+        throw SceneError(source + ": malformed glTF: an index out of range while parsing (" + printable(e.what()) +
+                         ")");
     }
 }
 
@@ -1150,8 +1167,14 @@ auto naming_failures(const std::string& source, Load&& load) {
 Scene load_file(const std::string& path, std::vector<std::string>* warnings, const LoadOptions& options,
                 gltf::LoadedModel* keep) {
     std::error_code ec;
-    if (!fs::exists(path, ec)) fail("file not found");
-    if (fs::is_directory(path, ec)) fail("is a directory, not a glTF file");
+    const fs::file_type type = fs::status(path, ec).type();
+    if (type == fs::file_type::not_found) fail("file not found");
+    if (type == fs::file_type::directory) fail("is a directory, not a glTF file");
+    // A FIFO would block the read until someone writes it, a device such as
+    // /dev/zero never ends: only regular files are scenes.
+    if (type == fs::file_type::none) fail("cannot read the file (" + ec.message() + ")");
+    if (type != fs::file_type::regular)
+        fail(std::string("is ") + file_kind(type) + ", not a glTF file: scenes are read from regular files only");
     std::vector<unsigned char> bytes;
     if (!read_file(path, bytes)) fail("cannot read the file");
     const fs::path dir = fs::absolute(fs::path(path)).lexically_normal().parent_path();
@@ -1159,6 +1182,27 @@ Scene load_file(const std::string& path, std::vector<std::string>* warnings, con
 }
 
 }  // namespace
+
+std::size_t json_depth_over(const char* text, std::size_t size, std::size_t limit) {
+    std::size_t depth = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < size; ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > limit) return depth;
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return 0;
+}
 
 Scene load_gltf(const std::string& path, std::vector<std::string>* warnings, const LoadOptions& options) {
     return naming_failures(path, [&] { return load_file(path, warnings, options, nullptr); });

@@ -71,6 +71,12 @@ namespace bvh::scenes {
 // ample room for both and stays far below any stack (also under ASan).
 constexpr std::size_t kMaxJsonDepth = 128;
 
+// The nesting of arrays and objects at which JSON text first goes deeper than
+// `limit` (strings skipped), or 0 if it never does: one linear pass without
+// recursion, before any parser runs. The configuration reader bounds its
+// documents with it too.
+std::size_t json_depth_over(const char* text, std::size_t size, std::size_t limit);
+
 // Most triangles a file may expand to. Assumption (the paper states no scene
 // limit): what the standard instantiation's DRAM holds (R = 2 pairs, §4;
 // 1.5 GiB per channel, dram_timing.h; 24-byte records, prim_record.h). The

@@ -26,6 +26,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -71,6 +72,7 @@ class GltfBuilder {
 public:
     json doc;
     std::vector<unsigned char> bin;
+    std::optional<std::size_t> byte_length;  // buffers[0].byteLength when it must not be the data's size
 
     GltfBuilder() {
         doc = {{"asset", {{"version", "2.0"}}}, {"buffers", json::array()}, {"bufferViews", json::array()},
@@ -126,10 +128,10 @@ public:
     fs::path write_gltf(const fs::path& dir, const std::string& name, const std::string& bin_name = "") {
         json d = doc;
         if (bin_name.empty()) {
-            d["buffers"] = json::array(
-                {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+            d["buffers"] = json::array({{{"byteLength", byte_length.value_or(bin.size())},
+                                         {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
         } else {
-            d["buffers"] = json::array({{{"byteLength", bin.size()}, {"uri", bin_name}}});
+            d["buffers"] = json::array({{{"byteLength", byte_length.value_or(bin.size())}, {"uri", bin_name}}});
             write_file(dir / bin_name, bin);
         }
         const fs::path p = dir / name;
@@ -139,7 +141,7 @@ public:
 
     std::vector<unsigned char> glb() const {
         json d = doc;
-        d["buffers"] = json::array({{{"byteLength", bin.size()}}});
+        d["buffers"] = json::array({{{"byteLength", byte_length.value_or(bin.size())}}});
         std::string js = d.dump();
         while (js.size() % 4) js += ' ';
         std::vector<unsigned char> b = bin;
@@ -1357,6 +1359,69 @@ TEST_F(Hostile, DeepJsonNestingIsRefusedBeforeAnyRecursiveParse) {
     b.doc["nodes"][0]["name"] = std::string(5000, '[');
     b.doc["nodes"][0]["extras"] = json::parse(nested_arrays(120));
     EXPECT_EQ(bvh::scenes::load_gltf(b.write_glb(dir, "ok.glb").string()).triangle_count(), 1u);
+}
+
+// A buffer of byteLength 0 (glTF requires at least 1): a GLB's escaped as
+// vector::_M_range_check (exit 3, no file named), a .gltf's was called an
+// empty file although its .bin is not (issue 21 item 10).
+TEST_F(Hostile, BufferOfByteLengthZeroIsRefusedByName) {
+    GltfBuilder b = one_triangle();
+    b.byte_length = 0;
+    expect_rejected(b.write_glb(dir, "zero.glb"), {"buffer 0: byteLength is 0 (glTF requires at least 1 byte)"});
+    const fs::path gltf = b.write_gltf(dir, "zero.gltf", "zero.bin");
+    EXPECT_GT(fs::file_size(dir / "zero.bin"), 0u);
+    expect_rejected(gltf, {"buffer 0: byteLength is 0"});
+    try {
+        bvh::scenes::load_gltf(gltf.string());
+    } catch (const SceneError& e) {
+        EXPECT_EQ(std::string(e.what()).find("empty"), std::string::npos) << e.what();
+    }
+    expect_rejected(b.write_gltf(dir, "zero_data.gltf"), {"buffer 0: byteLength is 0"});
+}
+
+// Only regular files are scenes: a FIFO blocked the read until killed, and
+// /dev/zero was "an empty file" (issue 21 item 11).
+TEST_F(Hostile, AFifoOrADeviceIsNotAScene) {
+    ASSERT_EQ(::mkfifo((dir / "scene.glb").c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo((dir / "scene_noext").c_str(), 0600), 0);
+    // A watchdog opens the FIFO's other end, so a loader that blocks in open() fails instead of hanging.
+    std::atomic<bool> done{false};
+    std::thread watchdog([&] {
+        for (int i = 0; i < 100 && !done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        for (const char* f : {"scene.glb", "scene_noext"}) {
+            const int fd = ::open((dir / f).c_str(), O_WRONLY | O_NONBLOCK);
+            if (fd >= 0) ::close(fd);
+        }
+    });
+    expect_rejected(dir / "scene.glb", {"scene.glb: is a FIFO, not a glTF file"});
+    expect_rejected([&] { return bvh::scenes::load_scene((dir / "scene_noext").string()); },
+                    (dir / "scene_noext").string(), {"is a FIFO"});
+    done = true;
+    watchdog.join();
+    expect_rejected([] { return bvh::scenes::load_gltf("/dev/zero"); }, "/dev/zero",
+                    {"/dev/zero: is a device, not a glTF file"});
+    expect_rejected([] { return bvh::scenes::load_scene("/dev/zero"); }, "/dev/zero", {"is a device"});
+}
+
+// A skin without its joints, or with joints that are not node indices:
+// tinygltf refused it with an empty reason ("malformed glTF: "; issue 21 item 17).
+TEST_F(Hostile, SkinJointsMissingOrMalformedAreNamed) {
+    const std::pair<json, std::string> cases[] = {
+        {json::object(), "skins[0].joints is missing"},
+        {{{"joints", "x"}}, "skins[0].joints is not an array"},
+        {{{"joints", {0, "a"}}}, "skins[0].joints[1] is not a non-negative integer"},
+        {{{"joints", {-1}}}, "skins[0].joints[0] is not a non-negative integer"},
+        {{{"joints", {0}}, {"inverseBindMatrices", 1.5}}, "skins[0].inverseBindMatrices is not a non-negative integer"},
+    };
+    for (const auto& [skin, want] : cases) {
+        SCOPED_TRACE(skin.dump());
+        GltfBuilder b = one_triangle();
+        b.doc["skins"] = json::array({skin});
+        expect_rejected(b.write_gltf(dir, "skin.gltf"), {want});
+    }
+    GltfBuilder b = one_triangle();
+    b.doc["skins"] = json::array({1});
+    expect_rejected(b.write_gltf(dir, "skin.gltf"), {"skins[0] is not an object"});
 }
 
 TEST_F(Hostile, AccessorWithoutBufferViewAndHugeCountIsRefusedBeforeExpanding) {

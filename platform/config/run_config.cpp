@@ -1,12 +1,14 @@
 #include "config/run_config.h"
 
 #include "memory/prim_record.h"
+#include "scenes/printable_text.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace bvh::config {
@@ -25,6 +27,9 @@ struct Field {
     bool ranged;         // false for keys without a numeric range (choices, flags, the seed)
     std::function<json(const RunConfig&)> get;
     std::function<void(RunConfig&, const json&, const std::string&, const Field&)> set;
+    // Held in a float (K_T, K_I): the range is checked in float too, so that a
+    // bound itself (1e30, which rounds up to 1.00000002e30 in float) is accepted.
+    bool single = false;
 };
 
 // A number as a person writes it: whole numbers without exponent, others short.
@@ -35,28 +40,44 @@ std::string readable(double v) {
     return s.str();
 }
 
-std::string named(const std::string& key, const Field& f) { return f.option ? key + " (" + f.option + ")" : key; }
+// A value from the document as a message shows it: a number or a flag as
+// written, a string escaped and shortened (scenes::printable), an object or
+// an array by its kind and size only, never serialised whole (a value nested
+// 100,000 deep overflowed the stack of the serialiser).
+std::string shown(const json& v) {
+    if (v.is_string()) return "\"" + scenes::printable(v.get_ref<const std::string&>()) + "\"";
+    if (v.is_object()) return "an object of " + std::to_string(v.size()) + " keys";
+    if (v.is_array()) return "an array of " + std::to_string(v.size()) + " values";
+    return v.dump();
+}
+
+// A key path from the document, escaped and shortened as scene names are.
+std::string key_text(const std::string& path) { return scenes::printable(path); }
+
+std::string named(const std::string& key, const Field& f) {
+    return f.option ? key_text(key) + " (" + f.option + ")" : key_text(key);
+}
 
 std::string range_text(const Field& f) { return "[" + readable(f.lo) + ", " + readable(f.hi) + "]"; }
 
 unsigned as_unsigned(const json& v, const std::string& key, const Field& f) {
     if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 0xffffffffLL)
-        throw ConfigError(named(key, f) + ": expected a whole number in " + range_text(f) + ", got " + v.dump());
+        throw ConfigError(named(key, f) + ": expected a whole number in " + range_text(f) + ", got " + shown(v));
     return v.get<unsigned>();
 }
 uint64_t as_u64(const json& v, const std::string& key, const Field& f) {
     if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
         throw ConfigError(named(key, f) + ": expected a whole number" +
-                          (f.ranged ? " in " + range_text(f) : std::string(" >= 0")) + ", got " + v.dump());
+                          (f.ranged ? " in " + range_text(f) : std::string(" >= 0")) + ", got " + shown(v));
     return v.get<uint64_t>();
 }
 double as_double(const json& v, const std::string& key, const Field& f) {
     if (!v.is_number())
-        throw ConfigError(named(key, f) + ": expected a number in " + range_text(f) + ", got " + v.dump());
+        throw ConfigError(named(key, f) + ": expected a number in " + range_text(f) + ", got " + shown(v));
     return v.get<double>();
 }
 bool as_bool(const json& v, const std::string& key, const Field& f) {
-    if (!v.is_boolean()) throw ConfigError(named(key, f) + ": expected true or false, got " + v.dump());
+    if (!v.is_boolean()) throw ConfigError(named(key, f) + ": expected true or false, got " + shown(v));
     return v.get<bool>();
 }
 std::string as_choice(const json& v, const std::string& key, const Field& f,
@@ -66,7 +87,7 @@ std::string as_choice(const json& v, const std::string& key, const Field& f,
         if (v.is_string() && v.get<std::string>() == a) return a;
         list += std::string(list.empty() ? "" : ", ") + a;
     }
-    throw ConfigError(named(key, f) + ": expected one of " + list + ", got " + v.dump());
+    throw ConfigError(named(key, f) + ": expected one of " + list + ", got " + shown(v));
 }
 
 #define U(path, option, lo, hi, member)                                                 \
@@ -100,7 +121,8 @@ std::string as_choice(const json& v, const std::string& key, const Field& f,
             option, lo, hi, true, [](const RunConfig& c) { return json(c.member); },    \
                 [](RunConfig& c, const json& v, const std::string& k, const Field& f) { \
                     c.member = float(as_double(v, k, f));                               \
-                }                                                                       \
+                },                                                                      \
+                true                                                                    \
         }                                                                               \
     }
 // A DDR3 timing in DRAM cycles, within the latencies' bound.
@@ -269,8 +291,8 @@ bool is_group(const std::string& path) {
 
 void read(const json& j, const std::string& prefix, RunConfig& c) {
     if (!j.is_object())
-        throw ConfigError((prefix.empty() ? std::string("the document") : prefix) +
-                          ": expected an object of keys, got " + j.dump());
+        throw ConfigError((prefix.empty() ? std::string("the document") : key_text(prefix)) +
+                          ": expected an object of keys, got " + shown(j));
     for (const auto& [key, value] : j.items()) {
         const std::string path = prefix.empty() ? key : prefix + "." + key;
         auto it = fields().find(path);
@@ -279,7 +301,7 @@ void read(const json& j, const std::string& prefix, RunConfig& c) {
                 read(value, path, c);  // refuses a value that is not an object, by name
                 continue;
             }
-            throw ConfigError(path + ": unknown key");
+            throw ConfigError(key_text(path) + ": unknown key");
         }
         it->second.set(c, value, path, it->second);
     }
@@ -291,10 +313,14 @@ std::vector<std::string> RunConfig::problems() const {
     std::vector<std::string> out;
     for (const auto& [key, f] : fields()) {
         if (!f.ranged) continue;
-        const double v = f.get(*this).get<double>();
-        if (!(v >= f.lo && v <= f.hi))
-            out.push_back(key + " = " + f.get(*this).dump() + (f.option ? std::string(" (") + f.option + ")" : "") +
-                          ": must be in " + range_text(f));
+        const json value = f.get(*this);
+        const double v = value.get<double>();
+        const double lo = f.single ? double(float(f.lo)) : f.lo, hi = f.single ? double(float(f.hi)) : f.hi;
+        // A float is shown as written (NaN as nan, not JSON's null); a whole number exactly.
+        const std::string text = value.is_number_float() ? readable(v) : value.dump();
+        if (!(v >= lo && v <= hi))
+            out.push_back(key + " = " + text + (f.option ? std::string(" (") + f.option + ")" : "") + ": must be in " +
+                          range_text(f));
     }
     if (!out.empty()) return out;
     // Ranges that depend on another key.
@@ -356,18 +382,87 @@ RunConfig from_json(const json& j, RunConfig base) {
     return base;
 }
 
+namespace {
+
+// Parses a configuration's text, refusing a key given twice in one object by
+// its path (nlohmann keeps the last silently). The depth is bounded before
+// (load), so the parser's stack of open objects stays small.
+json parse_config(const std::string& text) {
+    struct Open {
+        bool object;
+        std::string key;  // the current key, in an object
+        std::set<std::string> keys;
+    };
+    std::vector<Open> open;
+    auto path_to = [&open](const std::string& key) {
+        std::string p;
+        for (std::size_t i = 0; i + 1 < open.size(); ++i)
+            p += open[i].object ? (p.empty() ? "" : ".") + open[i].key : std::string("[]");
+        return p + (p.empty() ? "" : ".") + key;
+    };
+    return json::parse(text, [&](int, json::parse_event_t event, json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start: open.push_back({true, {}, {}}); break;
+            case json::parse_event_t::array_start: open.push_back({false, {}, {}}); break;
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end: open.pop_back(); break;
+            case json::parse_event_t::key: {
+                const std::string key = parsed.get<std::string>();
+                if (!open.back().keys.insert(key).second)
+                    throw ConfigError(
+                        key_text(path_to(key)) +
+                        ": given twice; each key may appear once (JSON parsers differ in which one wins)");
+                open.back().key = key;
+                break;
+            }
+            case json::parse_event_t::value: break;
+        }
+        return true;
+    });
+}
+
+const char* file_kind(std::filesystem::file_type t) {
+    using T = std::filesystem::file_type;
+    switch (t) {
+        case T::fifo: return "a FIFO";
+        case T::character:
+        case T::block: return "a device";
+        case T::socket: return "a socket";
+        default: return "of an unknown type";
+    }
+}
+
+}  // namespace
+
 RunConfig load(const std::string& path, RunConfig base) {
+    namespace fs = std::filesystem;
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a directory, not a configuration file");
-    std::ifstream in(path);
+    const fs::file_type type = fs::status(path, ec).type();
+    if (type == fs::file_type::directory) throw ConfigError(path + ": is a directory, not a configuration file");
+    if (type == fs::file_type::not_found) throw ConfigError(path + ": cannot open: no such file");
+    // A FIFO blocks the read until someone writes it, a device may never end:
+    // a configuration is a regular file, as every output is.
+    if (type != fs::file_type::regular && type != fs::file_type::none)
+        throw ConfigError(path + ": is " + file_kind(type) +
+                          ", not a configuration file: configurations are read from regular files only");
+    std::ifstream in(path, std::ios::binary);
     if (!in) throw ConfigError(path + ": cannot open");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw ConfigError(path + ": cannot read");
+    const std::string doc = text.str();
+    // As scene files: the nesting is bounded before anything parses it (a
+    // document 100,000 deep overflowed the stack quoting it in a message).
+    if (scenes::json_depth_over(doc.data(), doc.size(), scenes::kMaxJsonDepth))
+        throw ConfigError(path + ": JSON nested more than " + std::to_string(scenes::kMaxJsonDepth) +
+                          " levels deep (arrays and objects): refused before parsing");
     json j;
     try {
-        j = json::parse(in);
+        j = parse_config(doc);
     } catch (const json::parse_error& e) {
-        throw ConfigError(path + ": not JSON (" + e.what() + ")");
-    } catch (const std::exception& e) {  // a read error of the stream
-        throw ConfigError(path + ": cannot read (" + e.what() + ")");
+        throw ConfigError(path + ": not JSON (" + scenes::printable(e.what()) + ")");
+    } catch (const ConfigError& e) {
+        throw ConfigError(path + ": " + e.what());
     }
     try {
         return from_json(j, base);

@@ -2,7 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <thread>
 
 using namespace bvh;
 using nlohmann::json;
@@ -156,4 +164,124 @@ TEST(Config, FileErrorsNameTheFile) {
     } catch (const config::ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/bvhsim.json"), std::string::npos);
     }
+}
+
+namespace {
+namespace fs = std::filesystem;
+
+// A fresh folder of this test's own.
+fs::path fresh_dir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const fs::path d = fs::temp_directory_path() / ("bvh_config_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string load_error(const fs::path& path) {
+    try {
+        config::load(path.string());
+    } catch (const config::ConfigError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string file_error(const fs::path& dir, const std::string& text) {
+    { std::ofstream(dir / "c.json", std::ios::binary) << text; }
+    return load_error(dir / "c.json");
+}
+}  // namespace
+
+// K_T and K_I are floats: their documented bounds themselves are accepted
+// (issue 21 item 4: 1e30 rounds up to 1.00000002e30 in float and was refused),
+// a value beyond them is not, and NaN is shown as nan, not as JSON's null (item 17).
+TEST(Config, FloatKeysTakeTheirBoundsAndShowNaN) {
+    EXPECT_EQ(error_of({{"build", {{"k_t", 1e30}, {"k_i", 1e30}}}}), "");
+    EXPECT_EQ(error_of({{"build", {{"k_t", 0}, {"k_i", 1e-30}}}}), "");
+    EXPECT_EQ(error_of({{"build", {{"k_t", 1.1e30}}}}), "build.k_t = 1.1e+30 (--kt): must be in [0, 1e+30]");
+    EXPECT_EQ(error_of({{"build", {{"k_i", 1e-31}}}}), "build.k_i = 1e-31 (--ki): must be in [1e-30, 1e+30]");
+    config::RunConfig c;
+    c.hw.subtree.build.k_t = std::nanf("");
+    ASSERT_FALSE(c.problems().empty());
+    EXPECT_EQ(c.problems().front(), "build.k_t = nan (--kt): must be in [0, 1e+30]");
+    c.hw.subtree.build.k_t = 1e30f;
+    EXPECT_TRUE(c.problems().empty()) << c.problems().front();
+}
+
+// A configuration nested 100,000 deep crashed (the serialiser's recursion,
+// quoting the value in the message): refused before parsing, as scene files
+// are, at 128 levels; a nested value in a message is named by its kind only (item 9).
+TEST(Config, DeepNestingIsRefusedAndNestedValuesAreNotQuoted) {
+    const fs::path d = fresh_dir();
+    const std::string deep = "{\"upper\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+    EXPECT_EQ(file_error(d, deep), (d / "c.json").string() +
+                                       ": JSON nested more than 128 levels deep (arrays and objects): refused before "
+                                       "parsing");
+    const std::string e = file_error(d, "{\"upper\": " + std::string(100, '[') + std::string(100, ']') + "}");
+    EXPECT_EQ(e, (d / "c.json").string() + ": upper: expected an object of keys, got an array of 1 values");
+    EXPECT_EQ(error_of({{"upper", {{"ram_pairs", {{"a", {{"b", 1}}}}}}}}),
+              "upper.ram_pairs (--pairs): expected a whole number in [1, 16], got an object of 1 keys");
+    fs::remove_all(d);
+}
+
+// The last of two equal keys won silently (item 16): refused by its path.
+TEST(Config, DuplicateKeysAreRefusedByName) {
+    const fs::path d = fresh_dir();
+    const std::string f = (d / "c.json").string();
+    EXPECT_EQ(file_error(d, R"({"upper": {"ram_pairs": 2, "ram_pairs": 4}})"),
+              f + ": upper.ram_pairs: given twice; each key may appear once (JSON parsers differ in which one wins)");
+    EXPECT_EQ(
+        file_error(d, R"({"builder": "hw", "upper": {}, "builder": "sweep"})").rfind(f + ": builder: given twice", 0),
+        0u);
+    EXPECT_EQ(
+        file_error(d, R"({"upper": {"ram_pairs": 2}, "upper": {"ram_pairs": 4}})").rfind(f + ": upper: given twice", 0),
+        0u);
+    EXPECT_EQ(file_error(d, R"({"dram": {"ddr": {"cl": 7, "cl": 7}}})").rfind(f + ": dram.ddr.cl: given twice", 0), 0u);
+    // The same name in two objects is two keys.
+    EXPECT_EQ(file_error(d, R"({"upper": {"stack_depth": 40}, "subtree": {"stack_depth": 40}})"), "");
+    EXPECT_EQ(config::load(f).hw.stack_depth, 40u);
+    fs::remove_all(d);
+}
+
+// Keys and values from the file are escaped and shortened as scene names are
+// (item 16): escape sequences, newlines and a NUL were printed raw, a 1 MB key whole.
+TEST(Config, KeysAndValuesInMessagesAreEscapedAndShort) {
+    EXPECT_EQ(error_of({{"\x1b[31mred\nkey", 1}}), R"(\x1b[31mred\nkey: unknown key)");
+    EXPECT_EQ(error_of({{std::string("a\0b", 3), 1}}), R"(a\x00b: unknown key)");
+    EXPECT_EQ(error_of({{"upper", {{"\r", 1}}}}), R"(upper.\r: unknown key)");
+    const std::string big = error_of({{std::string(1000000, 'k'), 1}});
+    EXPECT_LT(big.size(), 400u);
+    EXPECT_NE(big.find("kkk... (1000000 bytes in all): unknown key"), std::string::npos) << big.substr(0, 400);
+    const std::string value = error_of({{"builder", std::string(1000000, 'b') + "\x1b"}});
+    EXPECT_LT(value.size(), 400u);
+    EXPECT_EQ(value.rfind("builder (--builder): expected one of reference, sweep, subtree, hw, got \"bbb", 0), 0u)
+        << value.substr(0, 400);
+    EXPECT_EQ(error_of({{"fidelity", "\x1b[2J"}}),
+              R"(fidelity (--fidelity): expected one of detailed, transaction, both, got "\x1b[2J")");
+    // A key too long for a message still says which group it was in.
+    const std::string grouped = error_of({{"upper", {{std::string(5000, 'u'), 1}}}});
+    EXPECT_EQ(grouped.rfind("upper.uuu", 0), 0u);
+    EXPECT_LT(grouped.size(), 400u);
+}
+
+// A FIFO as --config blocked until killed, /dev/zero was read as a file
+// (item 11): only regular files are configurations.
+TEST(Config, AFifoOrADeviceIsNotAConfiguration) {
+    const fs::path d = fresh_dir();
+    ASSERT_EQ(::mkfifo((d / "pipe.json").c_str(), 0600), 0);
+    std::atomic<bool> done{false};
+    std::thread watchdog([&] {  // a reader blocked in open() is let go, so the test fails instead of hanging
+        for (int i = 0; i < 100 && !done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        const int fd = ::open((d / "pipe.json").c_str(), O_WRONLY | O_NONBLOCK);
+        if (fd >= 0) ::close(fd);
+    });
+    EXPECT_EQ(load_error(d / "pipe.json"),
+              (d / "pipe.json").string() +
+                  ": is a FIFO, not a configuration file: configurations are read from regular files only");
+    done = true;
+    watchdog.join();
+    EXPECT_EQ(load_error("/dev/zero"),
+              "/dev/zero: is a device, not a configuration file: configurations are read from regular files only");
+    fs::remove_all(d);
 }

@@ -50,12 +50,29 @@ void refuse_non_regular(const std::string& path, const fs::path& target) {
                              ", not a regular file; bvhsim writes its outputs to regular files only");
 }
 
+// Throws when `target` is a file the user may not write (no write permission
+// for them, or none for anybody: a read-only file, also when root runs us, who
+// could write it anyway). The rename would replace it all the same, so the
+// permission is checked here rather than left to the rename.
+void refuse_read_only(const std::string& path, const fs::path& target) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(target, ec);
+    if (st.type() != fs::file_type::regular) return;
+    const fs::perms write = fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
+    if ((st.permissions() & write) != fs::perms::none && ::access(target.c_str(), W_OK) == 0) return;
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", unsigned(st.permissions() & fs::perms::mask));
+    throw std::runtime_error(path + ": is read-only (mode " + mode +
+                             "); bvhsim does not replace a file you cannot write");
+}
+
 }  // namespace
 
 void check_output_path(const std::string& path) {
     if (path.empty()) throw std::runtime_error("an output path is empty");
     const fs::path target = follow_symlinks(path);
     refuse_non_regular(path, target);
+    refuse_read_only(path, target);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::error_code ec;
     const fs::file_status st = fs::status(dir, ec);
@@ -65,6 +82,22 @@ void check_output_path(const std::string& path) {
         throw std::runtime_error(path + ": cannot open for writing: " + dir.string() + " is not a folder");
     if (::access(dir.c_str(), W_OK | X_OK) != 0)
         throw std::runtime_error(path + ": cannot open for writing: the folder " + dir.string() + " is not writable");
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+    if (a.empty() || b.empty()) return false;
+    std::error_code ec;
+    auto real = [&ec](const std::string& p) {
+        try {
+            return fs::weakly_canonical(fs::absolute(follow_symlinks(p)), ec);
+        } catch (const std::runtime_error&) {  // a symlink loop
+            return fs::path();
+        }
+    };
+    const fs::path ra = real(a), rb = real(b);
+    if (ra.empty() || rb.empty()) return false;
+    if (ra == rb) return true;
+    return fs::exists(ra, ec) && fs::exists(rb, ec) && fs::equivalent(ra, rb, ec);
 }
 
 AtomicFile::AtomicFile(std::string path) : m_path(std::move(path)) {
@@ -100,6 +133,7 @@ void AtomicFile::commit() {
     }
     try {
         refuse_non_regular(m_path, m_target);  // it may have appeared during the run
+        refuse_read_only(m_path, m_target);
     } catch (...) {
         discard();
         throw;

@@ -40,7 +40,7 @@ void remove_temps_on_signals() {
     sa.sa_handler = remove_temps_and_reraise;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = SA_RESETHAND;
-    for (int sig : {SIGTERM, SIGINT}) {
+    for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
         // A signal the parent ignores (nohup, a background job) stays ignored.
         struct sigaction old {};
         if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;

@@ -1,5 +1,5 @@
-// The temporary files of this process's outputs, so that SIGTERM or SIGINT
-// (a killed run) removes them instead of leaving `*.tmp*` files behind.
+// The temporary files of this process's outputs, so that SIGTERM, SIGINT or
+// SIGHUP (a killed run, a closed terminal) removes them instead of leaving `*.tmp*` files behind.
 // The handler may only call async-signal-safe functions, so the paths live in
 // fixed slots of plain characters and the handler does no more than unlink()
 // them and re-raise the signal with its default action (the exit status still
@@ -10,7 +10,7 @@
 
 namespace bvh::report {
 
-// Installs the handler for SIGTERM and SIGINT (once; later calls do nothing).
+// Installs the handler for SIGTERM, SIGINT and SIGHUP (once; later calls do nothing).
 void remove_temps_on_signals();
 
 // Registers a temporary path; returns its slot. Throws std::runtime_error naming

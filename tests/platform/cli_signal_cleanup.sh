@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # cli.signal_removes_temporaries: bvhsim BVHSIM OUT_DIR. Starts a traced run
-# long enough to be caught mid-simulation, sends SIGTERM (then, in a second
-# run, SIGINT) once its temporary trace files exist, and checks that the run
+# long enough to be caught mid-simulation, sends SIGTERM (then, in later runs,
+# SIGINT and SIGHUP, a closed terminal) once its temporary trace files exist, and checks that the run
 # died of that signal and left no temporary file behind.
 set -u
 set -m  # job control: a background job must not start with SIGINT ignored
 bvhsim=$1
 dir=$2
-for sig in TERM INT; do
+for sig in TERM INT HUP; do
     rm -rf "$dir"
     mkdir -p "$dir"
     # The detailed level of the cloth with a large traversal takes seconds.

@@ -125,6 +125,41 @@ TEST(AtomicFile, RefusesADirectoryAndADevice) {
     fs::remove_all(d);
 }
 
+// A report the user made read-only stays as it is, though its folder is
+// writable and the rename could replace it (issue 21 item 14); through a
+// symlink too. The check holds for root as well: no write bit is read-only.
+TEST(AtomicFile, RefusesToReplaceAReadOnlyFile) {
+    const fs::path d = fresh_dir("readonly");
+    { std::ofstream(d / "report.json") << "keep"; }
+    fs::permissions(d / "report.json", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const std::string e = error_of((d / "report.json").string());
+    EXPECT_NE(e.find((d / "report.json").string() + ": is read-only (mode 0444)"), std::string::npos) << e;
+    try {
+        bvh::report::check_output_path((d / "report.json").string());
+        FAIL() << "expected an error";
+    } catch (const std::runtime_error& x) {
+        EXPECT_NE(std::string(x.what()).find("is read-only"), std::string::npos) << x.what();
+    }
+    fs::create_symlink("report.json", d / "link.json");
+    EXPECT_NE(error_of((d / "link.json").string()).find("link.json: is read-only"), std::string::npos);
+    EXPECT_EQ(slurp(d / "report.json"), "keep");
+    EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator{}), 2);  // no temporary left
+    // A file made read-only during the run (after the check) is not replaced either.
+    {
+        { std::ofstream(d / "late.json") << "late"; }
+        bvh::report::AtomicFile f((d / "late.json").string());
+        f.stream() << "new";
+        fs::permissions(d / "late.json", fs::perms::owner_read);
+        EXPECT_THROW(f.commit(), std::runtime_error);
+    }
+    EXPECT_EQ(slurp(d / "late.json"), "late");
+    // Writable again: replaced as any other report.
+    fs::permissions(d / "report.json", fs::perms::owner_write, fs::perm_options::add);
+    EXPECT_EQ(error_of((d / "report.json").string()), "");
+    EXPECT_EQ(slurp(d / "report.json"), "x");
+    fs::remove_all(d);
+}
+
 TEST(AtomicFile, CheckNamesTheMissingOrWrongFolder) {
     const fs::path d = fresh_dir("check");
     EXPECT_NO_THROW(bvh::report::check_output_path((d / "ok.json").string()));
@@ -153,14 +188,16 @@ TEST(AtomicFile, CheckNamesTheMissingOrWrongFolder) {
     fs::remove_all(d);
 }
 
-// A child process opens an output, then is killed by SIGTERM or SIGINT: the
-// handler removes the temporary and the child still dies of that signal.
+// A child process opens an output, then is killed by SIGTERM, SIGINT or
+// SIGHUP (a closed terminal): the handler removes the temporary and the child
+// still dies of that signal.
 TEST(AtomicFile, ASignalRemovesTheTemporary) {
-    for (int sig : {SIGTERM, SIGINT}) {
+    for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
         const fs::path d = fresh_dir("signal");
         const pid_t child = ::fork();
         ASSERT_GE(child, 0);
         if (child == 0) {
+            std::signal(sig, SIG_DFL);  // as a terminal's job has it, even under nohup
             bvh::report::remove_temps_on_signals();
             bvh::report::AtomicFile f((d / "out.json").string());
             f.stream() << "partial" << std::flush;

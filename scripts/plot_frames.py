@@ -4,7 +4,8 @@
 Reads the frame series of `bvhsim SCENE --animation A ... --json FILE` (the
 "frames" block) or the frames.csv of `--trace DIR`, and writes a PNG of two
 panels against the frame: the build's milliseconds (START to interrupt), and
-the SAH cost of the rebuilt tree beside frame 0's tree refitted to the frame.
+the SAH cost of the rebuilt tree beside frame 1's tree refitted to the frame
+(frames are numbered from 1, as bvhsim numbers them).
 
 Usage: scripts/plot_frames.py (RUN.json | DIR/frames.csv) [-o OUT.png] [--title T]
 """
@@ -50,7 +51,7 @@ def main():
     top.set_ylim(bottom=0)
     top.legend(loc="lower right")
     bottom.plot(frames, [r["sah"] for r in rows], marker=".", label="rebuilt every frame")
-    bottom.plot(frames, [r["refit_sah"] for r in rows], marker=".", label="frame 0's tree refitted")
+    bottom.plot(frames, [r["refit_sah"] for r in rows], marker=".", label="frame 1's tree refitted")
     bottom.set_ylabel("SAH cost")
     bottom.set_xlabel("frame")
     bottom.legend(loc="upper left")

@@ -444,7 +444,7 @@ nlohmann::json run_json(const RunState& r) {
             j["hardware"][0]["dram"]["platform_initiators"] = report::initiators_json(r.platform_initiators);
     }
     if (r.per_frame()) j["frames"] = r.frame_log->json();
-    if (r.traversal) j["traversal"] = report::traversal_json(*r.traversal);
+    if (r.traversal) j["traversal"] = report::traversal_json(*r.traversal, r.frame_count);
     if (r.traversal) j["traversal"]["energy_mj"] = report::traversal_cost_json(*r.traversal, r.o.whole);
     if (!r.hw_levels.empty())
         j["host"] = {{"upload_bytes", r.host_upload_bytes},
@@ -503,7 +503,7 @@ void print_summary(const RunState& r) {
     report::print_hw(std::cout, r.hw_levels);
     if (!r.hw_levels.empty()) print_host_stub(r);
     if (r.per_frame()) r.frame_log->print(std::cout);
-    if (r.traversal) report::print_traversal(std::cout, *r.traversal);
+    if (r.traversal) report::print_traversal(std::cout, *r.traversal, r.frame_count);
     if (r.traversal) report::print_traversal_cost(std::cout, *r.traversal, r.o.whole);
     if (r.paper && r.not_standard.empty())
         report::print_paper_comparison(std::cout, *r.paper, r.paper_ms, r.paper_mb, r.rep.sah_percent_of_sweep());
@@ -577,7 +577,11 @@ void add_options(CLI::App& app, Options& o) {
     hwopt->add_option("--threads", o.hw.threads, "threads T (1-16)")->capture_default_str();
     hwopt->add_option("--buffer-capacity", o.hw.buffer_capacity, "primitives per buffer")->capture_default_str();
     hwopt->add_option("--clock-ns", o.hw.clock_period_ns, "clock period in ns")->capture_default_str();
-    hwopt->add_option("--fidelity", o.fidelity, "simulation level; both = transaction, then detailed as the reference")
+    // The README's option table says the same, word for word (cli.help_fidelity_is_readme's).
+    hwopt
+        ->add_option("--fidelity", o.fidelity,
+                     "simulation level; both = the transaction level and, at the same time in a second process, "
+                     "the detailed level as the accuracy reference (--builder subtree: one after the other)")
         ->check(CLI::IsMember({"detailed", "transaction", "both"}))
         ->capture_default_str();
     hwopt->add_option("--pairs", o.whole.ram_pairs, "RAM pairs R (1-16), with --builder hw")->capture_default_str();

@@ -4,6 +4,7 @@
 #include "core/refit.h"
 #include "core/tree_metrics.h"
 #include "report/format.h"
+#include "scenes/printable_text.h"
 #include "traversal/software_traversal.h"
 
 #include <algorithm>
@@ -60,7 +61,7 @@ vp::FrameSource FrameLog::source() {
 void FrameLog::on_tree(unsigned frame, const core::Bvh& tree, const std::vector<core::PrimRef>& prims,
                        const scenes::Scene& geometry) {
     FrameRecord r;
-    r.frame = frame;
+    r.frame = frame + 1;  // numbered from 1, as everywhere frames are shown (README "Animations")
     r.t = m_animation ? double(frame) / m_fps : 0.0;
     // DESIGN.md invariant 1, frame by frame: a static scene's reference is the same every frame.
     const core::CanonicalTree got = core::canonical_form(tree);
@@ -123,9 +124,10 @@ void FrameLog::print(std::ostream& out) const {
     const Spread refit = spread_of(m_frames, [](const FrameRecord& f) { return f.refit_sah; });
     out << "  frames              " << m_frames.size();
     if (m_animation)
-        out << " at " << report::figure(m_fps, 2) << " fps of animation '" << m_animation->animation() << "' (t = 0 to "
-            << report::figure(m_frames.back().t, 3) << " s; the clip ends at "
-            << report::figure(m_animation->end_seconds(), 3) << " s, after which its last pose is held)";
+        out << " at " << report::figure(m_fps, 2) << " fps of animation '"
+            << scenes::printable(m_animation->animation()) << "' (t = 0 to " << report::figure(m_frames.back().t, 3)
+            << " s; the clip ends at " << report::figure(m_animation->end_seconds(), 3)
+            << " s, after which its last pose is held)";
     else
         out << " rebuilds of the same scene";
     out << "; every tree equal to the reference builder's for its frame\n";
@@ -136,7 +138,7 @@ void FrameLog::print(std::ostream& out) const {
         << report::figure(run_ms > 0 ? 1000.0 * double(m_frames.size()) / run_ms : 0.0, 1)
         << " over the run (first START to last interrupt, uploads and traversals beside)\n";
     const FrameRecord& last = m_frames.back();
-    out << "  rebuild vs refit    SAH rebuilt " << spread_text(sah, 2) << ", frame 0's tree refitted "
+    out << "  rebuild vs refit    SAH rebuilt " << spread_text(sah, 2) << ", frame 1's tree refitted "
         << spread_text(refit, 2) << "; last frame " << report::figure(last.sah, 3) << " against "
         << report::figure(last.refit_sah, 3) << " (" << (last.refit_sah > last.sah ? "+" : "")
         << report::figure(last.sah > 0 ? 100.0 * (last.refit_sah / last.sah - 1.0) : 0.0, 1) << " %)\n";

@@ -1,8 +1,12 @@
 // The per-frame side of a `bvhsim --frames N` or `--animation` run: the frames
 // handed to the platform (an animation's geometry at t = frame / fps), each
 // frame's tree checked against the reference builder's for that frame's
-// geometry, the software refit of frame 0's tree beside every rebuild, and the
-// per-frame report (summary lines, JSON series, the trace's frames.csv).
+// geometry, the software refit of the first frame's tree beside every rebuild,
+// and the per-frame report (summary lines, JSON series, the trace's frames.csv).
+// Frames are numbered from 1 wherever they are shown (`frame`: the summary, the
+// JSON, frames.csv, the trace's instants, the progress line); the platform's
+// callbacks number them from 0 (an index), and frame k (from 1) is at
+// t = (k - 1) / fps.
 #pragma once
 
 #include "core/build_params.h"
@@ -22,12 +26,12 @@
 namespace bvh::cli {
 
 struct FrameRecord {
-    unsigned frame = 0;
+    unsigned frame = 0;   // from 1
     double t = 0;         // seconds into the animation (0 for a static scene)
     uint64_t cycles = 0;  // START to interrupt
     double ms = 0;
     double mb = 0, upload_mb = 0;   // the builder's DRAM traffic, the host's upload
-    double sah = 0, refit_sah = 0;  // the rebuilt tree's, frame 0's tree refitted to this frame
+    double sah = 0, refit_sah = 0;  // the rebuilt tree's, frame 1's tree refitted to this frame
     bool equal_to_reference = false;
     std::string difference;  // the first, when not equal
     // Nodes visited per ray: the rebuilt tree by the traversal stub on the
@@ -70,7 +74,7 @@ private:
     double m_fps;
     unsigned m_count;
     std::vector<FrameRecord> m_frames;
-    core::Bvh m_first_tree;                                 // frame 0's, refitted for each frame
+    core::Bvh m_first_tree;                                 // frame 1's, refitted for each frame
     std::optional<core::CanonicalTree> m_static_reference;  // a static scene's reference, built once
     uint64_t m_run_cycles = 0;                              // first START to last interrupt
     double m_clock_ns = 0;

@@ -297,18 +297,29 @@ nlohmann::json initiators_json(const std::vector<hw::InitiatorTraffic>& initiato
     return j;
 }
 
-void print_traversal(std::ostream& out, const vp::TraversalReport& t) {
+void print_traversal(std::ostream& out, const vp::TraversalReport& t, std::size_t frames) {
     out << std::fixed;
-    row(out, "traversal stub") << t.rays << " rays, " << t.hits << " hits; " << std::setprecision(1)
-                               << (t.rays ? double(t.nodes_visited) / t.rays : 0.0) << " nodes and "
-                               << (t.rays ? double(t.triangles_tested) / t.rays : 0.0) << " triangles per ray; "
-                               << t.checked << " checked against brute force, " << t.mismatches << " mismatches\n";
+    row(out, "traversal stub") << (frames > 1 ? "frame 1's tree: " : "") << t.rays << " rays, " << t.hits << " hits; "
+                               << std::setprecision(1) << (t.rays ? double(t.nodes_visited) / t.rays : 0.0)
+                               << " nodes and " << (t.rays ? double(t.triangles_tested) / t.rays : 0.0)
+                               << " triangles per ray; " << t.checked << " checked against brute force, "
+                               << t.mismatches << " mismatches\n";
     row(out, "") << "its DRAM traffic " << figure(mb(t.bytes_read), 2) << " MB in " << t.reads << " reads, "
                  << t.end_cycle - t.start_cycle << " cycles after the build; host " << figure(t.host_seconds, 2)
-                 << " s\n";
-    out << std::defaultfloat;
+                 << " s";
+    if (frames > 1)
+        out << " for the rest of the run (every frame's traversal, beside frames 2 to " << frames << "'s builds)";
+    out << "\n" << std::defaultfloat;
 }
 
-nlohmann::json traversal_json(const vp::TraversalReport& t) { return stats_json(t, kTraversal); }
+nlohmann::json traversal_json(const vp::TraversalReport& t, std::size_t frames) {
+    nlohmann::json j = stats_json(t, kTraversal);
+    if (frames > 1) {
+        j["frame"] = 1;
+        j["host_seconds_rest_of_run"] = j["host_seconds"];
+        j.erase("host_seconds");
+    }
+    return j;
+}
 
 }  // namespace bvh::report

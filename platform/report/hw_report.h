@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <iosfwd>
 #include <vector>
 
@@ -18,7 +19,12 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels);
 // platform's other initiators (host, traversal stub) beside them.
 nlohmann::json initiators_json(const std::vector<hw::InitiatorTraffic>& initiators);
 
-void print_traversal(std::ostream& out, const vp::TraversalReport& t);
-nlohmann::json traversal_json(const vp::TraversalReport& t);
+// The traversal of the first frame's tree. With `frames` > 1 the line and the
+// block say so, and the host time is what the platform measures: from the first
+// frame's interrupt to the end of the run, every frame's traversal with the
+// later frames' builds beside them (JSON `host_seconds_rest_of_run`, not
+// `host_seconds`), not this traversal's alone.
+void print_traversal(std::ostream& out, const vp::TraversalReport& t, std::size_t frames = 1);
+nlohmann::json traversal_json(const vp::TraversalReport& t, std::size_t frames = 1);
 
 }  // namespace bvh::report

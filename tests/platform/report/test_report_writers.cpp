@@ -282,6 +282,33 @@ TEST(ReportStatistics, TraversalBlockHasEveryFigureOfTheReport) {
                                                          {"host_seconds", 0.5}}));
 }
 
+// Over several frames the traversal figures are frame 1's tree's, but the
+// platform's host time runs from frame 1's interrupt to the end of the run:
+// the line and the block say which (issue 21 item 5: "host 27.39 s" for 61
+// frames stood on frame 0's line as if it were that traversal's).
+TEST(ReportStatistics, TraversalOfSeveralFramesSaysWhatItsHostTimeCovers) {
+    vp::TraversalReport t;
+    t.rays = 2048, t.hits = 612, t.nodes_visited = 4096, t.checked = 128, t.bytes_read = 1280000, t.reads = 41398;
+    t.start_cycle = 10, t.end_cycle = 499068, t.host_seconds = 27.39;
+    std::ostringstream one, many;
+    report::print_traversal(one, t);
+    report::print_traversal(many, t, 61);
+    EXPECT_NE(one.str().find("traversal stub      2048 rays, 612 hits;"), std::string::npos) << one.str();
+    EXPECT_NE(one.str().find("499058 cycles after the build; host 27.39 s\n"), std::string::npos) << one.str();
+    EXPECT_NE(many.str().find("traversal stub      frame 1's tree: 2048 rays, 612 hits;"), std::string::npos)
+        << many.str();
+    EXPECT_NE(many.str().find("499058 cycles after the build; host 27.39 s for the rest of the run (every frame's "
+                              "traversal, beside frames 2 to 61's builds)\n"),
+              std::string::npos)
+        << many.str();
+    const nlohmann::json j = report::traversal_json(t, 61);
+    EXPECT_EQ(j["frame"], 1);
+    EXPECT_FALSE(j.contains("host_seconds"));
+    EXPECT_EQ(j["host_seconds_rest_of_run"], 27.39);
+    EXPECT_EQ(j["rays"], 2048u);
+    EXPECT_EQ(report::traversal_json(t, 1)["host_seconds"], 27.39);
+}
+
 // The tree block: the tree's shape and cost, then the build's own counts.
 TEST(ReportStatistics, TreeBlockHasTheShapeThenTheBuildsCounts) {
     report::BuildReport b;

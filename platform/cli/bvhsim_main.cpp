@@ -26,6 +26,7 @@
 #include "report/tree_json.h"
 #include "scenes/animation/animated_builtins.h"
 #include "scenes/builtin_scenes.h"
+#include "scenes/printable_text.h"
 #include "trace/trace_writer.h"
 #include "vp/platform_top.h"
 
@@ -40,7 +41,9 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <optional>
+#include <sstream>
 
 // libsystemc.so brings a main() that calls sc_main(); bvhsim has its own main()
 // (each simulation elaborates a fresh context), so sc_main only satisfies the link.
@@ -218,6 +221,56 @@ void print_scene_list() {
         std::cout << std::left << std::setw(24) << form << description << '\n';
 }
 
+// A file the run reads or writes, named by the option that gives it.
+struct NamedPath {
+    std::string option, path;
+};
+
+// Every output's path (the trace's files in its folder) and every input's: the
+// configuration and a scene that is a file (a built-in name is not).
+std::vector<NamedPath> outputs_of(const Options& o) {
+    std::vector<NamedPath> out;
+    if (!o.json_path.empty()) out.push_back({"--json", o.json_path});
+    if (!o.tree_path.empty()) out.push_back({"--tree-out", o.tree_path});
+    if (!o.trace_dir.empty()) {
+        std::vector<const char*> files = {"transactions.csv", "activity.json", "bandwidth.csv"};
+        if (o.frames > 1 || !o.animation.empty()) files.push_back("frames.csv");
+        for (const char* f : files) out.push_back({"--trace", (std::filesystem::path(o.trace_dir) / f).string()});
+    }
+    return out;
+}
+
+std::vector<NamedPath> inputs_of(const Options& o) {
+    std::vector<NamedPath> in;
+    if (!o.config_path.empty()) in.push_back({"--config", o.config_path});
+    bool builtin = o.scene.rfind("scan:", 0) == 0;
+    for (const auto& b : scenes::builtin_scenes()) builtin = builtin || b.name == o.scene;
+    std::error_code ec;
+    if (!builtin && std::filesystem::exists(o.scene, ec)) in.push_back({"the scene", o.scene});
+    return in;
+}
+
+// An output that is an input would replace it; two outputs on one file would
+// keep only the last written (issue 21 item 13). Compared by real path, so a
+// symlink or another spelling of the same file is found too. A bad command
+// line: exit 1.
+void check_outputs_apart(const Options& o) {
+    const std::vector<NamedPath> outputs = outputs_of(o), inputs = inputs_of(o);
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const NamedPath& out = outputs[i];
+        for (const NamedPath& in : inputs)
+            if (report::same_file(out.path, in.path))
+                throw Stop{1, out.option + " " + scenes::printable(out.path) + ": is " + in.option + " " +
+                                  scenes::printable(in.path) +
+                                  ", an input of the run; bvhsim does not write over its inputs"};
+        for (std::size_t k = 0; k < i; ++k)
+            if (report::same_file(out.path, outputs[k].path))
+                throw Stop{1, out.option + " " + scenes::printable(out.path) + " and " + outputs[k].option + " " +
+                                  scenes::printable(outputs[k].path) +
+                                  " are the same file: one output would replace the other; give each its own"};
+    }
+}
+
 // The builder's parameters, and every output path, before anything runs: a bad
 // path is found now, not after the whole run (the trace folder is checked, and
 // made, when its writer opens before the simulation).
@@ -226,6 +279,7 @@ void check_before_run(const Options& o) {
                           : o.builder == "subtree" ? o.hw.problems()
                                                    : o.hw.build.problems();
     if (!problems.empty()) throw Stop{2, "bad parameter: " + problems.front()};
+    check_outputs_apart(o);
     try {
         for (const std::string* path : {&o.json_path, &o.tree_path})
             if (!path->empty()) report::check_output_path(*path);
@@ -246,10 +300,15 @@ void load_scene(RunState& r) {
             r.animation = scenes::load_animated_scene(o.scene, o.animation, &warnings, load);
             r.scene = r.animation->at(0.0);
             if (o.all_frames) {
-                const std::size_t n = r.animation->frames_to_end(o.fps);
+                const std::size_t n = r.animation->frames_to_end(o.fps);  // saturates, never wraps
+                std::ostringstream fps;
+                fps << o.fps;
                 if (n > kMaxAnimationFrames)
-                    throw Stop{2, "--all-frames: " + std::to_string(n) + " frames at " + std::to_string(o.fps) +
-                                      " fps, more than " + std::to_string(kMaxAnimationFrames)};
+                    throw Stop{2, "--all-frames: " +
+                                      (n == std::numeric_limits<std::size_t>::max() ? std::string("more than 2^64")
+                                                                                    : std::to_string(n)) +
+                                      " frames at " + fps.str() + " fps (--fps), more than " +
+                                      std::to_string(kMaxAnimationFrames)};
                 r.frame_count = static_cast<unsigned>(n);
             }
         }
@@ -625,10 +684,29 @@ void add_options(CLI::App& app, Options& o) {
     app.add_option("--trace-window", o.trace_window, "bandwidth window in cycles, with --trace")->capture_default_str();
 }
 
+// An option given with an empty value ("--json ''", a variable that was not
+// set) would otherwise read as not given at all: refused instead.
+std::string empty_values(const CLI::App& app, const Options& o) {
+    const std::pair<const char*, const std::string*> texts[] = {{"--json", &o.json_path},
+                                                                {"--tree-out", &o.tree_path},
+                                                                {"--trace", &o.trace_dir},
+                                                                {"--config", &o.config_path},
+                                                                {"--animation", &o.animation}};
+    for (const auto& [name, value] : texts) {
+        const CLI::Option* opt = app.get_option_no_throw(name);
+        if (opt && opt->count() > 0 && value->empty())
+            return std::string(name) + " is empty: it needs " +
+                   (std::string(name) == "--animation" ? "an animation's name or index" : "a path") +
+                   " (leave the option out for none)";
+    }
+    return {};
+}
+
 // After parsing: options the run would ignore (exit 1), then values out of range (exit 2).
 std::optional<int> check_options(const CLI::App& app, Options& o) {
     o.traversal.height = o.traversal.width;
     if (o.no_traversal) o.cfg.traversal_enabled = false;
+    if (const std::string e = empty_values(app, o); !e.empty()) return fail(1, e);
     if (const std::string c = conflicts(app, o); !c.empty()) return fail(1, c);
     const auto problems = o.cfg.problems();
     if (!problems.empty()) return fail(2, "bad parameter: " + problems.front());

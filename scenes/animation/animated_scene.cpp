@@ -8,6 +8,7 @@
 #include "scenes/printable_text.h"
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -36,7 +37,11 @@ Scene AnimatedScene::at(double t) const {
 
 std::size_t AnimatedScene::frames_to_end(double fps) const {
     // 1e-9: a clip of exactly k frames (end * fps = k - 1 up to rounding) keeps its last one.
-    return std::size_t(std::floor(std::max(m_end, 0.0) * fps + 1e-9)) + 1;
+    const double n = std::floor(std::max(m_end, 0.0) * fps + 1e-9) + 1.0;
+    // More than a size_t holds (--fps 1e30): saturated, not wrapped to a small
+    // count, so the caller's bound refuses it. NaN saturates too.
+    constexpr auto most = std::numeric_limits<std::size_t>::max();
+    return n < double(most) ? std::size_t(n) : most;
 }
 
 namespace {

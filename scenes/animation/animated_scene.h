@@ -32,7 +32,8 @@ public:
     // not finite (a degenerate joint matrix, huge morph weights).
     Scene at(double t) const;
 
-    // Frames at 1/fps apart that cover [0, end_seconds]: floor(end * fps) + 1.
+    // Frames at 1/fps apart that cover [0, end_seconds]: floor(end * fps) + 1,
+    // or SIZE_MAX when that is more than a size_t holds (a huge fps).
     std::size_t frames_to_end(double fps) const;
 
 private:

@@ -263,3 +263,7 @@ if(EXISTS ${BVHSIM_SHARED_SCENES}/animated/Horse_morph.glb)
   bvhsim_cli_test(animation_file_unknown RC 2 REGEX "Horse_morph.glb: no animation 'Gallop' \\(the file has 1: 0 'horse_A_'\\)"
     ARGS ${anim}/Horse_morph.glb --animation Gallop)
 endif()
+
+# Issue 21: bad inputs and outputs refused by name, one frame numbering, the
+# traversal's host time said for what it is.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.cmake)

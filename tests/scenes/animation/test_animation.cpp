@@ -172,6 +172,10 @@ TEST(NodeAnimation, TranslationLinearMovesTheTriangle) {
     const AnimatedScene a = g.load();
     EXPECT_DOUBLE_EQ(a.end_seconds(), 2.0);
     EXPECT_EQ(a.frames_to_end(30), 61u);
+    // A rate whose count does not fit a size_t saturates (issue 21 item 4:
+    // --fps 1e30 --all-frames wrapped to one frame and ran it).
+    EXPECT_EQ(a.frames_to_end(1e30), std::numeric_limits<std::size_t>::max());
+    EXPECT_EQ(a.frames_to_end(1e8), 200000001u);
     const auto s = a.at(0.5);  // (1, 0, -0.5) added
     expect_vertex(s, 0, 1, 0, -0.5);
     expect_vertex(s, 1, 2, 0, -0.5);

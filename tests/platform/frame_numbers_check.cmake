@@ -1,0 +1,43 @@
+# cli.frames_numbered_from_one: one frame numbering everywhere (issue 21 item 2:
+# the summary's "fidelity by frame" and hardware[i].frames counted from 1, the
+# frames series, frames.csv and the refit line from 0). Runs three frames at
+# both levels with the trace and the JSON and checks every place a frame's
+# number appears.
+file(REMOVE_RECURSE ${DIR})
+file(MAKE_DIRECTORY ${DIR})
+execute_process(COMMAND ${BVHSIM} few-prims --frames 3 --no-sweep --camera-rays 8 --random-rays 64
+                        --trace ${DIR}/trace --json ${DIR}/run.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit ${rc}\n${out}${err}")
+endif()
+string(REGEX REPLACE "\n" " " flat "${out}")
+foreach(re "fidelity by frame +frame 1: transaction" " +frame 3: transaction" "frame 1's tree refitted")
+  if(NOT flat MATCHES "${re}")
+    message(FATAL_ERROR "the summary does not match '${re}':\n${out}")
+  endif()
+endforeach()
+if(flat MATCHES "frame 0")
+  message(FATAL_ERROR "the summary names a frame 0:\n${out}")
+endif()
+file(READ ${DIR}/run.json doc)
+foreach(i 0 1 2)
+  math(EXPR want "${i} + 1")
+  foreach(path "frames;series;${i};frame" "hardware;0;frames;${i};frame" "hardware;1;frames;${i};frame")
+    string(JSON got GET "${doc}" ${path})
+    if(NOT got EQUAL want)
+      message(FATAL_ERROR "${path}: ${got}, expected ${want}")
+    endif()
+  endforeach()
+endforeach()
+file(STRINGS ${DIR}/trace/frames.csv rows)
+list(GET rows 1 first)
+list(GET rows 3 last)
+if(NOT first MATCHES "^1," OR NOT last MATCHES "^3,")
+  message(FATAL_ERROR "frames.csv rows are not numbered 1 to 3: ${first} ... ${last}")
+endif()
+file(READ ${DIR}/trace/activity.json activity)
+if(NOT activity MATCHES "START frame 1\"" OR NOT activity MATCHES "interrupt frame 3\"" OR activity MATCHES "frame 0\"")
+  message(FATAL_ERROR "activity.json's instants are not numbered 1 to 3")
+endif()
+message(STATUS "ok: frames 1 to 3 everywhere")

@@ -9,6 +9,9 @@ lists of values:
 
     {"scenes": ["cloth", "stanford_dragon_871k.glb"],   built-in names, or files in
                                                           scenes_dir, or paths with a '/'
+     "scenes_dir": "../scenes",                          paths in a grid (scenes_dir, out,
+     "out": "results/mine.csv",                          a scene's) are relative to the
+                                                          grid file's folder
      "fidelity": "transaction",                          or a list
      "sweep_reference": false,                           true: build the sweep tree (SAH % of sweep)
      "base": {"traversal.enabled": false},               fixed keys for every point
@@ -50,8 +53,11 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
+
 DEFAULT_BVHSIM = os.path.join(ROOT, "build", "platform", "bvhsim")
-DEFAULT_SCENES_DIR = os.path.join(ROOT, "..", "shared", "scenes")
+DEFAULT_SCENES_DIR = bvhsim_common.SCENES_DIR
 GRID_KEYS = {"description", "scenes", "scenes_dir", "fidelity", "sweep_reference", "base", "grid", "zip", "out"}
 # A bvhsim killed by one of these was interrupted (Ctrl-C, a stopping worker):
 # the point is not recorded, so the next run does it again.
@@ -143,6 +149,9 @@ def load_grid(path, sets, scenes, fidelity, config_keys):
     if scenes is not None:
         g["scenes"] = scenes.split(",")
     scene_list = as_list(g.get("scenes", ["default"]), f"{path}: scenes")
+    for i, sc in enumerate(scene_list):
+        if not isinstance(sc, str) or not sc:
+            raise GridError(f"{path}: scenes[{i}]: {json.dumps(sc)}: expected a scene name or path (a string)")
     lengths = {len(v) for v in zipped.values()}
     if len(lengths) > 1:
         raise GridError(f"{path}: zip: the lists must be as long as each other (" +
@@ -181,16 +190,84 @@ def point_key(scene, cfg, sweep_reference):
     return hashlib.sha1(text.encode()).hexdigest()[:16]
 
 
-def scene_argument(scene, scenes_dir):
-    """A built-in name is passed as it is; a .glb/.gltf name is looked up in scenes_dir."""
-    if "/" in scene:
-        return os.path.abspath(scene)
-    if scene.endswith((".glb", ".gltf")):
-        return os.path.abspath(os.path.join(scenes_dir, scene))
-    return scene
+def scene_argument(scene, scenes_dir, base=None):
+    """The one rule of scripts/bvhsim_common.py: a path (a '/'; a grid's
+    relative to the grid file's folder), a .glb/.gltf name in scenes_dir, or a
+    built-in name passed as it is."""
+    return bvhsim_common.scene_argument(scene, scenes_dir, base)
 
 
 # --- one point, on a worker ---------------------------------------------------------
+
+POINT_PREFIX = "bvhsim-point-"
+DASK_PREFIX = "bvhsim-sweep-dask-"
+OWNER_FILE = "owner"
+
+
+def process_identity(pid):
+    """(pid, start time) of a live process, None when there is none: a pid
+    alone may be reused by the time a folder is looked at again."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return (pid, f.read().rsplit(")", 1)[1].split()[19])
+    except (OSError, IndexError):
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return None
+        except PermissionError:
+            pass
+        return (pid, "?")
+
+
+def make_owned_dir(prefix, parent=None):
+    """A temporary folder with an owner file naming this process, so that a
+    later run can tell a folder left by a killed process from a live one's."""
+    d = tempfile.mkdtemp(prefix=prefix, dir=parent)
+    me = process_identity(os.getpid())
+    with open(os.path.join(d, OWNER_FILE), "w") as f:
+        f.write(f"{me[0]} {me[1]}\n")
+    return d
+
+
+def clean_stale_dirs(prefix, parent=None):
+    """Removes the folders `prefix`* in the temporary folder whose owner process
+    is gone (a SIGKILLed sweep or worker leaves them); returns how many."""
+    parent = parent or tempfile.gettempdir()
+    removed = 0
+    for d in glob.glob(os.path.join(glob.escape(parent), glob.escape(prefix) + "*")):
+        try:
+            with open(os.path.join(d, OWNER_FILE)) as f:
+                pid, start = f.read().split()
+            pid = int(pid)
+        except (OSError, ValueError):
+            continue  # not one of ours, or still being made
+        alive = process_identity(pid)
+        if alive is None or (start != "?" and alive[1] != "?" and alive[1] != start):
+            shutil.rmtree(d, ignore_errors=True)
+            removed += 1
+    return removed
+
+
+def child_dies_with_this_thread():
+    """The command prefix (and preexec_fn) that makes a child get SIGKILL when
+    the thread that starts it dies (PR_SET_PDEATHSIG): a SIGKILLed worker takes
+    its bvhsim with it. setpriv (util-linux) sets it before exec, with no Python
+    code in the forked child; without setpriv a preexec_fn calls prctl."""
+    setpriv = shutil.which("setpriv")
+    if setpriv:
+        return [setpriv, "--pdeathsig", "KILL", "--"], None
+    import ctypes
+    libc = ctypes.CDLL(None, use_errno=True)
+    parent = os.getpid()
+
+    def preexec():
+        libc.prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+        if os.getppid() != parent:  # the worker died before prctl
+            os._exit(137)
+
+    return [], preexec
+
 
 def run_point(task):
     """Runs bvhsim for one point on whatever machine the worker is; stdlib only."""
@@ -198,7 +275,6 @@ def run_point(task):
     import os as o
     import socket
     import subprocess as sp
-    import tempfile as tf
     import time as t
 
     log = o.environ.get("BVHSIM_SWEEP_RUN_LOG")
@@ -211,21 +287,26 @@ def run_point(task):
             finally:
                 o.close(fd)
 
+    clean_stale_dirs(POINT_PREFIX)  # left on this machine by a killed worker
     mark(f"start {task['key']}")
-    with tf.TemporaryDirectory(prefix="bvhsim-point-") as tmp:
+    tmp = make_owned_dir(POINT_PREFIX)
+    try:
         cfg_path, out_path = o.path.join(tmp, "point.json"), o.path.join(tmp, "report.json")
         with open(cfg_path, "w") as f:
             j.dump(task["config"], f)
         cmd = [task["bvhsim"], task["scene_arg"], "--config", cfg_path, "--json", out_path]
         if not task["sweep_reference"]:
             cmd.append("--no-sweep")
+        prefix, preexec = child_dies_with_this_thread()
         t0 = t.monotonic()
-        p = sp.run(cmd, stdout=sp.DEVNULL, stderr=sp.PIPE, text=True)
+        p = sp.run(prefix + cmd, stdout=sp.DEVNULL, stderr=sp.PIPE, text=True, preexec_fn=preexec)
         seconds = t.monotonic() - t0
         report = None
         if p.returncode == 0:
             with open(out_path) as f:
                 report = j.load(f)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
     mark(f"end {task['key']} {p.returncode}")
     # The temporary file's name means nothing after the run; the key is named instead.
     lines = [ln.replace(cfg_path, "point " + task["key"]) for ln in p.stderr.splitlines() if ln.strip()]
@@ -234,6 +315,33 @@ def run_point(task):
 
 
 # --- records and the table ------------------------------------------------------------
+
+# A record's fields (Records.append writes them all) and their types; a line
+# with a field missing, of another type or unknown is not a record.
+RECORD_FIELDS = {"key": str, "scene": str, "config": dict, "sweep_reference": bool, "status": str,
+                 "exit_code": int, "message": str, "host_seconds": (int, float), "worker": str,
+                 "bvhsim_digest": str, "finished_at": str, "report": (dict, type(None))}
+
+
+def record_problem(rec):
+    """Why a parsed records line is not a whole record, or None."""
+    if not isinstance(rec, dict):
+        return "not a JSON object"
+    missing = [k for k in RECORD_FIELDS if k not in rec]
+    if missing:
+        return "no " + ", ".join(missing)
+    unknown = sorted(k for k in rec if k not in RECORD_FIELDS)
+    if unknown:
+        return "unknown field(s) " + ", ".join(unknown)
+    for k, t in RECORD_FIELDS.items():
+        if not isinstance(rec[k], t) or (t is int and isinstance(rec[k], bool)):
+            return f"{k}: {json.dumps(rec[k])[:40]} is of the wrong type"
+    if rec["status"] not in ("ok", "failed"):
+        return f"status: {json.dumps(rec['status'])[:40]}: expected \"ok\" or \"failed\""
+    if rec["status"] == "ok" and rec["report"] is None:
+        return "an ok point without its report"
+    return None
+
 
 class Records:
     """TABLE.records.jsonl: one JSON line per finished point, appended with one
@@ -256,19 +364,27 @@ class Records:
         if os.path.exists(path):
             with open(path, "rb") as f:
                 data = f.read()
-            good, torn = [], 0
-            for line in data.split(b"\n"):
+            good, dropped = [], []
+            for n, line in enumerate(data.split(b"\n"), 1):
                 if not line.strip():
                     continue
                 try:
                     rec = json.loads(line)
-                    good.append(line)
-                    self._add(rec)
-                except (json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError):
-                    torn += 1
-            if torn or (data and not data.endswith(b"\n")):
-                # A line cut by a crash: keep the whole ones, written anew.
-                print(f"sweep: {path}: dropped {torn} unreadable line(s)", file=sys.stderr)
+                except (json.JSONDecodeError, UnicodeDecodeError):
+                    dropped.append(f"line {n}: not whole JSON (cut by a crash?)")
+                    continue
+                problem = record_problem(rec)
+                if problem:
+                    dropped.append(f"line {n}: {problem}")
+                    continue
+                good.append(line)
+                self._add(rec)
+            if dropped or (data and not data.endswith(b"\n")):
+                # A line cut by a crash, or one that is not a whole record: keep
+                # the whole ones, written anew; the dropped points run again.
+                print(f"sweep: {path}: dropped {len(dropped)} unreadable or incomplete line(s)" +
+                      "".join(f"\n  {d}" for d in dropped[:5]) +
+                      (f"\n  and {len(dropped) - 5} more" if len(dropped) > 5 else ""), file=sys.stderr)
                 atomic_write(path, b"".join(ln + b"\n" for ln in good))
         self.fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
 
@@ -343,22 +459,36 @@ def atomic_write(path, data):
         os.close(dfd)
 
 
+# Area and energy columns: (column, path in the first hardware level's "cost"
+# block of bvhsim's JSON report, platform/report/cost_report.cpp).
+COST_COLUMNS = [("area_total_mm2", ("area_mm2", "total")),
+                ("area_subtree_builder_mm2", ("area_mm2", "subtree_builder", "total")),
+                ("area_upper_builder_mm2", ("area_mm2", "upper_builder", "total")),
+                ("energy_total_mj", ("energy_mj", "total")),
+                ("energy_fp_mj", ("energy_mj", "fp")),
+                ("energy_primitive_buffers_mj", ("energy_mj", "primitive_buffers")),
+                ("energy_dram_mj", ("energy_mj", "dram", "total")),
+                ("energy_dram_background_mj", ("energy_mj", "dram", "background")),
+                ("energy_leakage_mj", ("energy_mj", "leakage")),
+                ("energy_without_dram_background_mj", ("energy_mj", "total_without_dram_background")),
+                # Only the DRAM channels the build used charged (bvhsim prices all by default).
+                ("energy_used_channels_total_mj", ("energy_by_dram_channels", "used", "total"))]
+
+
 def extra_figures(report):
-    """Area and energy, whatever their shape: any top-level (or first hardware
-    level's) entry named area*/energy*, flattened to area.x.y columns."""
+    """The area and energy columns of a bvhsim report (hardware[0].cost); none
+    for a report without them (--builder reference)."""
     out = {}
-    sources = [report]
     hw = report.get("hardware")
-    if isinstance(hw, list) and hw and isinstance(hw[0], dict):
-        sources.append(hw[0])
-    for src in sources:
-        for k, v in src.items():
-            if not (k.startswith("area") or k.startswith("energy")):
-                continue
-            flat = flatten(v, k) if isinstance(v, dict) else {k: v}
-            for c, x in flat.items():
-                if isinstance(x, (int, float)) and not isinstance(x, bool):
-                    out.setdefault(c, x)
+    cost = hw[0].get("cost") if isinstance(hw, list) and hw and isinstance(hw[0], dict) else None
+    if not isinstance(cost, dict):
+        return out
+    for column, path in COST_COLUMNS:
+        node = cost
+        for k in path:
+            node = node.get(k) if isinstance(node, dict) else None
+        if isinstance(node, (int, float)) and not isinstance(node, bool):
+            out[column] = node
     return out
 
 
@@ -571,11 +701,30 @@ def main():
         bvhsim = os.path.abspath(a.bvhsim)
         defaults = config_defaults(bvhsim)
         g, scene_list, axes, sweep_reference = load_grid(a.grid, a.set, a.scenes, a.fidelity, set(defaults))
-        scenes_dir = a.scenes_dir or (os.path.join(ROOT, g["scenes_dir"]) if "scenes_dir" in g else DEFAULT_SCENES_DIR)
+        # Paths in a grid (out, scenes_dir, a scene with a '/') are relative to the
+        # grid file's folder; those on the command line to the working directory.
+        grid_dir = os.path.dirname(os.path.abspath(a.grid))
+        for k in ("out", "scenes_dir"):
+            if k in g and (not isinstance(g[k], str) or not g[k]):
+                raise GridError(f"{a.grid}: {k}: {json.dumps(g[k])}: expected a path (a string)")
+        scenes_dir = (os.path.abspath(a.scenes_dir) if a.scenes_dir else
+                      os.path.join(grid_dir, g["scenes_dir"]) if "scenes_dir" in g else DEFAULT_SCENES_DIR)
+        scenes_base = None if a.scenes is not None else grid_dir
         for s in scene_list:
-            arg = scene_argument(s, scenes_dir)
-            if arg.startswith("/") and not os.path.isfile(arg):
-                raise GridError(f"{a.grid}: scene {s}: {arg} does not exist")
+            arg = scene_argument(s, scenes_dir, scenes_base)
+            problem = bvhsim_common.missing_scene(arg)
+            if problem:
+                raise GridError(f"{a.grid}: scene {s}: {problem}")
+        table = os.path.abspath(a.out) if a.out else (
+            os.path.join(grid_dir, g["out"]) if "out" in g else
+            os.path.join(ROOT, "build", "sweeps", os.path.splitext(os.path.basename(a.grid))[0] + ".csv"))
+        where = "--out" if a.out else f"{a.grid}: out" if "out" in g else "the table"
+        if os.path.isdir(table) or table.endswith(os.sep):
+            raise GridError(f"{where} {table}: is a folder; give the table's file name (TABLE.csv)")
+        if os.path.exists(table) and not os.path.isfile(table):
+            raise GridError(f"{where} {table}: not a regular file")
+        if os.path.exists(os.path.dirname(table)) and not os.path.isdir(os.path.dirname(table)):
+            raise GridError(f"{where} {table}: {os.path.dirname(table)} is not a folder")
     except GridError as e:
         print(f"sweep: {e}", file=sys.stderr)
         return 2
@@ -589,11 +738,12 @@ def main():
             print(p["key"], describe(p, varied))
         return 0
 
-    table = os.path.abspath(a.out or (os.path.join(ROOT, g["out"]) if "out" in g else
-                                      os.path.join(ROOT, "build", "sweeps",
-                                                   os.path.splitext(os.path.basename(a.grid))[0] + ".csv")))
     records_path = os.path.splitext(table)[0] + ".records.jsonl"
-    os.makedirs(os.path.dirname(table), exist_ok=True)
+    try:
+        os.makedirs(os.path.dirname(table), exist_ok=True)
+    except OSError as e:
+        print(f"sweep: {table}: cannot make its folder ({e.strerror})", file=sys.stderr)
+        return 2
     try:
         records = Records(records_path, os.path.splitext(table)[0] + ".lock", fresh=a.fresh)
     except GridError as e:
@@ -625,7 +775,11 @@ def main():
     interrupts = Interrupts()
     interrupts.install()
     client = cluster = None
-    a.dask_dir = tempfile.mkdtemp(prefix="bvhsim-sweep-dask-")  # the workers' own space, not one shared in /tmp
+    # Folders a SIGKILLed sweep or worker left on this machine (their owner is gone).
+    stale = clean_stale_dirs(POINT_PREFIX) + clean_stale_dirs(DASK_PREFIX)
+    if stale:
+        print(f"sweep: removed {stale} temporary folder(s) left by a killed sweep or worker", file=sys.stderr)
+    a.dask_dir = make_owned_dir(DASK_PREFIX)  # the workers' own space, not one shared in /tmp
     interrupted = False
     shown_errors = 0
     try:
@@ -636,7 +790,8 @@ def main():
 
         futures = {}
         for p in todo:
-            task = {"key": p["key"], "bvhsim": bvhsim, "scene_arg": scene_argument(p["scene"], scenes_dir),
+            task = {"key": p["key"], "bvhsim": bvhsim,
+                    "scene_arg": scene_argument(p["scene"], scenes_dir, scenes_base),
                     "config": nest(p["config"]), "sweep_reference": p["sweep_reference"]}
             futures[client.submit(run_point, task, key=f"bvhsim-point-{p['key']}", pure=False)] = p
         ac = as_completed(list(futures))
@@ -672,7 +827,7 @@ def main():
                 with interrupts.deferred():
                     records.append(rec)
                     write_table(table, records, keys, defaults)
-                progress.done += 1
+                    progress.done += 1
                 progress.seen(p["scene"], res["host_seconds"])
                 if ok:
                     h = (res["report"].get("hardware") or [{}])[0]
@@ -713,7 +868,8 @@ def main():
     if interrupted:
         if progress.tty:
             sys.stderr.write("\r\x1b[K")
-        print(f"sweep: interrupted; {progress.done} of {len(points)} points are in {table} "
+        recorded = sum(1 for k in keys if k in records.by_key)  # what a rerun will find
+        print(f"sweep: interrupted; {recorded} of {len(points)} points are in {table} "
               f"(run the same command again to complete it)", file=sys.stderr)
         return 130
     progress.end()

@@ -7,6 +7,7 @@ Run by ctest (tests/scripts/CMakeLists.txt), one test case per ctest test:
 import csv
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -18,7 +19,7 @@ import unittest
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SWEEP = os.path.join(ROOT, "scripts", "sweep.py")
 PLOT = os.path.join(ROOT, "scripts", "plot_sweep.py")
-BVHSIM = os.environ.get("BVHSIM", os.path.join(ROOT, "build", "platform", "bvhsim"))
+BVHSIM = os.path.abspath(os.environ.get("BVHSIM", os.path.join(ROOT, "build", "platform", "bvhsim")))
 PYTHON = "/usr/bin/python3"
 # 10k triangles: a point takes a fraction of a second, enough for a sweep to be
 # interrupted between points.
@@ -156,10 +157,15 @@ class Sweep(unittest.TestCase):
             if sig == signal.SIGINT:
                 self.assertEqual(proc.returncode, 130, err)
                 self.assertIn("run the same command again", err)
+                said = int(re.search(r"interrupted; (\d+) of 12 points are in", err).group(1))
+                self.assertEqual(said, len({r["key"] for r in read_records(self.records)}), err)
             elif sig == signal.SIGKILL:
                 self.assertEqual(proc.returncode, -signal.SIGKILL)
             else:
                 self.assertEqual(proc.returncode, 0, err)
+            # What an interrupted run said is in is what the next run finds.
+            found = int(re.search(r"12 points, (\d+) already in", err).group(1))
+            self.assertEqual(found, len(before), err)
             # The table is whole after every run, all rows complete, a row for every
             # record; only SIGKILL between a record and the CSV's rewrite can leave
             # the CSV one point behind (the next run rewrites it first).
@@ -208,12 +214,21 @@ class Sweep(unittest.TestCase):
                  ({"zip": {"upper.ram_pairs": [1, 2], "upper.subtree_builders": [1]}}, "as long as each other"),
                  ({"colour": "red"}, "colour: unknown grid key"),
                  ({"scenes": ["no_such_scene.glb"]}, "no_such_scene.glb"),
+                 ({"scenes": [123]}, "scenes[0]: 123: expected a scene name or path"),
+                 ({"scenes": ["cloth", None]}, "scenes[1]: null: expected a scene name or path"),
+                 ({"out": 5}, "out: 5: expected a path"),
                  ]
         for doc, message in cases:
             p = self.run_sweep(self.grid(**doc))
             self.assertEqual(p.returncode, 2, doc)
             self.assertIn(message, p.stderr, doc)
             self.assertFalse(os.path.exists(self.table), doc)
+        os.makedirs(os.path.join(self.dir, "adir"))
+        p = subprocess.run([PYTHON, SWEEP, self.grid(), "--out", os.path.join(self.dir, "adir"), "--bvhsim", BVHSIM],
+                           capture_output=True, text=True, env=self.env(), timeout=300)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("adir: is a folder; give the table's file name", p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
         p = self.run_sweep(self.grid(), "--set", "nonsense")
         self.assertEqual(p.returncode, 2)
         self.assertIn("--set nonsense: expected KEY=V1,V2", p.stderr)
@@ -232,26 +247,140 @@ class Sweep(unittest.TestCase):
         self.assertEqual(plot_sweep.axes_of(rows, ["S", "R", "T"]), [["R", "S"], ["T"]])
 
     def test_area_and_energy_become_columns_and_plots(self):
-        # Whatever their shape in the report, area*/energy* figures become
-        # flattened columns, and the table then gets the mm2/mJ fronts.
-        import sweep
-        report = {"area": {"total_mm2": 3.5, "units": {"pu_mm2": 1.25}, "note": "65 nm"},
-                  "hardware": [{"energy": {"total_mj": 0.75}, "cycles": 10}], "energy_scale": True}
-        self.assertEqual(sweep.extra_figures(report),
-                         {"area.total_mm2": 3.5, "area.units.pu_mm2": 1.25, "energy.total_mj": 0.75})
-        with open(self.table, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(["point", "scene", "status", "exit_code", "message", "subtree.threads", "ms", "mb_total",
-                        "area.units.pu_mm2", "area.total_mm2", "energy.total_mj"])
-            for t, ms, mm2, mj in ((2, 2.0, 1.0, 3.0), (8, 1.0, 2.0, 2.0), (4, 1.5, 3.0, 1.0)):
-                w.writerow([f"p{t}", SCENE, "ok", 0, "", t, ms, 10.0 * t, mm2 / 2, mm2, mj])
+        # bvhsim's own report (hardware[0].cost) gives the area and energy
+        # columns, and the table then gets the mm2/mJ fronts.
+        grid = self.grid(grid={"subtree.threads": [2, 8]})
+        p = self.run_sweep(grid, "--workers", "1")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        rows = read_table(self.table)
+        self.assertEqual(len(rows), 2)
+        for r in rows:
+            out = os.path.join(self.dir, "direct.json")
+            self.bvhsim(SCENE, "--threads", r["subtree.threads"], "--fidelity", "transaction", "--no-traversal",
+                        "--no-sweep", "--json", out)
+            with open(out) as f:
+                cost = json.load(f)["hardware"][0]["cost"]
+            self.assertEqual(float(r["area_total_mm2"]), cost["area_mm2"]["total"])
+            self.assertEqual(float(r["area_subtree_builder_mm2"]), cost["area_mm2"]["subtree_builder"]["total"])
+            self.assertEqual(float(r["energy_total_mj"]), cost["energy_mj"]["total"])
+            self.assertEqual(float(r["energy_dram_mj"]), cost["energy_mj"]["dram"]["total"])
+            self.assertEqual(float(r["energy_dram_background_mj"]), cost["energy_mj"]["dram"]["background"])
+        self.assertNotEqual(rows[0]["area_total_mm2"], rows[1]["area_total_mm2"])  # T changes the registers
         plots = os.path.join(self.dir, "plots")
         p = subprocess.run([PYTHON, PLOT, self.table, "--out", plots], capture_output=True, text=True, timeout=120)
         self.assertEqual(p.returncode, 0, p.stderr)
-        for png in ("pareto_ms_mm2.png", "pareto_ms_mj.png", "pareto_mb_ms.png", "speedup_T.png"):
-            self.assertTrue(os.path.getsize(os.path.join(plots, png)) > 0, png)
-        # The front against mm2 is T=2 (1 mm2, 2 ms) and T=8 (2 mm2, 1 ms), not T=4.
-        self.assertIn("T=2 (1, 2); T=8 (2, 1)", p.stdout)
+        for png in ("pareto_ms_mm2.png", "pareto_ms_mj.png", "pareto_mb_ms.png"):
+            with open(os.path.join(plots, png), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", png)
+        self.assertIn("## Pareto front, ms against mm2", p.stdout)
+        self.assertIn("## Pareto front, ms against mJ", p.stdout)
+
+    def test_incomplete_records_are_dropped_by_name(self):
+        # A whole JSON line that is not a whole record (no report, or an unknown
+        # field) is dropped with a message, as a cut line is; its point runs again.
+        grid = self.grid(grid={"subtree.threads": [2, 8]})
+        p = self.run_sweep(grid, "--workers", "1")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        recs = read_records(self.records)
+        self.assertEqual(len(recs), 2)
+        bad = dict(recs[1], colour="red")
+        with open(self.records, "w") as f:
+            f.write(json.dumps(recs[0]) + "\n")
+            f.write(json.dumps({"key": recs[1]["key"]}) + "\n")
+            f.write(json.dumps(bad) + "\n")
+            f.write("[1, 2]\n")
+        log = os.path.join(self.dir, "runs.log")
+        p = self.run_sweep(grid, "--workers", "1", log=log)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("dropped 3 unreadable or incomplete line(s)", p.stderr)
+        self.assertIn("line 2: no scene, config", p.stderr)
+        self.assertIn("line 3: unknown field(s) colour", p.stderr)
+        self.assertIn("line 4: not a JSON object", p.stderr)
+        self.assertEqual(self.started(log), [recs[1]["key"]])
+        self.assertEqual(len(read_records(self.records)), 2)
+        self.assertEqual({r["status"] for r in read_table(self.table)}, {"ok"})
+
+    def test_grid_paths_are_relative_to_the_grid_file(self):
+        # out, scenes_dir and a scene path in a grid resolve against the grid's
+        # folder, whatever the working directory.
+        gdir = os.path.join(self.dir, "grids")
+        os.makedirs(os.path.join(gdir, "sc"))
+        shutil.copy(os.path.join(ROOT, "scenes", "data", "default.glb"), os.path.join(gdir, "sc", "mine.glb"))
+        grid = os.path.join(gdir, "g.json")
+        with open(grid, "w") as f:
+            json.dump({"scenes": ["mine.glb", "sc/mine.glb"], "scenes_dir": "sc", "out": "res/t.csv",
+                       "fidelity": "transaction", "sweep_reference": False, "base": FAST}, f)
+        elsewhere = os.path.join(self.dir, "elsewhere")
+        os.makedirs(elsewhere)
+        p = subprocess.run([PYTHON, SWEEP, grid, "--bvhsim", BVHSIM, "--workers", "1"], cwd=elsewhere,
+                           capture_output=True, text=True, env=self.env(), timeout=300)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        rows = read_table(os.path.join(gdir, "res", "t.csv"))
+        self.assertEqual([r["scene"] for r in rows], ["mine.glb", "sc/mine.glb"])
+        self.assertEqual(rows[0]["cycles"], rows[1]["cycles"])
+        self.assertEqual(os.listdir(elsewhere), [])
+
+    def test_a_killed_worker_takes_its_bvhsim_and_leaves_no_folder(self):
+        # SIGKILL to the worker that runs a point: its bvhsim dies with it (no
+        # orphan running to the end). Then SIGKILL to the whole sweep: the
+        # temporary folders it leaves are removed by the next sweep.
+        # A point that runs for minutes: a million camera rays after the build.
+        grid = self.grid(base={"traversal.enabled": True, "traversal.camera_rays": 1024})
+        log = os.path.join(self.dir, "runs.log")
+        env = dict(self.env(), BVHSIM_SWEEP_RUN_LOG=log)
+        proc = subprocess.Popen(self.sweep_command(grid, "--workers", "1"), env=env, start_new_session=True,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        try:
+            sim = self.wait_for_bvhsim(proc)
+            os.kill(self.parent_of(sim), signal.SIGKILL)
+            deadline = time.monotonic() + 5
+            while time.monotonic() < deadline and self.state(sim) not in ("gone", "Z"):
+                time.sleep(0.05)
+            self.assertIn(self.state(sim), ("gone", "Z"), "the killed worker's bvhsim still runs")
+            self.wait_for_bvhsim(proc, other_than=sim)  # Dask runs the point again on a new worker
+        finally:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.communicate(timeout=60)
+            self.wait_for_group(proc.pid)
+        left = sorted(d.split("-")[1] for d in os.listdir(self.dir) if d.startswith(("bvhsim-point-", "bvhsim-sweep-dask-")))
+        self.assertEqual(set(left), {"point", "sweep"}, "a SIGKILLed sweep leaves its folders (the case cleaned)")
+        p = self.run_sweep(self.grid(), "--workers", "1")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn(f"removed {len(left)} temporary folder(s) left by a killed sweep or worker", p.stderr)
+        self.assertEqual([d for d in os.listdir(self.dir) if d.startswith(("bvhsim-point-", "bvhsim-sweep-dask-"))], [])
+
+    def wait_for_bvhsim(self, proc, other_than=None):
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and proc.poll() is None:
+            sim = self.bvhsim_of_group(proc.pid)
+            if sim is not None and sim != other_than:
+                return sim
+            time.sleep(0.05)
+        self.fail("no bvhsim of the sweep seen running")
+
+    def bvhsim_of_group(self, pgid):
+        for pid in os.listdir("/proc"):
+            if not pid.isdigit():
+                continue
+            try:
+                with open(f"/proc/{pid}/cmdline", "rb") as f:
+                    argv = f.read().split(b"\0")
+                if argv[0] == os.fsencode(BVHSIM) and os.getpgid(int(pid)) == pgid:
+                    return int(pid)
+            except (OSError, IndexError):
+                continue
+        return None
+
+    def parent_of(self, pid):
+        with open(f"/proc/{pid}/stat") as f:
+            return int(f.read().rsplit(")", 1)[1].split()[1])
+
+    def state(self, pid):
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                return f.read().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            return "gone"
 
     def wait_for_group(self, pgid):
         """Nothing the sweep started may outlive it for long; what does is killed."""

@@ -7,7 +7,10 @@ a markdown table: cycles, ms, MB, the process's CPU seconds, and per
 channel the bus busy share (DRAM cycles) and, for the DDR model, the row-hit
 rate and the refreshes.
 
-Usage: scripts/bench_dram.py [SCENE ...] [--build DIR]
+A SCENE is named as in every script (scripts/bvhsim_common.py): a built-in
+name, a .glb/.gltf name in --scenes DIR (../shared/scenes), or a path.
+
+Usage: scripts/bench_dram.py [SCENE ...] [--build DIR] [--scenes DIR]
 """
 import argparse
 import json
@@ -17,9 +20,10 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCENES = os.path.join(ROOT, "..", "shared", "scenes")
-DEFAULT = [os.path.join(SCENES, "legocar_tinybvh.glb"), "cloth",
-           os.path.join(SCENES, "stk_ravenbridge_mansion.glb"), os.path.join(SCENES, "stanford_dragon_871k.glb")]
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
+
+DEFAULT = ["legocar_tinybvh.glb", "cloth", "stk_ravenbridge_mansion.glb", "stanford_dragon_871k.glb"]
 
 
 def run(bvhsim, scene, model, tmp):
@@ -46,14 +50,22 @@ def level(report):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("scenes", nargs="*", default=DEFAULT)
+    ap.add_argument("scenes_list", nargs="*", default=DEFAULT, metavar="SCENE")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--scenes", default=bvhsim_common.SCENES_DIR, help="where .glb/.gltf names are found")
     a = ap.parse_args()
     bvhsim = os.path.join(a.build, "platform", "bvhsim")
+    scenes = []
+    for scene in a.scenes_list:
+        arg = bvhsim_common.scene_argument(scene, a.scenes)
+        problem = bvhsim_common.missing_scene(arg)
+        if problem:
+            sys.exit(f"bench_dram: scene {scene}: {problem}")
+        scenes.append(arg)
     print("| scene | dram.model | cycles | ms | MB | host CPU s | busy % per channel | row hits % per channel | refreshes |")
     print("|---|---|---:|---:|---:|---:|---|---|---:|")
     with tempfile.TemporaryDirectory() as tmp:
-        for scene in a.scenes:
+        for scene in scenes:
             for model in ("simple", "ddr"):
                 report, cpu = run(bvhsim, scene, model, tmp)
                 r = level(report)

@@ -19,6 +19,8 @@ largest point (10M) is built within 60 s and 4 GiB with its tree checks passed
 exits 3 otherwise).
 
 --quick (for the tests): the default scene, one repeat, scale points 1k and 10k.
+SCENE is named as in every script (scripts/bvhsim_common.py: a .glb name is a
+file in ../shared/scenes). A progress line on stderr counts the runs.
 
 Usage: scripts/bench_speed.py [SCENE] [--build DIR] [--repeats N] [--scale N,N,...] [--no-scale] [--quick]
 """
@@ -32,6 +34,9 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
+
 TX_TARGET, DET_TARGET = 3.0, 20.0               # x Embree 1-thread (issue 10, items 1 and 2)
 SCALE_SECONDS, SCALE_BYTES = 60.0, 4 * 2**30   # the 10M build's limits (issue 10, item 4)
 
@@ -51,8 +56,13 @@ def run(cmd):
         return out.read().decode(), err.read().decode(), usage.ru_maxrss * 1024, wall, code  # ru_maxrss: KiB
 
 
+PROGRESS = None  # a bvhsim_common.ProgressLine: a line on stderr per run (a Dragon run takes a minute)
+
+
 def run_ok(cmd):
     out, err, rss, wall, code = run(cmd)
+    if PROGRESS:
+        PROGRESS.step(f"runs done (last: {os.path.basename(cmd[0])} {' '.join(cmd[2:])})")
     if code != 0:
         sys.exit(f"bench_speed: {' '.join(cmd)} failed ({code}):\n{err}")
     return out, rss, wall
@@ -117,6 +127,8 @@ def scale_table(a, bvhsim):
             _, err, rss, wall, code = run([bvhsim, f"scan:{label(n)}", "--fidelity", "transaction", "--no-sweep",
                                            "--no-traversal", "--max-triangles", str(max(n * 2, 100)),
                                            "--json", js.name])
+            if PROGRESS:
+                PROGRESS.step(f"runs done (last: scan:{label(n)})")
             rep = json.load(open(js.name)) if code == 0 else None
         if rep is None:
             points.append((n, None, None, wall, rss, code, err.strip().splitlines()[-1:] or [""], run.cpu))
@@ -168,7 +180,7 @@ def main():
         a.repeats = 1
         a.scale = "1200,12k"
     if a.scene is None:
-        a.scene = os.path.join(ROOT, "..", "shared", "scenes", "stanford_dragon_871k.glb")
+        a.scene = "stanford_dragon_871k.glb"
     try:
         a.scale = [parse_count(s) for s in a.scale.split(",") if s.strip()]
     except ValueError:
@@ -183,11 +195,15 @@ def main():
     if a.scene == "default":
         # Embree reads files only: the compiled-in default scene's file.
         a.scene = os.path.join(ROOT, "scenes", "data", "default.glb")
-    if not os.path.exists(a.scene):
-        sys.exit(f"bench_speed: {a.scene}: no such scene")
+    a.scene = bvhsim_common.scene_argument(a.scene)  # a .glb name is in ../shared/scenes, as in every script
+    if not os.path.isfile(a.scene):
+        sys.exit(f"bench_speed: {a.scene}: no such scene file (Embree reads files only)")
+    global PROGRESS
+    PROGRESS = bvhsim_common.ProgressLine("bench_speed", total=5 * a.repeats + (0 if a.no_scale else len(a.scale)))
     speed_table(a, bvhsim, embree)
     if not a.no_scale and a.scale:
         scale_table(a, bvhsim)
+    PROGRESS.finish()
 
 
 if __name__ == "__main__":

@@ -7,6 +7,11 @@ scaled-down (platform/configs/scaled_down.json) instantiations, area and
 energy as P, T, S and R change (on the Cloth), and the measured ratio of
 off-chip to on-chip energy per byte beside the paper's claim (§4.6.3).
 
+Scenes are named as in every script (scripts/bvhsim_common.py): the Dragon is
+stanford_dragon_871k.glb in --scenes DIR (../shared/scenes); --scaling-scene
+is a built-in name, a .glb name in that folder or a path. A progress line on
+stderr counts the runs.
+
 Usage: scripts/cost_tables.py [--scenes DIR] [--build DIR] [--scaling-scene SCENE]
 """
 import argparse
@@ -17,6 +22,9 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
+
 DRAGON = "stanford_dragon_871k.glb"
 # (option, values; the standard value first)
 SCALING = [("--pu", "P", [4, 2, 8]), ("--threads", "T", [8, 4, 16]), ("--builders", "S", [2, 1, 4]),
@@ -24,12 +32,16 @@ SCALING = [("--pu", "P", [4, 2, 8]), ("--threads", "T", [8, 4, 16]), ("--builder
 
 
 _RUNS = {}
+# A line on stderr per run (redrawn on a terminal): the runs take 80 s or more.
+# Two Dragon runs, then the scaling scene: the standard run once, every other value once.
+PROGRESS = bvhsim_common.ProgressLine("cost_tables", total=2 + 1 + sum(len(v) - 1 for _, _, v in SCALING))
 
 
 def bvhsim(build, scene, *args):
     key = (scene, *args)
     if key not in _RUNS:
         _RUNS[key] = _run(build, scene, *args)
+        PROGRESS.step(f"runs done (last: {' '.join([os.path.basename(scene), *args])})")
     return _RUNS[key]
 
 
@@ -69,13 +81,16 @@ def breakdown(name, doc):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scenes", default=os.path.join(ROOT, "..", "shared", "scenes"))
+    ap.add_argument("--scenes", default=bvhsim_common.SCENES_DIR)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--scaling-scene", default="cloth")
     a = ap.parse_args()
-    dragon = os.path.join(a.scenes, DRAGON)
-    if not os.path.exists(dragon):
-        sys.exit(f"cost_tables: {dragon}: not found (--scenes DIR)")
+    dragon = bvhsim_common.scene_argument(DRAGON, a.scenes)
+    scaling = bvhsim_common.scene_argument(a.scaling_scene, a.scenes)
+    for scene in (dragon, scaling):
+        problem = bvhsim_common.missing_scene(scene)
+        if problem:
+            sys.exit(f"cost_tables: {problem} (--scenes DIR, --scaling-scene)")
 
     std = bvhsim(a.build, dragon)
     small = bvhsim(a.build, dragon, "--config", os.path.join(ROOT, "platform", "configs", "scaled_down.json"))
@@ -88,7 +103,7 @@ def main():
     print("|---|---:|---:|---:|---:|---:|---:|")
     for opt, label, values in SCALING:
         for v in values:
-            d = bvhsim(a.build, a.scaling_scene, *([] if v == values[0] else [opt, str(v)]))
+            d = bvhsim(a.build, scaling, *([] if v == values[0] else [opt, str(v)]))
             c, h = cost(d), d["hardware"][0]
             print(f"| {label} = {v}{' (standard)' if v == values[0] else ''} | {c['area_mm2']['total']:.2f} | "
                   f"{h['milliseconds']:.2f} | {c['energy_mj']['total']:.3f} | {c['energy_mj']['dram']['total']:.3f} | "
@@ -103,6 +118,7 @@ def main():
           f"{p['dram_accesses_only'] / p['primitive_buffer']:.0f} |")
     print(f"| DRAM, with refresh and background over the build | {p['dram']:.1f} | "
           f"{p['dram'] / p['primitive_buffer']:.0f} |")
+    PROGRESS.finish()
     print("\nThe paper (§4.6.3, after Dally 2011): DRAM access is \"around two orders of magnitude more expensive "
           "than accessing a local buffer\".")
 

@@ -19,7 +19,10 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SHARED = os.path.join(ROOT, "..", "shared", "scenes")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
+
+SHARED = bvhsim_common.SCENES_DIR
 # Small shared scenes (a detailed-level run of each takes seconds, not minutes).
 SMALL_SHARED = ["legocar_tinybvh.glb", "suzanne_tinybvh.glb", "head_tinybvh.glb", "unity_bvharticle.glb",
                 "dragon_lowres_bvharticle.glb", "bigben_bvharticle.glb", "armadillo_bvharticle_30k.glb"]
@@ -56,7 +59,10 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--frames", type=int, default=1, help="frames of the whole builder (every frame is compared)")
     a = ap.parse_args()
-    scenes = a.scenes
+    scenes = [bvhsim_common.scene_argument(x) for x in a.scenes]  # names as in every script
+    for x in scenes:
+        if bvhsim_common.missing_scene(x):
+            sys.exit(f"fidelity_table: scene {x}: {bvhsim_common.missing_scene(x)}")
     if not scenes:
         out = subprocess.run([os.path.join(a.build, "platform", "bvhsim"), "--list-scenes"], capture_output=True,
                              text=True, check=True).stdout

@@ -11,9 +11,17 @@ foreach(case grid_matches_direct_runs interrupted_sweeps_complete_without_runnin
     ENVIRONMENT "BVHSIM=$<TARGET_FILE:bvhsim>;SC_COPYRIGHT_MESSAGE=DISABLE")
 endforeach()
 
+# The other scripts against the real bvhsim (issue 21, items 6, 7, 21, 22).
+foreach(case bench_dram_finds_scenes_by_name scene_names_are_found_one_way cost_tables_shows_progress_on_stderr)
+  add_test(NAME scripts.${case}
+    COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_scripts.py -v Scripts.test_${case})
+  set_tests_properties(scripts.${case} PROPERTIES TIMEOUT 300
+    ENVIRONMENT "BVHSIM_BUILD=${CMAKE_BINARY_DIR};SC_COPYRIGHT_MESSAGE=DISABLE")
+endforeach()
+
 # scripts/bench_speed.py --quick (issue 10, item 5): needs bench_embree (BVHSIM_BENCHMARKS).
 if(BVHSIM_BENCHMARKS)
-  foreach(case speed_table_holds_together scale_table_has_exact_counts_and_passed_checks)
+  foreach(case speed_table_holds_together scale_table_has_exact_counts_and_passed_checks progress_line_counts_every_run)
     add_test(NAME scripts.bench_speed.${case}
       COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_speed.py -v BenchSpeed.test_${case})
     set_tests_properties(scripts.bench_speed.${case} PROPERTIES TIMEOUT 300

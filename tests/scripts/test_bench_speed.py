@@ -20,8 +20,9 @@ class BenchSpeed(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         build = os.environ.get("BVHSIM_BUILD", os.path.join(ROOT, "build"))
-        cls.out = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "bench_speed.py"), "--quick",
-                                  "--build", build], capture_output=True, text=True, check=True).stdout
+        p = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "bench_speed.py"), "--quick",
+                            "--build", build], capture_output=True, text=True, check=True)
+        cls.out, cls.err = p.stdout, p.stderr
 
     def rows(self, header):
         lines = self.out.split(header, 1)[1].splitlines()[2:]
@@ -49,6 +50,15 @@ class BenchSpeed(unittest.TestCase):
         t, d = int(tx[5]), int(det[5])
         m = re.search(r"cycle error vs detailed: ([-+][0-9.]+) %", self.out)
         self.assertAlmostEqual(float(m.group(1)), 100.0 * (t - d) / d, delta=0.006)
+
+    def test_progress_line_counts_every_run(self):
+        # A line on stderr per run (issue 21, item 21): Embree and four bvhsim runs, then two scale points.
+        steps = re.findall(r"^bench_speed: (\d+)/(\d+) runs done \(last: ([^)]*)\)", self.err, re.M)
+        self.assertEqual([int(k) for k, _, _ in steps], list(range(1, 8)), self.err)
+        self.assertEqual({int(n) for _, n, _ in steps}, {7})
+        self.assertTrue(steps[0][2].startswith("bench_embree"), steps[0][2])
+        self.assertEqual([w for _, _, w in steps][5:], ["scan:1200", "scan:12k"])
+        self.assertRegex(self.err, r"bench_speed: 7 run\(s\) in [0-9]+ s")
 
     def test_scale_table_has_exact_counts_and_passed_checks(self):
         rows = self.rows("| scene | triangles |")

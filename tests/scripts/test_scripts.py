@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""The scripts of scripts/ other than the sweep, against the real bvhsim.
+
+Run by ctest (tests/scripts/CMakeLists.txt), one test case per ctest test:
+    BVHSIM_BUILD=build /usr/bin/python3 tests/scripts/test_scripts.py Scripts.test_...
+"""
+import csv
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILD = os.path.abspath(os.environ.get("BVHSIM_BUILD", os.path.join(ROOT, "build")))
+BVHSIM = os.path.join(BUILD, "platform", "bvhsim")
+PYTHON = "/usr/bin/python3"
+SCRIPTS = os.path.join(ROOT, "scripts")
+DEFAULT_GLB = os.path.join(ROOT, "scenes", "data", "default.glb")
+
+sys.path.insert(0, SCRIPTS)
+import bvhsim_common  # noqa: E402
+import calibrate  # noqa: E402
+import plot_bandwidth  # noqa: E402
+
+
+def flatten(obj, prefix=""):
+    out = {}
+    for k, v in obj.items():
+        p = f"{prefix}.{k}" if prefix else k
+        out.update(flatten(v, p) if isinstance(v, dict) else {p: v})
+    return out
+
+
+def nest(key, value):
+    out = {}
+    d = out
+    *head, last = key.split(".")
+    for k in head:
+        d = d.setdefault(k, {})
+    d[last] = value
+    return out
+
+
+class Scripts(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="test-scripts-")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def run_script(self, name, *args, cwd=None, timeout=300):
+        return subprocess.run([PYTHON, os.path.join(SCRIPTS, name), *args], capture_output=True, text=True,
+                              cwd=cwd or self.dir, timeout=timeout,
+                              env=dict(os.environ, SC_COPYRIGHT_MESSAGE="DISABLE"))
+
+    def bvhsim(self, *args):
+        p = subprocess.run([BVHSIM, *args], capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return p
+
+    def print_config(self):
+        return flatten(json.loads(self.bvhsim("--print-config").stdout))
+
+    # --- issue 21, item 21: scenes by name, progress lines -------------------------------
+
+    def test_bench_dram_finds_scenes_by_name(self):
+        if not os.path.exists(os.path.join(bvhsim_common.SCENES_DIR, "legocar_tinybvh.glb")):
+            self.skipTest("no ../shared/scenes/legocar_tinybvh.glb")
+        p = self.run_script("bench_dram.py", "legocar_tinybvh.glb", "--build", BUILD)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        rows = [r for r in p.stdout.splitlines() if r.startswith("| legocar_tinybvh.glb |")]
+        self.assertEqual([r.split("|")[2].strip() for r in rows], ["simple", "ddr"])
+        out = os.path.join(self.dir, "r.json")
+        self.bvhsim(os.path.join(bvhsim_common.SCENES_DIR, "legocar_tinybvh.glb"), "--fidelity", "transaction",
+                    "--no-sweep", "--no-traversal", "--json", out)
+        with open(out) as f:
+            cycles = json.load(f)["hardware"][0]["cycles"]
+        self.assertEqual(int(rows[1].split("|")[3]), cycles)
+        p = self.run_script("bench_dram.py", "no_such_scene.glb", "--build", BUILD)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("scene no_such_scene.glb: " + os.path.join(os.path.abspath(bvhsim_common.SCENES_DIR),
+                                                                  "no_such_scene.glb") + " does not exist", p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
+
+    def test_scene_names_are_found_one_way(self):
+        d = bvhsim_common.SCENES_DIR
+        self.assertEqual(bvhsim_common.scene_argument("cloth"), "cloth")
+        self.assertEqual(bvhsim_common.scene_argument("scan:10k"), "scan:10k")
+        self.assertEqual(bvhsim_common.scene_argument("x.glb"), os.path.abspath(os.path.join(d, "x.glb")))
+        self.assertEqual(bvhsim_common.scene_argument("x.gltf", "/s"), "/s/x.gltf")
+        self.assertEqual(bvhsim_common.scene_argument("a/x.glb", "/s", "/g"), "/g/a/x.glb")
+        self.assertEqual(bvhsim_common.scene_argument("/abs/x.glb", "/s", "/g"), "/abs/x.glb")
+        with self.assertRaises(ValueError):
+            bvhsim_common.scene_argument(123)
+
+    def test_cost_tables_shows_progress_on_stderr(self):
+        # Small stand-ins for the Dragon and the scaling scene: the runs are what is counted.
+        scenes = os.path.join(self.dir, "scenes")
+        os.makedirs(scenes)
+        os.symlink(DEFAULT_GLB, os.path.join(scenes, "stanford_dragon_871k.glb"))
+        p = self.run_script("cost_tables.py", "--build", BUILD, "--scenes", scenes, "--scaling-scene", "default")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        steps = re.findall(r"^cost_tables: (\d+)/(\d+) runs done \(last: ([^)]*)\)", p.stderr, re.M)
+        self.assertEqual([int(k) for k, _, _ in steps], list(range(1, 12)))
+        self.assertEqual({int(n) for _, n, _ in steps}, {11})
+        self.assertIn("stanford_dragon_871k.glb", steps[0][2])
+        self.assertIn("default --pu 2", [w for _, _, w in steps][3])
+        self.assertIn("cost_tables: 11 run(s) in", p.stderr)
+        self.assertIn("| P = 4 (standard) |", p.stdout)
+
+
+
+if __name__ == "__main__":
+    unittest.main()

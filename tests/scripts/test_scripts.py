@@ -112,6 +112,60 @@ class Scripts(unittest.TestCase):
         self.assertIn("cost_tables: 11 run(s) in", p.stderr)
         self.assertIn("| P = 4 (standard) |", p.stdout)
 
+    # --- issue 21, item 22: the bandwidth plot ---------------------------------------------
+
+    def trace(self, *args):
+        d = os.path.join(self.dir, "trace")
+        self.bvhsim("--fidelity", "transaction", "--no-sweep", "--frames", "3", "--trace", d, "--trace-window", "500",
+                    "--json", os.path.join(self.dir, "t.json"), *args)
+        with open(os.path.join(self.dir, "t.json")) as f:
+            return d, json.load(f)
+
+    def test_bandwidth_plot_leaves_out_an_initiator_and_crops_to_the_builds(self):
+        d, report = self.trace()
+        series, window, ns = plot_bandwidth.read_bandwidth(os.path.join(d, "bandwidth.csv"))
+        self.assertEqual(window, 500)
+        channels = len(series)
+        tx = os.path.join(d, "transactions.csv")
+        # Summed anew from transactions.csv, the windows are bvhsim's bandwidth.csv exactly.
+        mine = plot_bandwidth.windows_from_transactions(tx, window, channels)
+        with open(os.path.join(d, "bandwidth.csv")) as f:
+            theirs = {}
+            for r in csv.DictReader(f):
+                theirs.setdefault(int(r["window_start_cycle"]) // window, [[0, 0] for _ in range(channels)])[
+                    int(r["channel"])] = [int(r["read_bytes"]), int(r["write_bytes"])]
+        self.assertEqual(mine, theirs)
+        # Without the traversal: its bytes (as the report counts them) are gone, nothing else.
+        without = plot_bandwidth.windows_from_transactions(tx, window, channels, ["traversal"])
+        total = sum(b for v in mine.values() for ch in v for b in ch)
+        left = sum(b for v in without.values() for ch in v for b in ch)
+        trav = [i for i in report["hardware"][0]["dram"]["platform_initiators"] if i["name"] == "traversal_stub"][0]
+        self.assertGreater(trav["bytes_read"], 0)
+        self.assertEqual(total - left, trav["bytes_read"] + trav["bytes_written"])
+        # Cropped to the builds: only windows within a build, builds one after another.
+        spans = plot_bandwidth.build_spans(d)
+        frames = [f for f, _, _ in spans]
+        self.assertEqual(len(frames), 3)  # --frames 3: three builds, in order
+        self.assertEqual(frames, sorted(frames))
+        w_us = window * ns * 1e-3
+        cropped, markers, length = plot_bandwidth.crop_to_builds(series, spans, w_us)
+        self.assertEqual([f for f, _ in markers], frames)
+        self.assertAlmostEqual(length, sum(t1 - t0 + w_us for _, t0, t1 in spans), places=6)
+        for ch, (t, _, _) in cropped.items():
+            self.assertTrue(all(0 <= x < length for x in t))
+            kept = sum(1 for x in series[ch][0] if any(x < t1 and x + w_us > t0 for _, t0, t1 in spans))
+            self.assertEqual(len(t), kept)
+        # The command with both options, and names refused by name.
+        png = os.path.join(self.dir, "bw.png")
+        p = self.run_script("plot_bandwidth.py", d, "-o", png, "--crop", "builds", "--leave-out", "traversal")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("3 build(s)", p.stdout)
+        with open(png, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        p = self.run_script("plot_bandwidth.py", d, "-o", png, "--leave-out", "nobody")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--leave-out nobody: no such initiator", p.stderr)
+        self.assertIn("traversal_stub", p.stderr)
 
 
 if __name__ == "__main__":

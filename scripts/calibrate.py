@@ -7,10 +7,13 @@ transaction level, prints in markdown:
   - Table 1 (build ms and DRAM MB per scene), Table 2 (SAH % of sweep) and
     Fig. 3 (Cloth speed-up with S = R = 1, 2, 4) beside the model's figures,
     with the signed error and the units;
-  - the timing parameters, each with its kind (stated by the paper, from a
-    standard or datasheet, fitted) and source;
-  - a sensitivity table: each timing parameter at half and at one and a half
-    times its value, and the change in ms on the cloth and the Dragon;
+  - every parameter of the configuration that can change the build, each
+    with its kind (stated by the paper, from a standard, fitted, our
+    assumption, or a simulation knob) and source (`--parameters` prints
+    that table alone, running nothing);
+  - a sensitivity table: each parameter at half and one and a half times its
+    value (other values for enumerations and tied DDR3 timings), and the
+    change in ms on the cloth (--sensitivity-scenes Cloth,Dragon adds the Dragon);
 and writes build/calibration/calibration.png (paper against model).
 
 --fit redoes the fit of the fitted parameters on the Dragon and the cloth only
@@ -21,8 +24,11 @@ The paper's MB are taken as binary (MiB): the paper calls 192 bits x 500 MHz =
 "about 40MB" for 2x the scene is 41.8e6 B = 39.9 MiB with 24-byte records.
 Both units are printed.
 
+A progress line on stderr counts the runs (redrawn on a terminal, a line per
+run otherwise).
+
 Usage: scripts/calibrate.py [--scenes DIR] [--build DIR] [--out DIR] [--jobs N]
-                            [--no-sensitivity] [--fit]
+                            [--no-sensitivity] [--sensitivity-scenes A,B] [--fit] [--parameters]
 """
 import argparse
 import concurrent.futures as cf
@@ -33,33 +39,129 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
+
 MIB = 1024 * 1024
 
-# The paper's scenes and our stand-ins (../shared/scenes/README.md).
-STANDIN = {"Toasters": "legocar_tinybvh.glb", "Cloth": "cloth", "Conference": "stk_ravenbridge_mansion.glb",
-           "Dragon": "stanford_dragon_871k.glb", "Armadillo": "cgal_armadillo.glb"}
+# The paper's scenes and our stand-ins: the one map (platform/report/paper_standins.json).
+STANDIN = bvhsim_common.standin_map()
 FIT_SCENES = ["Dragon", "Cloth"]  # the issue's fit set; the others are held out
 
-# Every timing parameter: (config key, kind, source). Kinds: "paper" (stated
-# by the paper), "standard" (a named standard or datasheet), "fitted".
+# Every parameter of the configuration that can change the build (bvhsim
+# --print-config; the test scripts.calibrate.parameters_are_every_key holds
+# this list and EXCLUDED to its keys): (key, kind, source). Kinds:
+#   paper       stated by the paper (section given)
+#   standard    from a named standard or data sheet (JESD79-3F DDR3-1066F at tCK 2 ns)
+#   fitted      fitted by --fit on the Dragon and the cloth
+#   assumption  ours: the paper gives no value; the reason is next to the default
+#   simulation  a simulation-accuracy knob, not hardware
+# The kinds are those of the comments next to each default (the file is named).
 PARAMETERS = [
+    ("build.bins", "paper", "§4: 16 bins per axis (core/build_params.h)"),
+    ("build.max_leaf", "paper", "§4: at most 4 primitives per leaf (core/build_params.h)"),
+    ("build.k_t", "assumption", "§2 names K_T, gives no value: 1 as Embree (core/build_params.h); scales costs only"),
+    ("build.k_i", "assumption", "§2 names K_I, gives no value: 1 as Embree (core/build_params.h); scales costs only"),
+    ("subtree.partitioning_units", "paper", "§4: P = 4"),
+    ("subtree.threads", "paper", "§4: T = 8 (16 SAH calculators)"),
+    ("subtree.buffer_capacity", "paper", "§4: 2048 primitives per buffer"),
+    ("subtree.clock_period_ns", "paper", "§4: 500 MHz"),
     ("subtree.buffer_latency_cycles", "paper", "§4: Block RAM, one cycle latency, one word per cycle"),
-    ("subtree.binning_latency_cycles", "paper", "§3.2.3: binning + SAH about 40 cycles in all (the split 8 + 16 + 16 + 1 is ours)"),
-    ("subtree.sah_eval_latency_cycles", "paper", "§3.2.3: as above"),
-    ("subtree.thread_switch_cycles", "standard", "a context register read: one cycle, as the Block RAM of §4"),
-    ("subtree.load_prims_per_cycle", "paper", "§3.2, §4: one word per cycle into one buffer of each of the P pairs"),
+    ("subtree.binning_latency_cycles", "assumption",
+     "§3.2.3 gives only binning + SAH about 40 cycles in all; the split 1 + 8 + 16 + 16 is ours (subtree_config.h)"),
+    ("subtree.sah_eval_latency_cycles", "assumption", "as above: 16 so that the sum is 41 (subtree_config.h)"),
+    ("subtree.thread_switch_cycles", "assumption", "a register-file read: 1 cycle (subtree_config.h)"),
+    ("subtree.load_prims_per_cycle", "assumption",
+     "one per buffer pair, each buffer one write port (subtree_config.h)"),
     ("subtree.control_datapath_bits", "fitted", "Dragon and cloth (--fit); the paper gives no control timing"),
-    ("upper.read_ahead_bursts", "fitted", "Dragon and cloth (--fit); the paper: reads 'in bursts'"),
+    ("subtree.spawn_policy", "paper", "§3.2.3: new threads \"until a predetermined number of threads is reached\""),
+    ("subtree.fifo_depth", "assumption", "the paper gives no FIFO depth; 64 tokens (subtree_config.h)"),
+    ("subtree.stack_depth", "assumption",
+     "no depth in the paper: Table 3's 10 KB per thread per unit / 707-bit elements = 462 (subtree_config.h)"),
+    ("upper.ram_pairs", "paper", "§4: R = 2 (four DDR ports)"),
+    ("upper.subtree_builders", "paper", "§4: S = 2"),
+    ("upper.handoff_threshold", "paper", "§3.2.4: a node that fits a subtree builder (0 = its capacity, 8192)"),
+    ("upper.prim_record_bytes", "paper", "§4.2: 24 bytes per primitive (the ID in the side band; memory/prim_record.h)"),
+    ("upper.read_ahead_bursts", "fitted", "Dragon and cloth (--fit); the paper: reads 'in bursts' (hw_config.h)"),
+    ("upper.write_buffer_bursts", "assumption", "§3.2.4 'buffers writes into bursts', no size: 4 (hw_config.h)"),
+    ("upper.quantum_cycles", "simulation",
+     "the TLM quantum of the transaction level, not hardware: 128 keeps it within 2 % of detailed (hw_config.h)"),
+    ("upper.tree_channel", "assumption", "the paper does not say where the tree goes: channel B of pair 0 (hw_config.h)"),
+    ("upper.tree_writer_posted_writes", "assumption",
+     "a DRAM controller port's queue: 8; §3.2.1 says only 'written out to RAM' (hw_config.h)"),
+    ("upper.pair_split", "assumption",
+     "the paper does not say how the scene lies over the pairs: interleaved bursts (memory/scene_placement.h)"),
+    ("upper.stack_depth", "assumption", "the paper gives the upper builder no registers: a thread's 462 (hw_config.h)"),
+    ("dram.model", "assumption",
+     "the paper used 'a generic DDR model from DRC'; ours is a DDR3 controller model (memory/ddr_controller.h)"),
+    ("dram.bytes_per_cycle", "paper", "§4: one 192-bit word per cycle"),
+    ("dram.clock_period_ns", "paper", "§4: the DRAM at 500 MHz"),
+    ("dram.burst_words", "assumption", "16 words, four DDR3 bursts of one open row (memory/dram_timing.h)"),
+    ("dram.size_bytes", "assumption", "no size in the paper: six x16 devices of 2 Gb (memory/dram_timing.h)"),
+    ("dram.latency_cycles", "assumption", "simple model only: 40 ns, about a row miss (memory/dram_timing.h)"),
+    ("dram.turnaround_cycles", "assumption", "simple model only: 4, tWTR-like (memory/dram_timing.h)"),
+] + [(f"dram.ddr.{k}", "standard", f"JESD79-3F DDR3-1066F at tCK 2 ns: {why} (memory/dram_timing.h)") for k, why in (
+    ("cl", "tAA 13.125 ns"), ("cwl", "CWL 6"), ("trcd", "13.125 ns"), ("trp", "13.125 ns"), ("tras", "37.5 ns"),
+    ("trc", "50.625 ns"), ("trrd", "10 ns, 2 KB page"), ("tfaw", "50 ns, 2 KB page"), ("tccd", "4 nCK"),
+    ("twr", "15 ns"), ("twtr", "7.5 ns"), ("trtp", "7.5 ns"), ("trtw", "RL + tCCD + 2 - WL"),
+    ("trefi", "7.8 us"), ("trfc", "160 ns of a 2 Gb device"), ("burst_length", "BL8"), ("banks", "8 banks"),
+    ("columns", "A0-A9 of a 2 Gb x16 device"))] + [
+    ("dram.ddr.queue_depth", "assumption", "requests per initiator in the controller: 8 (memory/dram_timing.h)"),
 ]
+# The configuration's keys that do not change the build, and why.
+EXCLUDED = {
+    "builder": "which builder runs (calibration runs the whole hardware model)",
+    "fidelity": "the simulation level (calibration runs the transaction level)",
+    "scene.max_triangles": "an input guard",
+    "trace.window_cycles": "a trace dump's window",
+    "traversal.enabled": "the traversal stub after the build (calibration runs without it)",
+    "traversal.camera_rays": "as above", "traversal.random_rays": "as above",
+    "traversal.check_every": "as above", "traversal.seed": "as above", "traversal.quantum_cycles": "as above",
+}
+# Sensitivity variants where half and one and a half times the value are not
+# both valid or meaningful: enumerations, a choice of channel, timings that
+# the DDR3 rules tie to others (dram_timing.cpp: tRAS <= tRC - tRP, tCCD >= BL/2).
+VARIANTS = {
+    "subtree.spawn_policy": ["refill"],
+    "upper.pair_split": ["contiguous"],
+    "dram.model": ["simple"],
+    "upper.prim_record_bytes": [28],
+    "upper.tree_channel": [0, 3],
+    "upper.handoff_threshold": [4096, 2048],
+    "dram.ddr.tras": [10],
+    "dram.ddr.trc": [39],
+    "dram.ddr.trp": [4],
+    "dram.ddr.tccd": [5, 6],
+    "dram.ddr.burst_length": [4],
+    "dram.ddr.columns": [512, 2048],
+    "dram.ddr.banks": [4, 16],
+}
 FITTED = {"subtree.control_datapath_bits": [16, 32, 64, 128, 256], "upper.read_ahead_bursts": [1, 2, 4, 8]}
-SENSITIVITY_SCENES = ["Cloth", "Dragon"]
+SENSITIVITY_SCENES = ["Cloth"]  # --sensitivity-scenes Cloth,Dragon adds the Dragon (about 35 min more)
+
+
+def variants(key, value):
+    """The values a sensitivity row tries for `key`: VARIANTS, or half and one
+    and a half times the value (whole numbers stay whole and move by at least 1)."""
+    if key in VARIANTS:
+        return VARIANTS[key]
+    if isinstance(value, float):
+        return [value * 0.5, value * 1.5]
+    out = []
+    for f in (0.5, 1.5):
+        nv = max(1, round(value * f))
+        if nv == value:
+            nv = value + (1 if f > 1 else -1)
+        if nv >= 1 and nv != value and nv not in out:
+            out.append(nv)
+    return out
 
 
 def load_paper():
-    path = os.path.join(ROOT, "..", "shared", "paper", "paper_figures.json")
-    return json.load(open(path))
+    return bvhsim_common.load_paper()
 
 
 def get(cfg, key):
@@ -100,29 +202,25 @@ def err(ours, paper):
     return 100.0 * (ours - paper) / paper
 
 
-def progress(msg):
-    if sys.stderr.isatty():
-        print(f"\r\x1b[2K{msg}", end="", file=sys.stderr, flush=True)
-
-
 class Runner:
     def __init__(self, build, scenes, jobs):
         self.build, self.scenes_dir, self.pool = build, scenes, cf.ThreadPoolExecutor(max_workers=jobs)
-        self.done = self.total = 0
+        self.progress = bvhsim_common.ProgressLine("calibrate")
+        self.lock = threading.Lock()
 
     def path(self, scene):
-        return os.path.join(self.scenes_dir, scene) if scene.endswith(".glb") else scene
+        return bvhsim_common.scene_argument(scene, self.scenes_dir)
 
     def have(self, scene):
-        return not scene.endswith(".glb") or os.path.exists(self.path(scene))
+        return bvhsim_common.missing_scene(self.path(scene)) is None
 
-    def submit(self, scene, cfg, sweep=False):
-        self.total += 1
+    def submit(self, scene, cfg, sweep=False, what=""):
+        self.progress.total = (self.progress.total or 0) + 1
 
         def job():
             out = bvhsim(self.build, self.path(scene), cfg, sweep)
-            self.done += 1
-            progress(f"calibrate: {self.done}/{self.total} runs")
+            with self.lock:
+                self.progress.step(f"runs done (last: {scene}{', ' + what if what else ''})")
             return out
 
         return self.pool.submit(job)
@@ -136,9 +234,20 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--no-sensitivity", action="store_true", help="skip the sensitivity table")
     ap.add_argument("--fit", action="store_true", help="redo the fit of the fitted parameters")
+    ap.add_argument("--sensitivity-scenes", default=",".join(SENSITIVITY_SCENES),
+                    help="paper scenes of the sensitivity table (default Cloth; Cloth,Dragon for both)")
+    ap.add_argument("--parameters", action="store_true",
+                    help="print the parameter table (key, value, kind, source, sensitivity values) and exit")
     a = ap.parse_args()
-    paper = load_paper()
     std = json.load(open(os.path.join(ROOT, "platform", "configs", "standard.json")))
+    if a.parameters:
+        print("\n".join(parameter_table(std, with_variants=True)))
+        return
+    sens_scenes = [x.strip() for x in a.sensitivity_scenes.split(",") if x.strip()]
+    for x in sens_scenes:
+        if x not in STANDIN:
+            sys.exit(f"calibrate: --sensitivity-scenes {x}: not one of the paper's scenes ({', '.join(STANDIN)})")
+    paper = load_paper()
     run = Runner(a.build, a.scenes, a.jobs)
     t1 = paper["table1_build"]["scenes"]
     out = []
@@ -155,18 +264,12 @@ def main():
     sens = {}
     if not a.no_sensitivity:
         for key, _, _ in PARAMETERS:
-            v = get(std, key)
-            for f in (0.5, 1.5):
-                nv = max(1, round(v * f))
-                if nv == v:
-                    nv = v + (1 if f > 1 else -1)
-                if nv < 1:
-                    continue
+            for nv in variants(key, get(std, key)):
                 c = copy.deepcopy(std)
                 put(c, key, nv)
-                for s in SENSITIVITY_SCENES:
+                for s in sens_scenes:
                     if run.have(STANDIN[s]):
-                        sens[(key, f, s)] = (nv, run.submit(STANDIN[s], c))
+                        sens[(key, nv, s)] = run.submit(STANDIN[s], c, what=f"{key} {nv}")
     fits = {}
     if a.fit:
         keys = list(FITTED)
@@ -206,25 +309,28 @@ def main():
     for k, ms in f3.items():
         sp = f3[1] / ms
         out.append(f"| {k} | {ms:.3f} | {sp:.2f}x | {k}x | {err(sp, k):+.1f} % |")
-    out += ["", "## Timing parameters", "", "| key | value | kind | source |", "|---|---:|---|---|"]
-    for key, kind, src in PARAMETERS:
-        out.append(f"| `{key}` | {get(std, key)} | {kind} | {src} |")
-    for key in sorted(k for k in flatten(std) if k.startswith("dram.")):
-        out.append(f"| `{key}` | {get(std, key)} | standard | models/memory (the DRAM timing's defaults name their source) |")
+    out += ["", "## Parameters", ""] + parameter_table(std)
     if sens:
-        out += ["", "## Sensitivity: each parameter at 0.5x and 1.5x (change in ms against the standard run)", "",
-                "| key | value | " + " | ".join(f"{s} 0.5x | {s} 1.5x" for s in SENSITIVITY_SCENES) + " |",
-                "|---|---:|" + "---:|---:|" * len(SENSITIVITY_SCENES)]
+        out += ["", "## Sensitivity: each parameter at other values (change in ms against the standard run)", "",
+                "Numbers at half and one and a half times the default; enumerations and values the DDR3 rules "
+                "tie to others at the values given (`VARIANTS` in scripts/calibrate.py).", "",
+                "| key | standard | " + " | ".join(f"{s}: value, change in ms" for s in sens_scenes) + " |",
+                "|---|---:|" + "---|" * len(sens_scenes)]
         for key, _, _ in PARAMETERS:
             cells = []
-            for s in SENSITIVITY_SCENES:
-                for f in (0.5, 1.5):
-                    if (key, f, s) in sens and s in base:
-                        nv, fut = sens[(key, f, s)]
+            for s in sens_scenes:
+                parts = []
+                for nv in variants(key, get(std, key)):
+                    fut = sens.get((key, nv, s))
+                    if fut is None or s not in base:
+                        continue
+                    try:
                         d = figures(fut.result())["ms"] - base[s]["ms"]
-                        cells.append(f"{d:+.3f} ({nv})")
-                    else:
-                        cells.append("")
+                        parts.append(f"{nv}: {d:+.3f}")
+                    except RuntimeError as e:
+                        last = str(e).strip().splitlines()[-1] if str(e).strip() else "failed"
+                        parts.append(f"{nv}: refused ({last[:80]})")
+                cells.append("; ".join(parts))
             out.append(f"| `{key}` | {get(std, key)} | " + " | ".join(cells) + " |")
     if fits:
         keys = list(FITTED)
@@ -243,12 +349,22 @@ def main():
             out.append("| " + " | ".join(str(v) for v in values) + " | " +
                        " | ".join(f"{errs[s]:+.1f} %" for s in table_scenes if s in errs) + f" | {score:.1f} |")
         out += ["", "Best: " + ", ".join(f"`{k}` = {v}" for k, v in zip(keys, best[1])) + f" (RMS {best[0]:.1f} %)"]
-    progress("")
+    run.progress.finish()
     md = "\n".join(out) + "\n"
     os.makedirs(a.out, exist_ok=True)
     open(os.path.join(a.out, "calibration.md"), "w").write(md)
     print(md)
     plot(os.path.join(a.out, "calibration.png"), rows, f3)
+
+
+def parameter_table(std, with_variants=False):
+    """The parameters in markdown: key, standard value, kind, source (and the sensitivity values)."""
+    head = "| key | value | kind | source |" + (" sensitivity values |" if with_variants else "")
+    rows = [head, "|---|---:|---|---|" + ("---|" if with_variants else "")]
+    for key, kind, src in PARAMETERS:
+        extra = (" " + ", ".join(str(v) for v in variants(key, get(std, key))) + " |") if with_variants else ""
+        rows.append(f"| `{key}` | {get(std, key)} | {kind} | {src} |" + extra)
+    return rows
 
 
 def flatten(cfg, prefix=""):

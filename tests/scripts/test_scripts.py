@@ -65,6 +65,81 @@ class Scripts(unittest.TestCase):
     def print_config(self):
         return flatten(json.loads(self.bvhsim("--print-config").stdout))
 
+    # --- issue 21, item 6: calibrate.py's parameters ------------------------------------
+
+    def test_calibrate_lists_every_parameter_with_its_kind(self):
+        keys = self.print_config()
+        listed = [k for k, _, _ in calibrate.PARAMETERS]
+        self.assertEqual(len(listed), len(set(listed)), "a parameter listed twice")
+        self.assertFalse(set(listed) & set(calibrate.EXCLUDED))
+        # Every key of the configuration is a parameter or excluded with a reason, and no other.
+        self.assertEqual(set(listed) | set(calibrate.EXCLUDED), set(keys))
+        kinds = {"paper", "standard", "fitted", "assumption", "simulation"}
+        for key, kind, source in calibrate.PARAMETERS:
+            self.assertIn(kind, kinds, key)
+            self.assertTrue(source, key)
+        # The kind is the one the comment next to the default gives.
+        for key, kind, _ in calibrate.PARAMETERS:
+            said = self.comment_kind(key)
+            if said:
+                self.assertEqual(kind, said, f"{key}: its default's comment says {said}")
+        self.assertEqual(set(calibrate.FITTED), {k for k, kind, _ in calibrate.PARAMETERS if kind == "fitted"})
+        # --parameters prints a row for each, with bvhsim's own default.
+        p = self.run_script("calibrate.py", "--parameters")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        rows = {m.group(1): m.group(2) for m in re.finditer(r"^\| `([^`]+)` \| ([^|]+) \|", p.stdout, re.M)}
+        self.assertEqual(set(rows), set(listed))
+        for k in listed:
+            self.assertEqual(rows[k].strip(), str(keys[k]), k)
+
+    def test_calibrate_sensitivity_values_are_valid_configurations(self):
+        # A sensitivity row for every parameter: each value is one bvhsim accepts
+        # for that key (and takes as given), and not the default.
+        keys = self.print_config()
+        for key, _, _ in calibrate.PARAMETERS:
+            values = calibrate.variants(key, keys[key])
+            self.assertTrue(values, key)
+            for v in values:
+                self.assertNotEqual(v, keys[key], key)
+                cfg = os.path.join(self.dir, "v.json")
+                with open(cfg, "w") as f:
+                    json.dump(nest(key, v), f)
+                p = subprocess.run([BVHSIM, "--config", cfg, "--print-config"], capture_output=True, text=True,
+                                   timeout=60)
+                self.assertEqual(p.returncode, 0, f"{key} = {v}: {p.stderr}")
+                self.assertEqual(flatten(json.loads(p.stdout))[key], v, key)
+
+    HEADERS = {"build": "models/core/build_params.h", "subtree": "models/subtree/subtree_config.h",
+               "upper": "models/builder/hw_config.h", "dram": "models/memory/dram_timing.h"}
+
+    def comment_kind(self, key):
+        """What the comment block at a key's default says it is: Assumption,
+        FITTED, a simulation knob; None when it says none of these."""
+        header = os.path.join(ROOT, self.HEADERS[key.split(".")[0]])
+        field = key.split(".")[-1]
+        with open(header) as f:
+            lines = f.read().splitlines()
+        for i, line in enumerate(lines):
+            if re.search(rf"^\s*[\w:<>]+\s+{field}\s*=", line):
+                block = [line]
+                j = i - 1
+                while j >= 0 and lines[j].strip().startswith("//"):
+                    block.insert(0, lines[j])
+                    j -= 1
+                k = i
+                while ";" not in lines[k]:
+                    k += 1
+                    block.append(lines[k])
+                text = " ".join(x.strip().lstrip("/").strip() for x in block)
+                if "FITTED" in text:
+                    return "fitted"
+                if "simulation-accuracy knob" in text:
+                    return "simulation"
+                if "Assumption" in text:
+                    return "assumption"
+                return None
+        self.fail(f"{key}: no default for {field} in {header}")
+
     # --- issue 21, item 21: scenes by name, progress lines -------------------------------
 
     def test_bench_dram_finds_scenes_by_name(self):
@@ -111,6 +186,18 @@ class Scripts(unittest.TestCase):
         self.assertIn("default --pu 2", [w for _, _, w in steps][3])
         self.assertIn("cost_tables: 11 run(s) in", p.stderr)
         self.assertIn("| P = 4 (standard) |", p.stdout)
+
+    def test_calibrate_shows_progress_on_stderr(self):
+        # No shared scenes and no sensitivity table: the cloth's four runs.
+        empty = os.path.join(self.dir, "none")
+        os.makedirs(empty)
+        p = self.run_script("calibrate.py", "--build", BUILD, "--scenes", empty, "--no-sensitivity",
+                            "--out", os.path.join(self.dir, "cal"), "--jobs", "2")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        steps = re.findall(r"^calibrate: (\d+)/(\d+) runs done", p.stderr, re.M)
+        self.assertEqual(sorted(int(k) for k, _ in steps), [1, 2, 3, 4])
+        self.assertEqual({int(n) for _, n in steps}, {4})
+        self.assertIn("| Cloth | cloth |", p.stdout)
 
     # --- issue 21, item 22: the bandwidth plot ---------------------------------------------
 

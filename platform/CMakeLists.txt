@@ -10,6 +10,29 @@ add_library(bvh_output STATIC
 target_include_directories(bvh_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvh_output PUBLIC bvh_core nlohmann_json::nlohmann_json PRIVATE bvhsim_warnings)
 
+# The paper's figures and the stand-in scene map, copied into the build at
+# configure time (issue 21, item 7): ../shared/paper/paper_figures.json is the
+# one transcription of the paper (the scripts read the same file), and
+# report/paper_standins.json the one map of its scenes to ours. Editing either
+# reconfigures; a missing one stops here by name.
+get_filename_component(_bvhsim_shared_default "${CMAKE_CURRENT_SOURCE_DIR}/../../shared/paper/paper_figures.json" ABSOLUTE)
+set(BVHSIM_PAPER_FIGURES "${_bvhsim_shared_default}" CACHE FILEPATH
+    "the paper's figures (paper_figures.json of ../shared/paper beside the clone)")
+set(BVHSIM_PAPER_STANDINS "${CMAKE_CURRENT_SOURCE_DIR}/report/paper_standins.json")
+foreach(_f BVHSIM_PAPER_FIGURES BVHSIM_PAPER_STANDINS)
+  if(NOT EXISTS "${${_f}}")
+    message(FATAL_ERROR "${${_f}}: not found: bvhsim needs the paper's figures (../shared/paper/paper_figures.json "
+                        "beside the clone, or -D${_f}=PATH)")
+  endif()
+  file(READ "${${_f}}" ${_f}_TEXT)
+  string(FIND "${${_f}_TEXT}" ")bvhsim_json" _delimiter)
+  if(NOT _delimiter EQUAL -1)
+    message(FATAL_ERROR "${${_f}}: holds the raw-string delimiter )bvhsim_json")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${${_f}}")
+endforeach()
+configure_file(report/paper_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/paper_data.cpp" @ONLY)
+
 # bvh_platform: the virtual platform (platform top, memory router, host stub,
 # traversal stub), its configuration, reports, trace dumps and progress line,
 # shared by the command and the tests.
@@ -21,6 +44,7 @@ add_library(bvh_platform STATIC
   report/level_codec.cpp
   report/cost_report.cpp
   report/paper_comparison.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_data.cpp
   report/progress.cpp
   trace/trace_writer.cpp
   traversal/traversal_stub.cpp

@@ -24,15 +24,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
 
-# Paper Table 1 (ms, MB) and Table 2 (% of sweep); our stand-in for each scene.
-TABLE1 = [("Toasters (11k)", "legocar_tinybvh.glb", 1.0, 2.0),
-          ("Cloth (92k)", "cloth", 3.0, 25.0),
-          ("Conference (282k)", "stk_ravenbridge_mansion.glb", 11.0, 120.0),
-          ("Dragon (871k)", "stanford_dragon_871k.glb", 30.0, 380.0)]
-TABLE2 = [("Toasters", "legocar_tinybvh.glb", 99), ("Cloth", "cloth", 101),
-          ("Conference", "stk_ravenbridge_mansion.glb", 114), ("Armadillo", "cgal_armadillo.glb", 101),
-          ("Dragon", "stanford_dragon_871k.glb", 101)]
+TABLE_ORDER = ["Toasters", "Cloth", "Conference", "Armadillo", "Dragon"]
+
+
+def paper_tables():
+    """Table 1 [(label, our scene, ms, MB)] and Table 2 [(name, our scene, %)]
+    from ../shared/paper/paper_figures.json and the one stand-in map."""
+    paper, standin = bvhsim_common.load_paper(), bvhsim_common.standin_map()
+    t1s, t2s = paper["table1_build"]["scenes"], paper["table2_sah_percent_of_sweep"]["ours"]
+    t1 = [(bvhsim_common.paper_label(n, paper), standin[n], t1s[n]["hardware_ms"], t1s[n]["hardware_mb"])
+          for n in TABLE_ORDER if n in t1s and n in standin]
+    t2 = [(n, standin[n], t2s[n]) for n in TABLE_ORDER if n in t2s and n in standin]
+    return t1, t2
+
+
 FIG3_SCALES = [1, 2, 4]  # subtree builders = RAM pairs, as in the paper's Fig. 3
 
 
@@ -109,15 +117,16 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "paper"))
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
+    TABLE1, TABLE2 = paper_tables()
 
     def path(s):
-        return os.path.join(a.scenes, s) if s.endswith(".glb") else s
+        return bvhsim_common.scene_argument(s, a.scenes)
 
     scenes = []
     for _, s, *_ in TABLE1 + TABLE2:
         if s in scenes:
             continue
-        if s.endswith(".glb") and not os.path.exists(path(s)):
+        if bvhsim_common.missing_scene(path(s)):
             print(f"(skipping {s}: not in {a.scenes})", file=sys.stderr)
             continue
         scenes.append(s)

@@ -1,6 +1,7 @@
 #include "report/paper_comparison.h"
 
 #include "config/run_config.h"
+#include "report/paper_data.h"
 
 #include <cmath>
 #include <iomanip>
@@ -9,21 +10,43 @@
 namespace bvh::report {
 
 namespace {
-// Table 1 (ms, MB) and Table 2 (% of sweep). Only the Dragon is the same model;
-// the others are the stand-ins of ../shared/scenes/README.md (and the built-in
-// procedural cloth for the Cloth).
-const PaperFigures kFigures[] = {
-    {"Dragon (871k)", "stanford_dragon_871k.glb", true, 30.0, 380.0, 101.0},
-    {"Toasters (11k)", "legocar_tinybvh.glb", false, 1.0, 2.0, 99.0},
-    {"Cloth (92k)", "cloth", false, 3.0, 25.0, 101.0},
-    {"Conference (282k)", "stk_ravenbridge_mansion.glb", false, 11.0, 120.0, 114.0},
-};
+// Table 1 (ms, MB) and Table 2 (% of sweep) of every paper scene with a
+// stand-in and a Table 1 row, read from the copies CMake made of
+// paper_figures.json and paper_standins.json (report/paper_data.h): the same
+// files the scripts read, so no figure is typed in twice.
+std::vector<PaperFigures> load_figures() {
+    const nlohmann::json paper = nlohmann::json::parse(paper_figures_json());
+    const nlohmann::json standins = nlohmann::json::parse(paper_standins_json());
+    const nlohmann::json& t1 = paper.at("table1_build").at("scenes");
+    const nlohmann::json& t2 = paper.at("table2_sah_percent_of_sweep").at("ours");
+    std::vector<PaperFigures> out;
+    for (const auto& s : standins.at("standins")) {
+        const std::string name = s.at("paper").get<std::string>();
+        if (!t1.contains(name)) continue;  // Table 2 only (the Armadillo): nothing to compare a build with
+        const nlohmann::json& row = t1.at(name);
+        PaperFigures f;
+        f.paper_scene =
+            name + (row.contains("triangles_text") ? " (" + row.at("triangles_text").get<std::string>() + ")" : "");
+        f.our_scene = s.at("scene").get<std::string>();
+        f.same_model = s.at("same_model").get<bool>();
+        f.ms = row.at("hardware_ms").get<double>();
+        f.megabytes = row.at("hardware_mb").get<double>();
+        f.sah_percent = t2.contains(name) ? t2.at(name).get<double>() : std::nan("");
+        out.push_back(f);
+    }
+    return out;
+}
 
 double diff(double ours, double paper) { return 100.0 * (ours - paper) / paper; }
 }  // namespace
 
+const std::vector<PaperFigures>& paper_figures() {
+    static const std::vector<PaperFigures> figures = load_figures();
+    return figures;
+}
+
 std::optional<PaperFigures> paper_figures_for(const std::string& scene_name) {
-    for (const auto& f : kFigures)
+    for (const auto& f : paper_figures())
         if (scene_name == f.our_scene) return f;
     return std::nullopt;
 }
@@ -57,7 +80,7 @@ void print_paper_comparison(std::ostream& out, const PaperFigures& p, double ms,
         << " ms (" << std::showpos << std::setprecision(0) << diff(ms, p.ms) << std::noshowpos << " %), DRAM "
         << std::setprecision(1) << megabytes << " MB vs " << p.megabytes << " MB (" << std::showpos
         << std::setprecision(0) << diff(megabytes, p.megabytes) << std::noshowpos << " %)";
-    if (sah_percent)
+    if (sah_percent && std::isfinite(p.sah_percent))
         out << ", SAH " << std::setprecision(1) << *sah_percent << " % vs " << p.sah_percent << " % of sweep";
     out << std::defaultfloat << '\n';
 }
@@ -79,7 +102,8 @@ nlohmann::json paper_comparison_json(const PaperFigures& p, double ms, double me
                         {"paper_megabytes", p.megabytes},
                         {"megabytes", megabytes},
                         {"megabytes_difference_percent", diff(megabytes, p.megabytes)},
-                        {"paper_sah_percent_of_sweep", p.sah_percent}};
+                        {"paper_sah_percent_of_sweep",
+                         std::isfinite(p.sah_percent) ? nlohmann::json(p.sah_percent) : nlohmann::json()}};
     if (sah_percent) j["sah_percent_of_sweep"] = *sah_percent;
     return j;
 }

@@ -1,6 +1,8 @@
 // The paper's own figures (Doyle et al. 2013, Table 1 and Table 2, standard
 // instantiation at 500 MHz) for the scenes that stand in for its test scenes
-// (../shared/scenes/README.md), printed beside ours.
+// (../shared/scenes/README.md), printed beside ours. Read from
+// ../shared/paper/paper_figures.json and report/paper_standins.json, as CMake
+// copied them at configure time (report/paper_data.h).
 #pragma once
 
 #include "builder/hw_config.h"
@@ -15,13 +17,15 @@
 namespace bvh::report {
 
 struct PaperFigures {
-    const char* paper_scene;  // the paper's name
-    const char* our_scene;    // scene name (file name or built-in) that stands in
-    bool same_model;          // the very model the paper used, not a stand-in
-    double ms, megabytes;     // Table 1: build time, bandwidth usage (reads and writes)
-    double sah_percent;       // Table 2: SAH cost as % of a sweep build
+    std::string paper_scene;       // the paper's name with its size ("Dragon (871k)")
+    std::string our_scene;         // scene name (file name or built-in) that stands in
+    bool same_model = false;       // the very model the paper used, not a stand-in
+    double ms = 0, megabytes = 0;  // Table 1: build time, bandwidth usage (reads and writes)
+    double sah_percent = 0;        // Table 2: SAH cost as % of a sweep build (NaN: not in Table 2)
 };
 
+// Every paper scene with a stand-in and a Table 1 row, in the map's order.
+const std::vector<PaperFigures>& paper_figures();
 // The paper's figures for a scene, if it stands in for one of the paper's.
 std::optional<PaperFigures> paper_figures_for(const std::string& scene_name);
 // What in `c` differs from the paper's standard instantiation (§4, the

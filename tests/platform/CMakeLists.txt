@@ -23,8 +23,10 @@ bvhsim_add_test(test_vp SYSTEMC
   LIBS bvh_platform)
 # The report writers (report/): SYSTEMC for the sc_main bvh_platform's link needs.
 bvhsim_add_test(test_report_writers SYSTEMC
-  SOURCES report/test_report_writers.cpp
+  SOURCES report/test_report_writers.cpp report/test_paper_comparison.cpp
   LIBS bvh_platform)
+target_compile_definitions(test_report_writers PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                       BVHSIM_PAPER_FIGURES="${BVHSIM_PAPER_FIGURES}")
 bvhsim_add_test(test_platform SYSTEMC
   SOURCES vp/test_platform.cpp report/test_level_codec.cpp
   LIBS bvh_platform bvh_models bvh_scenes)

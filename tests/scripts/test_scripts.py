@@ -199,6 +199,39 @@ class Scripts(unittest.TestCase):
         self.assertEqual({int(n) for _, n in steps}, {4})
         self.assertIn("| Cloth | cloth |", p.stdout)
 
+    # --- issue 21, item 7: the paper's figures once ---------------------------------------
+
+    def test_paper_figures_are_read_from_the_shared_file(self):
+        with open(bvhsim_common.PAPER_FIGURES) as f:
+            paper = json.load(f)
+        import paper_tables
+        t1, t2 = paper_tables.paper_tables()
+        standin = bvhsim_common.standin_map()
+        self.assertEqual({r[0].split(" (")[0] for r in t1}, set(paper["table1_build"]["scenes"]))
+        for label, scene, ms, mb in t1:
+            name = label.split(" (")[0]
+            self.assertEqual(scene, standin[name])
+            self.assertEqual(ms, paper["table1_build"]["scenes"][name]["hardware_ms"])
+            self.assertEqual(mb, paper["table1_build"]["scenes"][name]["hardware_mb"])
+        for name, scene, pct in t2:
+            self.assertEqual(pct, paper["table2_sah_percent_of_sweep"]["ours"][name])
+        self.assertEqual(calibrate.STANDIN, standin)
+        # bvhsim's own comparison line: the same figures for the same stand-in.
+        lego = os.path.join(bvhsim_common.SCENES_DIR, standin["Toasters"])
+        if os.path.exists(lego):
+            out = os.path.join(self.dir, "r.json")
+            self.bvhsim(lego, "--fidelity", "transaction", "--no-sweep", "--no-traversal", "--json", out)
+            with open(out) as f:
+                pc = json.load(f)["paper_comparison"]
+            row = paper["table1_build"]["scenes"]["Toasters"]
+            self.assertEqual((pc["paper_ms"], pc["paper_megabytes"]), (row["hardware_ms"], row["hardware_mb"]))
+        # No script keeps a copy of the figures or of the map.
+        for name in ("calibrate.py", "paper_tables.py", "cost_tables.py", "bench_dram.py"):
+            with open(os.path.join(SCRIPTS, name)) as f:
+                text = f.read()
+            self.assertNotIn('"Conference": "stk_ravenbridge_mansion.glb"', text, name)
+            self.assertNotIn("380.0", text, name)
+
     # --- issue 21, item 22: the bandwidth plot ---------------------------------------------
 
     def trace(self, *args):

@@ -34,8 +34,10 @@ double EnergyLibrary::sram_access_pj(uint64_t bytes, unsigned word_bits) const {
     return e64 * word_bits / 64.0 * scale_45_to_65;
 }
 
+const char* to_string(DramChannels c) { return c == DramChannels::used ? "used" : "all"; }
+
 EnergyBreakdown energy_of(const ActivityCounts& c, const Instantiation& in, double area_mm2, const DramRank& rank,
-                          const EnergyLibrary& lib) {
+                          const EnergyLibrary& lib, DramChannels channels) {
     EnergyBreakdown e;
     auto fp_energy = [&](const FpCores& ops) {
         double nj = 0.0;
@@ -77,7 +79,13 @@ EnergyBreakdown energy_of(const ActivityCounts& c, const Instantiation& in, doub
     e.buffer_pj_per_byte = word_pj / kPrimitiveWordBytes;
 
     uint64_t dram_bytes = 0;
+    e.dram_channels = channels;
+    e.dram_channels_total = static_cast<unsigned>(c.dram.size());
     for (const auto& ch : c.dram) {
+        const bool used = ch.bytes_read + ch.bytes_written > 0;
+        e.dram_channels_used += used ? 1 : 0;
+        if (channels == DramChannels::used && !used) continue;
+        ++e.dram_channels_priced;
         e.dram += dram_energy(ch, rank);
         e.dram_estimated = e.dram_estimated || ch.estimated;
         dram_bytes += ch.bytes_read + ch.bytes_written;

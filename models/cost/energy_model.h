@@ -79,6 +79,15 @@ struct EnergyLibrary {
     double sram_access_pj(uint64_t bytes, unsigned word_bits) const;
 };
 
+// Which DRAM channels a build's energy is charged for. The channels are
+// there whether the build uses them or not, and each draws its background
+// (active-standby) power and refreshes for the whole build: `all` charges
+// every channel of the instantiation (the default: the memory system the
+// builder is wired to), `used` only those the build read or wrote (the
+// others could be in self-refresh or serve someone else).
+enum class DramChannels { all, used };
+const char* to_string(DramChannels c);
+
 struct UnitEnergy {
     std::string unit;
     double nj = 0.0;
@@ -91,7 +100,12 @@ struct EnergyBreakdown {
     double fp_nj_total = 0.0, buffers_nj = 0.0, leakage_nj = 0.0;
     DramEnergy dram;
     bool dram_estimated = false;
+    DramChannels dram_channels = DramChannels::all;  // which channels `dram` charges
+    unsigned dram_channels_priced = 0, dram_channels_used = 0, dram_channels_total = 0;
     double total_nj = 0.0;
+    // The total without the DRAM's background power, which the build's work
+    // does not set (the channels' standby over its time).
+    double total_without_dram_background_nj() const { return total_nj - dram.background_nj; }
     double seconds = 0.0, average_power_w = 0.0, nj_per_triangle = 0.0;
     // Per byte moved: a primitive-buffer word, and the DRAM's dynamic energy
     // (activates and bursts) and all of it (with refresh and background).
@@ -99,6 +113,6 @@ struct EnergyBreakdown {
 };
 
 EnergyBreakdown energy_of(const ActivityCounts& c, const Instantiation& in, double area_mm2, const DramRank& rank,
-                          const EnergyLibrary& lib = {});
+                          const EnergyLibrary& lib = {}, DramChannels channels = DramChannels::all);
 
 }  // namespace bvh::cost

@@ -93,6 +93,10 @@ struct HwReport {
     // `cycles`), set by the platform's caller; empty when not set.
     std::vector<uint64_t> frame_cycles;
     cost::ActivityCounts activity;  // what the cost model needs (harness/cost_counts.h)
+    // Which DRAM channels the report's energy charges (cost/energy_model.h):
+    // every channel of the instantiation (the default) or only those the build
+    // used. The report gives both totals either way (report/cost_report.h).
+    cost::DramChannels dram_channels_priced = cost::DramChannels::all;
 };
 
 struct HwResult {

@@ -48,14 +48,26 @@ nlohmann::json dram_json(const cost::DramEnergy& d) {
 }
 }  // namespace
 
-CostFigures cost_figures(const hw::HwReport& r) {
+CostFigures cost_figures(const hw::HwReport& r) { return cost_figures(r, r.dram_channels_priced); }
+
+CostFigures cost_figures(const hw::HwReport& r, cost::DramChannels channels) {
     const cost::Instantiation in = hw::cost_instantiation(r.config);
     CostFigures f;
     f.area = cost::instantiation_area(in);
     cost::ActivityCounts counts = r.activity;
     counts.primitives = r.primitives;
-    f.energy = cost::energy_of(counts, in, f.area.total_mm2, hw::dram_rank(r.config));
+    f.energy = cost::energy_of(counts, in, f.area.total_mm2, hw::dram_rank(r.config), {}, channels);
     return f;
+}
+
+std::string priced_instantiation(const hw::HwReport& r) {
+    const hw::HwConfig& c = r.config;
+    std::string s = "R " + std::to_string(c.ram_pairs) + ", S " + std::to_string(c.subtree_builders) + ", P " +
+                    std::to_string(c.subtree.partitioning_units) + ", T " + std::to_string(c.subtree.threads);
+    // A scene that fits one subtree builder elaborates one (the `not elaborated`
+    // rows): it is priced so; the upper builder is priced whole either way.
+    return s + (r.left_out.empty() ? " as configured"
+                                   : ": the subtree builders as elaborated for this scene, the whole upper builder");
 }
 
 void print_cost(std::ostream& out, const hw::HwReport& r) {
@@ -67,7 +79,14 @@ void print_cost(std::ostream& out, const hw::HwReport& r) {
             if (u.unit == name) return u.nj;
         return 0.0;
     };
+    const cost::EnergyBreakdown other =
+        cost_figures(r, e.dram_channels == cost::DramChannels::all ? cost::DramChannels::used : cost::DramChannels::all)
+            .energy;
     out << std::fixed << std::setprecision(2);
+    row(out, "priced") << priced_instantiation(r) << "; DRAM: " << e.dram_channels_priced << " of "
+                       << e.dram_channels_total << " channels ("
+                       << (e.dram_channels == cost::DramChannels::all ? "all, used or not" : "those the build used")
+                       << ")\n";
     row(out, "area (65 nm)") << f.area.total_mm2 << " mm2: " << f.area.subtree_builders << " x " << s.total_mm2
                              << " per subtree builder + " << f.area.upper_builder.total_mm2
                              << " upper builder (paper Table 4 method)\n";
@@ -79,6 +98,11 @@ void print_cost(std::ostream& out, const hw::HwReport& r) {
     row(out, "energy per build") << mj(e.total_nj) << " mJ: FP cores " << mj(e.fp_nj_total) << ", primitive buffers "
                                  << mj(e.buffers_nj) << ", DRAM " << mj(e.dram.total_nj()) << ", leakage "
                                  << mj(e.leakage_nj) << '\n';
+    row(out, "") << "without the DRAM's background " << mj(e.total_without_dram_background_nj()) << " mJ; "
+                 << (other.dram_channels == cost::DramChannels::used ? "pricing only the " : "pricing all ")
+                 << other.dram_channels_priced << " channels "
+                 << (other.dram_channels == cost::DramChannels::used ? "the build used " : "") << mj(other.total_nj)
+                 << " mJ (background " << mj(other.dram.background_nj) << ")\n";
     row(out, "") << "FP by unit: partitioning " << mj(unit_nj("partitioning_unit")) << ", binning "
                  << mj(unit_nj("binning_units")) << ", SAH " << mj(unit_nj("sah_calculator")) << ", upper builder "
                  << mj(unit_nj("upper_partitioning_unit") + unit_nj("upper_binning_units") +
@@ -86,8 +110,8 @@ void print_cost(std::ostream& out, const hw::HwReport& r) {
                  << " mJ\n";
     row(out, "") << "DRAM: activates " << mj(e.dram.activate_nj) << ", reads " << mj(e.dram.read_nj) << ", writes "
                  << mj(e.dram.write_nj) << ", refresh " << mj(e.dram.refresh_nj) << ", background "
-                 << mj(e.dram.background_nj) << " mJ" << (e.dram_estimated ? " (commands estimated from bytes)" : "")
-                 << '\n';
+                 << mj(e.dram.background_nj) << " mJ (" << e.dram_channels_priced << " channels in active standby)"
+                 << (e.dram_estimated ? " (commands estimated from bytes)" : "") << '\n';
     row(out, "power") << std::setprecision(2) << e.average_power_w << " W average over " << std::setprecision(3)
                       << e.seconds * 1e3 << " ms; " << std::setprecision(1) << e.nj_per_triangle
                       << " nJ per triangle\n";
@@ -120,7 +144,31 @@ nlohmann::json cost_json(const hw::HwReport& r) {
     en["dram"] = dram_json(e.dram);
     en["dram"]["commands_estimated"] = e.dram_estimated;
     en["leakage"] = mj(e.leakage_nj);
+    en["total_without_dram_background"] = mj(e.total_without_dram_background_nj());
     j["energy_mj"] = en;
+    // What is priced: the instantiation (as configured, or as elaborated for
+    // a scene that fits one subtree builder) and the DRAM channels.
+    const hw::HwConfig& c = r.config;
+    j["priced"] = {{"instantiation", r.left_out.empty() ? "configured" : "elaborated"},
+                   {"ram_pairs", c.ram_pairs},
+                   {"subtree_builders", c.subtree_builders},
+                   {"partitioning_units", c.subtree.partitioning_units},
+                   {"threads", c.subtree.threads},
+                   {"buffer_capacity", c.subtree.buffer_capacity},
+                   {"not_elaborated", r.left_out},
+                   {"dram_channels", cost::to_string(e.dram_channels)},
+                   {"dram_channels_priced", e.dram_channels_priced},
+                   {"dram_channels_used", e.dram_channels_used},
+                   {"dram_channels_total", e.dram_channels_total}};
+    // Both pricings of the DRAM channels, whichever the figures above use.
+    for (const cost::DramChannels ch : {cost::DramChannels::all, cost::DramChannels::used}) {
+        const cost::EnergyBreakdown x = ch == e.dram_channels ? e : cost_figures(r, ch).energy;
+        j["energy_by_dram_channels"][cost::to_string(ch)] = {{"channels", x.dram_channels_priced},
+                                                             {"total", mj(x.total_nj)},
+                                                             {"dram", mj(x.dram.total_nj())},
+                                                             {"dram_background", mj(x.dram.background_nj)},
+                                                             {"average_power_w", x.average_power_w}};
+    }
     for (const auto& c : r.activity.dram) j["dram_commands"].push_back(stats_json(c, kDramCommands));
     j["buffer_accesses"] = {{"reads", r.activity.buffer_reads}, {"writes", r.activity.buffer_writes}};
     j["seconds"] = e.seconds;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iosfwd>
+#include <string>
 
 namespace bvh::report {
 
@@ -19,7 +20,15 @@ struct CostFigures {
     cost::InstantiationArea area;
     cost::EnergyBreakdown energy;
 };
+// Priced as the report says (HwReport::dram_channels_priced), or with the
+// DRAM channels given. The instantiation priced is r.config: as elaborated,
+// so a scene that fits one subtree builder is priced with one (the summary's
+// `priced` row and the JSON's cost.priced say which).
 CostFigures cost_figures(const hw::HwReport& r);
+CostFigures cost_figures(const hw::HwReport& r, cost::DramChannels channels);
+// "R 2, S 2, P 4, T 8 as configured", or for a scene that fits one subtree
+// builder "R 2, S 1, P 4, T 8: the subtree builders as elaborated ...".
+std::string priced_instantiation(const hw::HwReport& r);
 
 void print_cost(std::ostream& out, const hw::HwReport& r);
 nlohmann::json cost_json(const hw::HwReport& r);

@@ -171,6 +171,15 @@ bvhsim_cli_test(stack_depth_exceeded RC 3
   REGEX "error: .*subtree_0.control: thread [0-9]+'s wide stack is full: node [0-9]+ does not fit its depth of 4 elements \\(subtree.stack_depth\\)"
   NOT_REGEX "In file|cycles +[0-9]+ \\(" NO_FILE ${out}/stack_depth_4_out.json
   ARGS --config ${out}/stack_depth_4.json --no-sweep --json ${out}/stack_depth_4_out.json)
+# What area and energy are priced for (issue 21, item 3): the default scene fits
+# one subtree builder, so it is priced with one; all four channels are charged,
+# the background apart and the pricing of the three the build used beside it.
+bvhsim_cli_test(cost_says_what_is_priced RC 0
+  REGEX "priced +R 2, S 1, P 4, T 8: the subtree builders as elaborated for this scene, the whole upper builder; DRAM: 4 of 4 channels \\(all, used or not\\) .*area \\(65 nm\\).* .*energy per build +[0-9.]+ mJ.*  +without the DRAM's background [0-9.]+ mJ; pricing only the 3 channels the build used [0-9.]+ mJ \\(background [0-9.]+\\)"
+  ARGS --fidelity transaction --no-sweep --no-traversal)
+bvhsim_cli_test(cost_priced_as_configured RC 0
+  REGEX "priced +R 2, S 2, P 4, T 8 as configured; DRAM: 4 of 4 channels"
+  ARGS cloth --fidelity transaction --no-sweep --no-traversal)
 bvhsim_cli_test(hw_oversize_leaf_shown RC 0 REGEX "degenerate +1 oversize leaves"
   ARGS degenerate-identical --fidelity transaction --no-sweep)
 if(EXISTS ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb)

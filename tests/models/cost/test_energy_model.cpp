@@ -61,3 +61,33 @@ TEST(EnergyModel, SumsLinearlyAndDividesByTimeAndTriangles) {
     // Off-chip bytes cost more than on-chip ones, by more than an order of magnitude.
     EXPECT_GT(a.dram_pj_per_byte_dynamic, 10 * a.buffer_pj_per_byte);
 }
+
+// Idle channels draw background power and refresh too: `all` charges every
+// channel, `used` only those the build read or wrote; the background is apart.
+TEST(EnergyModel, DramChannelsAllOrOnlyThoseTheBuildUsed) {
+    const Instantiation in;
+    const DramRank r = dram_rank_for(24, 2.0);
+    ActivityCounts c;
+    c.cycles = 20000;
+    c.primitives = 10;
+    const DramCommandCounts busy = estimate_dram_commands(96000, 48000, 20000, r);
+    const DramCommandCounts idle = estimate_dram_commands(0, 0, 20000, r);
+    c.dram = {busy, idle, busy, idle};
+    const EnergyBreakdown all = energy_of(c, in, 31.88, r);
+    const EnergyBreakdown used = energy_of(c, in, 31.88, r, {}, DramChannels::used);
+    EXPECT_EQ(all.dram_channels, DramChannels::all);
+    EXPECT_EQ(used.dram_channels, DramChannels::used);
+    EXPECT_EQ(all.dram_channels_priced, 4u);
+    EXPECT_EQ(used.dram_channels_priced, 2u);
+    EXPECT_EQ(all.dram_channels_used, 2u);
+    EXPECT_EQ(used.dram_channels_used, 2u);
+    EXPECT_EQ(all.dram_channels_total, 4u);
+    const DramEnergy one_idle = dram_energy(idle, r);
+    EXPECT_GT(one_idle.background_nj, 0.0);
+    EXPECT_NEAR(all.dram.background_nj, 2 * used.dram.background_nj, 1e-9);
+    EXPECT_NEAR(all.total_nj - used.total_nj, 2 * one_idle.total_nj(), 1e-9);
+    EXPECT_NEAR(all.dram.dynamic_nj(), used.dram.dynamic_nj(), 1e-9);  // the accesses are the same
+    EXPECT_NEAR(all.total_without_dram_background_nj(), all.total_nj - all.dram.background_nj, 1e-12);
+    EXPECT_NEAR(all.total_without_dram_background_nj() - used.total_without_dram_background_nj(),
+                2 * one_idle.refresh_nj, 1e-9);
+}

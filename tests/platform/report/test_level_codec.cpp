@@ -21,10 +21,12 @@ TEST(LevelCodec, AReportAndItsTreeComeBackTheSame) {
     out.build = hw::run_hw(core::make_prim_refs(scene.vertices, scene.indices), cfg);
     ASSERT_GT(out.build.report.handoffs, 1u);
     ASSERT_FALSE(out.build.report.limiters.empty());
+    out.build.report.dram_channels_priced = cost::DramChannels::used;  // not the default: it must come back
 
     const report::LevelOutcome back = report::decode_level(report::encode_level(out));
     EXPECT_EQ(back.exit_code, 0);
     EXPECT_EQ(report::hw_json({back.build.report}).dump(), report::hw_json({out.build.report}).dump());
+    EXPECT_EQ(back.build.report.dram_channels_priced, cost::DramChannels::used);
     EXPECT_EQ(back.build.report.nodes, out.build.report.nodes);
     EXPECT_EQ(back.build.report.leaves, out.build.report.leaves);
     EXPECT_EQ(back.build.report.activity.dram.size(), out.build.report.activity.dram.size());

@@ -83,8 +83,11 @@ PARAMETERS = [
      "no depth in the paper: Table 3's 10 KB per thread per unit / 707-bit elements = 462 (subtree_config.h)"),
     ("upper.ram_pairs", "paper", "§4: R = 2 (four DDR ports)"),
     ("upper.subtree_builders", "paper", "§4: S = 2"),
-    ("upper.handoff_threshold", "paper", "§3.2.4: a node that fits a subtree builder (0 = its capacity, 8192)"),
-    ("upper.prim_record_bytes", "paper", "§4.2: 24 bytes per primitive (the ID in the side band; memory/prim_record.h)"),
+    ("upper.handoff_threshold", "assumption",
+     "§3 hands off 'a node smaller than a predetermined size (typically, several thousand primitives)'; "
+     "the size, 0 = a subtree builder's capacity (8192), is ours"),
+    ("upper.prim_record_bytes", "paper",
+     "§4.2: the Dragon's footprint, 2x the scene = about 40 MB, is 24 bytes per primitive (memory/prim_record.h)"),
     ("upper.read_ahead_bursts", "fitted", "Dragon and cloth (--fit); the paper: reads 'in bursts' (hw_config.h)"),
     ("upper.write_buffer_bursts", "assumption", "§3.2.4 'buffers writes into bursts', no size: 4 (hw_config.h)"),
     ("upper.quantum_cycles", "simulation",

@@ -1,0 +1,292 @@
+#!/usr/bin/python3
+"""The scripts of scripts/ other than the sweep, against the real bvhsim.
+
+Run by ctest (tests/scripts/CMakeLists.txt), one test case per ctest test:
+    BVHSIM_BUILD=build /usr/bin/python3 tests/scripts/test_scripts.py Scripts.test_...
+"""
+import csv
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILD = os.path.abspath(os.environ.get("BVHSIM_BUILD", os.path.join(ROOT, "build")))
+BVHSIM = os.path.join(BUILD, "platform", "bvhsim")
+PYTHON = "/usr/bin/python3"
+SCRIPTS = os.path.join(ROOT, "scripts")
+DEFAULT_GLB = os.path.join(ROOT, "scenes", "data", "default.glb")
+
+sys.path.insert(0, SCRIPTS)
+import bvhsim_common  # noqa: E402
+import calibrate  # noqa: E402
+import plot_bandwidth  # noqa: E402
+
+
+def flatten(obj, prefix=""):
+    out = {}
+    for k, v in obj.items():
+        p = f"{prefix}.{k}" if prefix else k
+        out.update(flatten(v, p) if isinstance(v, dict) else {p: v})
+    return out
+
+
+def nest(key, value):
+    out = {}
+    d = out
+    *head, last = key.split(".")
+    for k in head:
+        d = d.setdefault(k, {})
+    d[last] = value
+    return out
+
+
+class Scripts(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="test-scripts-")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def run_script(self, name, *args, cwd=None, timeout=300):
+        return subprocess.run([PYTHON, os.path.join(SCRIPTS, name), *args], capture_output=True, text=True,
+                              cwd=cwd or self.dir, timeout=timeout,
+                              env=dict(os.environ, SC_COPYRIGHT_MESSAGE="DISABLE"))
+
+    def bvhsim(self, *args):
+        p = subprocess.run([BVHSIM, *args], capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return p
+
+    def print_config(self):
+        return flatten(json.loads(self.bvhsim("--print-config").stdout))
+
+    # --- issue 21, item 6: calibrate.py's parameters ------------------------------------
+
+    def test_calibrate_lists_every_parameter_with_its_kind(self):
+        keys = self.print_config()
+        listed = [k for k, _, _ in calibrate.PARAMETERS]
+        self.assertEqual(len(listed), len(set(listed)), "a parameter listed twice")
+        self.assertFalse(set(listed) & set(calibrate.EXCLUDED))
+        # Every key of the configuration is a parameter or excluded with a reason, and no other.
+        self.assertEqual(set(listed) | set(calibrate.EXCLUDED), set(keys))
+        kinds = {"paper", "standard", "fitted", "assumption", "simulation"}
+        for key, kind, source in calibrate.PARAMETERS:
+            self.assertIn(kind, kinds, key)
+            self.assertTrue(source, key)
+        # The kind is the one the comment next to the default gives.
+        for key, kind, _ in calibrate.PARAMETERS:
+            said = self.comment_kind(key)
+            if said:
+                self.assertEqual(kind, said, f"{key}: its default's comment says {said}")
+        self.assertEqual(set(calibrate.FITTED), {k for k, kind, _ in calibrate.PARAMETERS if kind == "fitted"})
+        # --parameters prints a row for each, with bvhsim's own default.
+        p = self.run_script("calibrate.py", "--parameters")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        rows = {m.group(1): m.group(2) for m in re.finditer(r"^\| `([^`]+)` \| ([^|]+) \|", p.stdout, re.M)}
+        self.assertEqual(set(rows), set(listed))
+        for k in listed:
+            self.assertEqual(rows[k].strip(), str(keys[k]), k)
+
+    def test_calibrate_sensitivity_values_are_valid_configurations(self):
+        # A sensitivity row for every parameter: each value is one bvhsim accepts
+        # for that key (and takes as given), and not the default.
+        keys = self.print_config()
+        for key, _, _ in calibrate.PARAMETERS:
+            values = calibrate.variants(key, keys[key])
+            self.assertTrue(values, key)
+            for v in values:
+                self.assertNotEqual(v, keys[key], key)
+                cfg = os.path.join(self.dir, "v.json")
+                with open(cfg, "w") as f:
+                    json.dump(nest(key, v), f)
+                p = subprocess.run([BVHSIM, "--config", cfg, "--print-config"], capture_output=True, text=True,
+                                   timeout=60)
+                self.assertEqual(p.returncode, 0, f"{key} = {v}: {p.stderr}")
+                self.assertEqual(flatten(json.loads(p.stdout))[key], v, key)
+
+    HEADERS = {"build": "models/core/build_params.h", "subtree": "models/subtree/subtree_config.h",
+               "upper": "models/builder/hw_config.h", "dram": "models/memory/dram_timing.h"}
+
+    def comment_kind(self, key):
+        """What the comment block at a key's default says it is: Assumption,
+        FITTED, a simulation knob; None when it says none of these."""
+        header = os.path.join(ROOT, self.HEADERS[key.split(".")[0]])
+        field = key.split(".")[-1]
+        with open(header) as f:
+            lines = f.read().splitlines()
+        for i, line in enumerate(lines):
+            if re.search(rf"^\s*[\w:<>]+\s+{field}\s*=", line):
+                block = [line]
+                j = i - 1
+                while j >= 0 and lines[j].strip().startswith("//"):
+                    block.insert(0, lines[j])
+                    j -= 1
+                k = i
+                while ";" not in lines[k]:
+                    k += 1
+                    block.append(lines[k])
+                text = " ".join(x.strip().lstrip("/").strip() for x in block)
+                if "FITTED" in text:
+                    return "fitted"
+                if "simulation-accuracy knob" in text:
+                    return "simulation"
+                if "Assumption" in text:
+                    return "assumption"
+                return None
+        self.fail(f"{key}: no default for {field} in {header}")
+
+    # --- issue 21, item 21: scenes by name, progress lines -------------------------------
+
+    def test_bench_dram_finds_scenes_by_name(self):
+        if not os.path.exists(os.path.join(bvhsim_common.SCENES_DIR, "legocar_tinybvh.glb")):
+            self.skipTest("no ../shared/scenes/legocar_tinybvh.glb")
+        p = self.run_script("bench_dram.py", "legocar_tinybvh.glb", "--build", BUILD)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        rows = [r for r in p.stdout.splitlines() if r.startswith("| legocar_tinybvh.glb |")]
+        self.assertEqual([r.split("|")[2].strip() for r in rows], ["simple", "ddr"])
+        out = os.path.join(self.dir, "r.json")
+        self.bvhsim(os.path.join(bvhsim_common.SCENES_DIR, "legocar_tinybvh.glb"), "--fidelity", "transaction",
+                    "--no-sweep", "--no-traversal", "--json", out)
+        with open(out) as f:
+            cycles = json.load(f)["hardware"][0]["cycles"]
+        self.assertEqual(int(rows[1].split("|")[3]), cycles)
+        p = self.run_script("bench_dram.py", "no_such_scene.glb", "--build", BUILD)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("scene no_such_scene.glb: " + os.path.join(os.path.abspath(bvhsim_common.SCENES_DIR),
+                                                                  "no_such_scene.glb") + " does not exist", p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
+
+    def test_scene_names_are_found_one_way(self):
+        d = bvhsim_common.SCENES_DIR
+        self.assertEqual(bvhsim_common.scene_argument("cloth"), "cloth")
+        self.assertEqual(bvhsim_common.scene_argument("scan:10k"), "scan:10k")
+        self.assertEqual(bvhsim_common.scene_argument("x.glb"), os.path.abspath(os.path.join(d, "x.glb")))
+        self.assertEqual(bvhsim_common.scene_argument("x.gltf", "/s"), "/s/x.gltf")
+        self.assertEqual(bvhsim_common.scene_argument("a/x.glb", "/s", "/g"), "/g/a/x.glb")
+        self.assertEqual(bvhsim_common.scene_argument("/abs/x.glb", "/s", "/g"), "/abs/x.glb")
+        with self.assertRaises(ValueError):
+            bvhsim_common.scene_argument(123)
+
+    def test_cost_tables_shows_progress_on_stderr(self):
+        # Small stand-ins for the Dragon and the scaling scene: the runs are what is counted.
+        scenes = os.path.join(self.dir, "scenes")
+        os.makedirs(scenes)
+        os.symlink(DEFAULT_GLB, os.path.join(scenes, "stanford_dragon_871k.glb"))
+        p = self.run_script("cost_tables.py", "--build", BUILD, "--scenes", scenes, "--scaling-scene", "default")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        steps = re.findall(r"^cost_tables: (\d+)/(\d+) runs done \(last: ([^)]*)\)", p.stderr, re.M)
+        self.assertEqual([int(k) for k, _, _ in steps], list(range(1, 12)))
+        self.assertEqual({int(n) for _, n, _ in steps}, {11})
+        self.assertIn("stanford_dragon_871k.glb", steps[0][2])
+        self.assertIn("default --pu 2", [w for _, _, w in steps][3])
+        self.assertIn("cost_tables: 11 run(s) in", p.stderr)
+        self.assertIn("| P = 4 (standard) |", p.stdout)
+
+    def test_calibrate_shows_progress_on_stderr(self):
+        # No shared scenes and no sensitivity table: the cloth's four runs.
+        empty = os.path.join(self.dir, "none")
+        os.makedirs(empty)
+        p = self.run_script("calibrate.py", "--build", BUILD, "--scenes", empty, "--no-sensitivity",
+                            "--out", os.path.join(self.dir, "cal"), "--jobs", "2")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        steps = re.findall(r"^calibrate: (\d+)/(\d+) runs done", p.stderr, re.M)
+        self.assertEqual(sorted(int(k) for k, _ in steps), [1, 2, 3, 4])
+        self.assertEqual({int(n) for _, n in steps}, {4})
+        self.assertIn("| Cloth | cloth |", p.stdout)
+
+    # --- issue 21, item 7: the paper's figures once ---------------------------------------
+
+    def test_paper_figures_are_read_from_the_shared_file(self):
+        with open(bvhsim_common.PAPER_FIGURES) as f:
+            paper = json.load(f)
+        import paper_tables
+        t1, t2 = paper_tables.paper_tables()
+        standin = bvhsim_common.standin_map()
+        self.assertEqual({r[0].split(" (")[0] for r in t1}, set(paper["table1_build"]["scenes"]))
+        for label, scene, ms, mb in t1:
+            name = label.split(" (")[0]
+            self.assertEqual(scene, standin[name])
+            self.assertEqual(ms, paper["table1_build"]["scenes"][name]["hardware_ms"])
+            self.assertEqual(mb, paper["table1_build"]["scenes"][name]["hardware_mb"])
+        for name, scene, pct in t2:
+            self.assertEqual(pct, paper["table2_sah_percent_of_sweep"]["ours"][name])
+        self.assertEqual(calibrate.STANDIN, standin)
+        # bvhsim's own comparison line: the same figures for the same stand-in.
+        lego = os.path.join(bvhsim_common.SCENES_DIR, standin["Toasters"])
+        if os.path.exists(lego):
+            out = os.path.join(self.dir, "r.json")
+            self.bvhsim(lego, "--fidelity", "transaction", "--no-sweep", "--no-traversal", "--json", out)
+            with open(out) as f:
+                pc = json.load(f)["paper_comparison"]
+            row = paper["table1_build"]["scenes"]["Toasters"]
+            self.assertEqual((pc["paper_ms"], pc["paper_megabytes"]), (row["hardware_ms"], row["hardware_mb"]))
+        # No script keeps a copy of the figures or of the map.
+        for name in ("calibrate.py", "paper_tables.py", "cost_tables.py", "bench_dram.py"):
+            with open(os.path.join(SCRIPTS, name)) as f:
+                text = f.read()
+            self.assertNotIn('"Conference": "stk_ravenbridge_mansion.glb"', text, name)
+            self.assertNotIn("380.0", text, name)
+
+    # --- issue 21, item 22: the bandwidth plot ---------------------------------------------
+
+    def trace(self, *args):
+        d = os.path.join(self.dir, "trace")
+        self.bvhsim("--fidelity", "transaction", "--no-sweep", "--frames", "3", "--trace", d, "--trace-window", "500",
+                    "--json", os.path.join(self.dir, "t.json"), *args)
+        with open(os.path.join(self.dir, "t.json")) as f:
+            return d, json.load(f)
+
+    def test_bandwidth_plot_leaves_out_an_initiator_and_crops_to_the_builds(self):
+        d, report = self.trace()
+        series, window, ns = plot_bandwidth.read_bandwidth(os.path.join(d, "bandwidth.csv"))
+        self.assertEqual(window, 500)
+        channels = len(series)
+        tx = os.path.join(d, "transactions.csv")
+        # Summed anew from transactions.csv, the windows are bvhsim's bandwidth.csv exactly.
+        mine = plot_bandwidth.windows_from_transactions(tx, window, channels)
+        with open(os.path.join(d, "bandwidth.csv")) as f:
+            theirs = {}
+            for r in csv.DictReader(f):
+                theirs.setdefault(int(r["window_start_cycle"]) // window, [[0, 0] for _ in range(channels)])[
+                    int(r["channel"])] = [int(r["read_bytes"]), int(r["write_bytes"])]
+        self.assertEqual(mine, theirs)
+        # Without the traversal: its bytes (as the report counts them) are gone, nothing else.
+        without = plot_bandwidth.windows_from_transactions(tx, window, channels, ["traversal"])
+        total = sum(b for v in mine.values() for ch in v for b in ch)
+        left = sum(b for v in without.values() for ch in v for b in ch)
+        trav = [i for i in report["hardware"][0]["dram"]["platform_initiators"] if i["name"] == "traversal_stub"][0]
+        self.assertGreater(trav["bytes_read"], 0)
+        self.assertEqual(total - left, trav["bytes_read"] + trav["bytes_written"])
+        # Cropped to the builds: only windows within a build, builds one after another.
+        spans = plot_bandwidth.build_spans(d)
+        frames = [f for f, _, _ in spans]
+        self.assertEqual(len(frames), 3)  # --frames 3: three builds, in order
+        self.assertEqual(frames, sorted(frames))
+        w_us = window * ns * 1e-3
+        cropped, markers, length = plot_bandwidth.crop_to_builds(series, spans, w_us)
+        self.assertEqual([f for f, _ in markers], frames)
+        self.assertAlmostEqual(length, sum(t1 - t0 + w_us for _, t0, t1 in spans), places=6)
+        for ch, (t, _, _) in cropped.items():
+            self.assertTrue(all(0 <= x < length for x in t))
+            kept = sum(1 for x in series[ch][0] if any(x < t1 and x + w_us > t0 for _, t0, t1 in spans))
+            self.assertEqual(len(t), kept)
+        # The command with both options, and names refused by name.
+        png = os.path.join(self.dir, "bw.png")
+        p = self.run_script("plot_bandwidth.py", d, "-o", png, "--crop", "builds", "--leave-out", "traversal")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("3 build(s)", p.stdout)
+        with open(png, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        p = self.run_script("plot_bandwidth.py", d, "-o", png, "--leave-out", "nobody")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--leave-out nobody: no such initiator", p.stderr)
+        self.assertIn("traversal_stub", p.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -3,7 +3,9 @@
 on each parameter.
 
 For the standard instantiation (platform/configs/standard.json) at the
-transaction level, prints in markdown:
+detailed level (the reference: its DRAM serves requests in simulated-time
+order, so no simulation knob moves it; `--fidelity transaction` for the
+faster level), prints in markdown:
   - Table 1 (build ms and DRAM MB per scene), Table 2 (SAH % of sweep) and
     Fig. 3 (Cloth speed-up with S = R = 1, 2, 4) beside the model's figures,
     with the signed error and the units;
@@ -91,7 +93,7 @@ PARAMETERS = [
     ("upper.read_ahead_bursts", "fitted", "Dragon and cloth (--fit); the paper: reads 'in bursts' (hw_config.h)"),
     ("upper.write_buffer_bursts", "assumption", "§3.2.4 'buffers writes into bursts', no size: 4 (hw_config.h)"),
     ("upper.quantum_cycles", "simulation",
-     "the TLM quantum of the transaction level, not hardware: 128 keeps it within 2 % of detailed (hw_config.h)"),
+     "the TLM quantum of the transaction level, not hardware: 16 keeps it within 2 % of detailed (hw_config.h)"),
     ("upper.tree_channel", "assumption", "the paper does not say where the tree goes: channel B of pair 0 (hw_config.h)"),
     ("upper.tree_writer_posted_writes", "assumption",
      "a DRAM controller port's queue: 8; §3.2.1 says only 'written out to RAM' (hw_config.h)"),
@@ -117,7 +119,7 @@ PARAMETERS = [
 # The configuration's keys that do not change the build, and why.
 EXCLUDED = {
     "builder": "which builder runs (calibration runs the whole hardware model)",
-    "fidelity": "the simulation level (calibration runs the transaction level)",
+    "fidelity": "the simulation level (calibration runs the detailed level, --fidelity to choose)",
     "scene.max_triangles": "an input guard",
     "trace.window_cycles": "a trace dump's window",
     "traversal.enabled": "the traversal stub after the build (calibration runs without it)",
@@ -182,12 +184,12 @@ def put(cfg, key, value):
     node[last] = value
 
 
-def bvhsim(build, scene, cfg, sweep=False):
-    """One transaction-level run; returns the JSON report."""
+def bvhsim(build, scene, cfg, sweep=False, fidelity="detailed"):
+    """One run at `fidelity`; returns the JSON report."""
     with tempfile.TemporaryDirectory() as d:
         cpath, jpath = os.path.join(d, "config.json"), os.path.join(d, "out.json")
         json.dump(cfg, open(cpath, "w"))
-        cmd = [os.path.join(build, "platform", "bvhsim"), scene, "--config", cpath, "--fidelity", "transaction",
+        cmd = [os.path.join(build, "platform", "bvhsim"), scene, "--config", cpath, "--fidelity", fidelity,
                "--no-traversal", "--json", jpath] + ([] if sweep else ["--no-sweep"])
         r = subprocess.run(cmd, capture_output=True, text=True)
         if r.returncode != 0:
@@ -206,8 +208,9 @@ def err(ours, paper):
 
 
 class Runner:
-    def __init__(self, build, scenes, jobs):
+    def __init__(self, build, scenes, jobs, fidelity="detailed"):
         self.build, self.scenes_dir, self.pool = build, scenes, cf.ThreadPoolExecutor(max_workers=jobs)
+        self.fidelity = fidelity
         self.progress = bvhsim_common.ProgressLine("calibrate")
         self.lock = threading.Lock()
 
@@ -221,7 +224,7 @@ class Runner:
         self.progress.total = (self.progress.total or 0) + 1
 
         def job():
-            out = bvhsim(self.build, self.path(scene), cfg, sweep)
+            out = bvhsim(self.build, self.path(scene), cfg, sweep, self.fidelity)
             with self.lock:
                 self.progress.step(f"runs done (last: {scene}{', ' + what if what else ''})")
             return out
@@ -237,6 +240,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--no-sensitivity", action="store_true", help="skip the sensitivity table")
     ap.add_argument("--fit", action="store_true", help="redo the fit of the fitted parameters")
+    ap.add_argument("--fidelity", choices=["detailed", "transaction"], default="detailed",
+                    help="the simulation level of every run (detailed: the reference, by default)")
     ap.add_argument("--sensitivity-scenes", default=",".join(SENSITIVITY_SCENES),
                     help="paper scenes of the sensitivity table (default Cloth; Cloth,Dragon for both)")
     ap.add_argument("--parameters", action="store_true",
@@ -251,7 +256,7 @@ def main():
         if x not in STANDIN:
             sys.exit(f"calibrate: --sensitivity-scenes {x}: not one of the paper's scenes ({', '.join(STANDIN)})")
     paper = load_paper()
-    run = Runner(a.build, a.scenes, a.jobs)
+    run = Runner(a.build, a.scenes, a.jobs, a.fidelity)
     t1 = paper["table1_build"]["scenes"]
     out = []
 
@@ -285,7 +290,7 @@ def main():
                     fits[(values, s)] = run.submit(STANDIN[s], c)
 
     base = {s: figures(f.result()) for s, f in base.items()}
-    out += ["## Table 1: build time and DRAM traffic (standard instantiation, transaction level)", "",
+    out += [f"## Table 1: build time and DRAM traffic (standard instantiation, {a.fidelity} level)", "",
             "MB: the paper's figure read as MiB (see the docstring); our traffic in MiB and in 10^6 B.", "",
             "| paper scene | our scene | paper ms | our ms | error | paper MB | our MiB | our 10^6 B | error (MiB) | error (10^6 B) |",
             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]

@@ -37,15 +37,17 @@ struct HwConfig {
     // partition writes two streams, the left and the right child).
     unsigned write_buffer_bursts = 4;
     // Transaction level: how far (cycles) the upper builder's units may run
-    // ahead of simulation time before they synchronise (the TLM quantum). Their
-    // DRAM requests are booked up to this far in the future, so another
-    // initiator's requests can queue behind them: the error shrinks with the
-    // quantum, the speed grows with it. A simulation-accuracy knob, not a
-    // hardware parameter: 128 cycles (256 ns) keeps the transaction level
-    // within +-2 % of the detailed level on every shared scene (512: up to
-    // +3.97 %, nefertiti_ajc; 256: +3.31 %), at 0.15 % more host instructions
-    // than 512 (callgrind, happy_buddha_100k); README "Fidelity levels".
-    unsigned quantum_cycles = 128;
+    // ahead of simulation time before they synchronise (the TLM quantum). At
+    // this level the DRAM serves requests in arrival order, so requests booked
+    // ahead can delay another initiator's of earlier cycles: the error against
+    // the detailed level (which serves in simulated-time order and ignores the
+    // quantum) depends on it, not monotonically. A simulation-accuracy knob,
+    // not a hardware parameter: 16 cycles (32 ns) keeps the transaction level
+    // within -1.24 % (room) to +0.1 % of the detailed level on every built-in
+    // and shared scene; 32 and 128 do not (beast_ajc -2.31 % and -2.29 %). On
+    // the Dragon it costs about 3 % more host CPU than 128 (issue 20;
+    // scripts/quantum_table.py, README "Fidelity levels").
+    unsigned quantum_cycles = 16;
     unsigned tree_channel = 1;  // where the tree writer puts the tree (channel B of pair 0)
     // Writes the tree writer may have posted and not yet completed (its write
     // buffer, of bursts). Assumption: 8, the queue depth of a DRAM controller

@@ -109,6 +109,11 @@ void DramChannel::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_tim
     }
     unsigned who = 0;
     if (auto* tag = gp.get_extension<InitiatorTag>()) who = tag->id;
+    if (who >= kMaxInitiators) {  // the per-initiator table is indexed by the tag
+        gp.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
+        ++m_stats.errors;
+        return;
+    }
     if (!m_order) return serve(gp, delay, who);
     // Time order: first the request's own time, then the end of that time step.
     if (sc_core::sc_get_current_process_handle().proc_kind() != sc_core::SC_THREAD_PROC_)

@@ -51,6 +51,10 @@ public:
         std::vector<InitiatorBytes> per_initiator;  // indexed by InitiatorTag::id
     };
 
+    // Initiator tags a channel counts (InitiatorTag::id below this); a request
+    // with a higher one is answered with TLM_GENERIC_ERROR_RESPONSE.
+    static constexpr unsigned kMaxInitiators = 1024;
+
     DramChannel(const sc_core::sc_module_name& name, unsigned index, const DramTiming& timing);
 
     void set_sink(TransactionSink* sink) { m_sink = sink; }

@@ -80,8 +80,8 @@ void HostStub::run() {
     for (unsigned f = 0; f < m_frame_count; ++f) {
         const std::vector<core::PrimRef>& prims = prims_for_frame ? prims_for_frame(f) : m_prims;
         if (prims.size() != m_prims.size())
-            throw std::invalid_argument("frame " + std::to_string(f) + " has " + std::to_string(prims.size()) +
-                                        " primitives, frame 0 " + std::to_string(m_prims.size()));
+            throw std::invalid_argument("frame " + std::to_string(f + 1) + " has " + std::to_string(prims.size()) +
+                                        " primitives, frame 1 " + std::to_string(m_prims.size()));
         core::Aabb box;
         for (const auto& p : prims) box.extend(p.box);  // the host knows its scene's bounds
         upload(prims);

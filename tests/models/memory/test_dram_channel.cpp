@@ -147,6 +147,24 @@ TEST_F(DramChannelTest, LongerThanABurstIsRefused) {
     EXPECT_NE(m.find("BURST_ERROR"), std::string::npos) << m;
 }
 
+TEST_F(DramChannelTest, AnInitiatorTagOutOfRangeIsAnError) {
+    // The per-initiator table is indexed by the tag: a tag past the bound is
+    // refused, not a table resized to whatever a payload says (issue 21, item 19).
+    Bench b("bench", timing());
+    mem::MemPort wild{"wild", mem::DramChannel::kMaxInitiators};
+    wild.socket.bind(b.dram->target_socket);
+    test::expect_sc_reports("bvh/memory");
+    b.script = [&](Bench&) {
+        uint8_t d[24];
+        wild.read(0, d, 24, sc_core::SC_ZERO_TIME);
+    };
+    const std::string m = test::sc_start_error();
+    EXPECT_NE(m.find("wild: read"), std::string::npos) << m;
+    EXPECT_NE(m.find("GENERIC_ERROR"), std::string::npos) << m;
+    EXPECT_EQ(b.dram->stats().errors, 1u);
+    EXPECT_LE(b.dram->stats().per_initiator.size(), 3u);
+}
+
 TEST_F(DramChannelTest, NeverGrantsDmi) {
     Bench b("bench", timing());
     bool granted = true;

@@ -24,7 +24,8 @@ and writes build/calibration/calibration.png (paper against model).
 The paper's MB are taken as binary (MiB): the paper calls 192 bits x 500 MHz =
 12.0e9 B/s "just over 11 GB/s" (11.18 GiB/s), and its Dragon footprint of
 "about 40MB" for 2x the scene is 41.8e6 B = 39.9 MiB with 24-byte records.
-Both units are printed.
+MiB is the one unit of every comparison with the paper's MB (the summary,
+the JSON's paper_comparison, paper_tables.py, this script, the README).
 
 A progress line on stderr counts the runs (redrawn on a terminal, a line per
 run otherwise).
@@ -291,19 +292,22 @@ def main():
 
     base = {s: figures(f.result()) for s, f in base.items()}
     out += [f"## Table 1: build time and DRAM traffic (standard instantiation, {a.fidelity} level)", "",
-            "MB: the paper's figure read as MiB (see the docstring); our traffic in MiB and in 10^6 B.", "",
-            "| paper scene | our scene | paper ms | our ms | error | paper MB | our MiB | our 10^6 B | error (MiB) | error (10^6 B) |",
-            "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+            "MB: the paper's figure read as MiB (2^20 bytes), the one unit of every comparison with it "
+            "(see the docstring); ours in MiB. Toasters is the paper's outlier, held out and never fitted: "
+            "an independent traffic model of this builder (Viitanen et al., MergeTree, ACM TOG 36(5) 2017, "
+            "Table II) also gets about 1 MB where the paper prints 2, and 379 MB for the Dragon.", "",
+            "| paper scene | our scene | paper ms | our ms | error | paper MB | our MiB | error |",
+            "|---|---|---:|---:|---:|---:|---:|---:|"]
     rows = []
     for s in table_scenes:
         if s not in t1:
             continue
         p, m = t1[s], base[s]
-        mib, mb = m["bytes"] / MIB, m["bytes"] / 1e6
-        held = "" if s in FIT_SCENES else " (held out)"
+        mib = m["bytes"] / MIB
+        held = "" if s in FIT_SCENES else " (held out, the paper's outlier)" if s == "Toasters" else " (held out)"
         rows.append((s, p["hardware_ms"], m["ms"], p["hardware_mb"], mib))
         out.append(f"| {s}{held} | {STANDIN[s]} | {p['hardware_ms']:g} | {m['ms']:.2f} | {err(m['ms'], p['hardware_ms']):+.1f} % "
-                   f"| {p['hardware_mb']:g} | {mib:.1f} | {mb:.1f} | {err(mib, p['hardware_mb']):+.1f} % | {err(mb, p['hardware_mb']):+.1f} % |")
+                   f"| {p['hardware_mb']:g} | {mib:.1f} | {err(mib, p['hardware_mb']):+.1f} % |")
     t2 = paper["table2_sah_percent_of_sweep"]["ours"]
     out += ["", "## Table 2: SAH cost as % of a full sweep build", "",
             "| paper scene | our scene | paper % | our % | difference (points) |", "|---|---|---:|---:|---:|"]

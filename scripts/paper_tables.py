@@ -27,6 +27,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import bvhsim_common  # noqa: E402
 
+MIB = 1024 * 1024  # the paper's MB read as binary (platform/report/paper_comparison.h)
+
 TABLE_ORDER = ["Toasters", "Cloth", "Conference", "Armadillo", "Dragon"]
 
 
@@ -91,7 +93,7 @@ def plot(t1, t2, fig3):
     names = [r[0] for r in t1]
     paired_bars(ax1, names, [r[1] for r in t1], [r[2] for r in t1], "build time (ms, log scale)",
                 "Table 1: build time", log=True)
-    paired_bars(ax2, names, [r[3] for r in t1], [r[4] for r in t1], "DRAM traffic (MB, log scale)",
+    paired_bars(ax2, names, [r[3] for r in t1], [r[4] for r in t1], "DRAM traffic (MiB, log scale)",
                 "Table 1: DRAM traffic", log=True)
     paired_bars(ax3, [r[0] for r in t2], [r[1] for r in t2], [r[2] for r in t2], "SAH cost (% of sweep)",
                 "Table 2: SAH cost vs a full sweep build", log=False)
@@ -137,14 +139,16 @@ def main():
         runs[s] = bvhsim(a.build, path(s))
 
     lines = ["## Table 1: build time and DRAM traffic (standard instantiation, 500 MHz)", "",
-             "| paper scene | our scene | triangles | paper ms | our ms | diff | paper MB | our MB | diff |",
+             "MB: the paper's figure read as MiB (2^20 bytes), the one unit of every comparison with it "
+             "(platform/report/paper_comparison.h says why); ours in MiB.", "",
+             "| paper scene | our scene | triangles | paper ms | our ms | diff | paper MB | our MiB | diff |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     t1 = []
     for name, s, ms, mb in TABLE1:
         if s not in runs:
             continue
         h = runs[s]["hardware"][0]
-        our_ms, our_mb = h["milliseconds"], (h["dram"]["bytes_read"] + h["dram"]["bytes_written"]) / 1e6
+        our_ms, our_mb = h["milliseconds"], (h["dram"]["bytes_read"] + h["dram"]["bytes_written"]) / MIB
         t1.append((name, ms, our_ms, mb, our_mb))
         lines.append(f"| {name} | {s} | {runs[s]['triangles']} | {ms:g} | {our_ms:.2f} | {100 * (our_ms - ms) / ms:+.0f} % "
                      f"| {mb:g} | {our_mb:.1f} | {100 * (our_mb - mb) / mb:+.0f} % |")

@@ -9,8 +9,9 @@ partitioning units run up to `upper.quantum_cycles` ahead of simulation time:
 its error is measured here, not assumed.
 
 Prints two markdown tables (and writes them to OUT/quantum_table.md):
-  1. every scene at the default quantum: both levels' cycles, the error, and
-     the worst scene (`--fidelity both`, one run per scene);
+  1. every shared and built-in scene at the default quantum: both levels'
+     cycles, the error, and the worst scene (`--fidelity both`, one run per
+     scene);
   2. the ladder: for each --ladder scene, the transaction level at
      upper.quantum_cycles 1, 16, 128, 1024 and 4096 (error and host seconds of
      the level's build) beside the detailed level's host seconds.
@@ -51,6 +52,13 @@ def bvhsim(build, scene, fidelity, quantum=None):
             return {h["fidelity"]: h for h in json.load(f)["hardware"]}
 
 
+def builtins(build):
+    """The built-in scenes (`--list-scenes`), less the parametrised `scan:N`."""
+    out = subprocess.run([os.path.join(build, "platform", "bvhsim"), "--list-scenes"], check=True,
+                         capture_output=True, text=True).stdout
+    return [line.split()[0] for line in out.splitlines() if line.strip() and ":" not in line.split()[0]]
+
+
 def err(tl, detailed):
     return 100.0 * (tl - detailed) / detailed
 
@@ -72,7 +80,7 @@ def main():
         return os.path.join(a.scenes, scene) if scene.endswith(".glb") else scene
 
     pool = cf.ThreadPoolExecutor(max_workers=a.jobs)
-    every = [] if a.no_all else sorted(n for n in os.listdir(a.scenes) if n.endswith(".glb"))
+    every = [] if a.no_all else sorted(n for n in os.listdir(a.scenes) if n.endswith(".glb")) + builtins(a.build)
     ladder = [s for s in a.ladder if not s.endswith(".glb") or os.path.exists(path(s))]
     jobs = {("all", s): pool.submit(bvhsim, a.build, path(s), "both") for s in every}
     for s in ladder:
@@ -86,7 +94,7 @@ def main():
 
     out = []
     if every:
-        out += ["## The transaction level against the detailed level, every shared scene (upper.quantum_cycles 128)",
+        out += ["## The transaction level against the detailed level, every scene (the default upper.quantum_cycles)",
                 "", "| scene | transaction cycles | detailed cycles | error |", "|---|---:|---:|---:|"]
         worst = None
         for s in every:
@@ -97,6 +105,7 @@ def main():
                 worst = (s, e)
             out.append(f"| {s} | {t} | {d} | {e:+.3f} % |")
         out += ["", f"Worst: {worst[0]}, {worst[1]:+.3f} % ({len(every)} scenes).", ""]
+        print(f"quantum_table: worst {worst[0]} {worst[1]:+.3f} %", file=sys.stderr)
     if ladder:
         out += ["## Error and host time against upper.quantum_cycles (transaction level; the detailed level beside)",
                 "", "| scene | detailed cycles | detailed host s | " +

@@ -38,6 +38,9 @@ std::vector<std::string> HwConfig::problems(uint64_t prims) const {
     if (tree_writer_posted_writes < 1 || tree_writer_posted_writes > 1024)
         out.push_back("tree_writer_posted_writes = " + std::to_string(tree_writer_posted_writes) +
                       ": must be in [1, 1024]");
+    if (prims > mem::TreeLayout::kMaxPrims)
+        out.push_back(std::to_string(prims) + " primitives: the tree header's 32-bit ID offset holds at most " +
+                      std::to_string(mem::TreeLayout::kMaxPrims) + " (memory/tree_layout.h)");
     if (prims) {
         // Each pair's RAMs hold its share twice (the scene and the partitioned copy
         // swap roles), and the tree channel holds the tree beyond that.

@@ -41,6 +41,8 @@ struct TreeLayout {
 
     static uint64_t ids_offset(uint64_t prims) { return align(kHeaderBytes + kNodeBytes * (2 * prims - 1)); }
     static uint64_t bytes(uint64_t prims) { return ids_offset(prims) + kIdBytes * prims; }
+    // The most primitives whose ID offset fits the header's 32-bit field (67,108,862).
+    static constexpr uint64_t kMaxPrims = (0xFFFFFFFFull - kHeaderBytes - 63) / (2 * kNodeBytes);
 
     static void encode_node(const core::Aabb& box, uint32_t a, uint32_t b, uint8_t* out) {
         const auto f = core::to_floats(box);

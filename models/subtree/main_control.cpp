@@ -126,14 +126,14 @@ void MainControl::build_one() {
         bool got = false;
         for (auto& d : in_done)
             got |= sim::drain(d, [&](const PuDone& x) {
-                Thread& th = m_threads[x.thread];
+                Thread& th = thread_of(x.thread);
                 th.left_count[x.pu] = x.left_count;
                 --th.dones;
                 if (!th.dones && !th.splits) complete(x.thread);
             });
         for (auto& s : in_split)
             got |= sim::drain(s, [&](const SplitTok& x) {
-                Thread& th = m_threads[x.thread];
+                Thread& th = thread_of(x.thread);
                 th.result[x.right] = x;
                 --th.splits;
                 if (!th.dones && !th.splits) complete(x.thread);
@@ -142,6 +142,14 @@ void MainControl::build_one() {
     }
     m_stats.finish_cycle = m_clk.now();
     out_node->write(NodeRec{NodeRec::kEnd, {}, 0, 0, m_prims, m_tag});  // end of the subtree
+}
+
+MainControl::Thread& MainControl::thread_of(unsigned t) {
+    if (t >= m_threads.size())
+        SC_REPORT_ERROR("bvh/control", (std::string(name()) + ": a token names thread " + std::to_string(t) + " of " +
+                                        std::to_string(m_threads.size()))
+                                           .c_str());
+    return m_threads[t];
 }
 
 void MainControl::issue(unsigned t) {

@@ -89,6 +89,7 @@ private:
     void build_one();  // one subtree: load, setup, main loop
     void load();
     void issue(unsigned t);
+    Thread& thread_of(unsigned t);  // a thread named by a token: checked, an error if out of range
     void complete(unsigned t);
     bool next_node(Thread& th);  // pops the stack; false when it is empty
     void set_active(unsigned t, bool on);

@@ -149,13 +149,23 @@ void UpperPartitioningUnit::run() {
     }
 }
 
+void UpperPartitioningUnit::keep(std::vector<core::PrimRef>& side, const core::PrimRef& p) {
+    // Tokens point into these vectors, reserved once for `m_slots`: a push past
+    // the reserve would move them under the tokens in flight.
+    if (side.size() == side.capacity())
+        SC_REPORT_ERROR("bvh/upper", (std::string(name()) + ": a node's share holds more than the unit's " +
+                                      std::to_string(m_slots) + " primitive slots")
+                                         .c_str());
+    side.push_back(p);
+}
+
 void UpperPartitioningUnit::send(const PrimTok& tok) {
     for (auto& out : out_prims) out->write(tok);
 }
 
 uint64_t UpperPartitioningUnit::bin_only(const ThreadJob& job, const Share& sh) {
     const uint64_t end = stream(job.side, sh.lo, sh.hi, sh.t0, [&](const core::PrimRef& p, uint64_t) {
-        m_left.push_back(p);
+        keep(m_left, p);
         if (m_detailed) send(PrimTok{0, false, {{&m_left.back(), 1, uint32_t(m_left.size() - 1)}, {}}, &job, 0});
     });
     if (m_detailed)
@@ -198,10 +208,10 @@ uint64_t UpperPartitioningUnit::partition(const ThreadJob& job, const Share& sh,
             rprims.push_back(p);
         if (left) {
             ++lower;
-            m_left.push_back(p);
+            keep(m_left, p);
         } else {
             --upper;
-            m_right.push_back(p);
+            keep(m_right, p);
         }
         if (m_detailed) {
             PrimTok tok{0, false, {}, &job, 0};

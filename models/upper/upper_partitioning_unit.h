@@ -75,8 +75,9 @@ private:
     // `writes_done`: raised to the last write's completion; `left_count`: primitives that went left.
     uint64_t partition(const ThreadJob& job, const Share& share, uint64_t& writes_done, uint32_t& left_count);
     uint64_t hand_off(const UpperJob& job, const Share& share);
-    uint64_t write_ids(const ThreadJob& job, const Share& share);  // an oversize leaf
-    void send(const PrimTok& tok);                                 // to the three binning units
+    uint64_t write_ids(const ThreadJob& job, const Share& share);         // an oversize leaf
+    void send(const PrimTok& tok);                                        // to the three binning units
+    void keep(std::vector<core::PrimRef>& side, const core::PrimRef& p);  // within the reserve, or an error
     // Records on their way to or from DRAM: the data and its side-band bytes,
     // `count` records of them in use. Cleared by count alone: the bytes stay
     // allocated and zeroed where encode_prim never writes (a record's padding),

@@ -490,7 +490,8 @@ void compare_with_paper(RunState& r) {
     r.paper = report::paper_figures_for(r.scene.name);
     r.not_standard = report::differences_from_standard(r.o.whole);
     r.paper_ms = r.hw_levels.front().milliseconds;
-    r.paper_mb = double(r.hw_levels.front().bytes_read + r.hw_levels.front().bytes_written) / 1e6;
+    // MiB: the one unit every comparison with the paper's MB uses (report/paper_comparison.h says why).
+    r.paper_mb = double(r.hw_levels.front().bytes_read + r.hw_levels.front().bytes_written) / report::kPaperMbBytes;
 }
 
 nlohmann::json run_json(const RunState& r) {

@@ -78,8 +78,8 @@ void print_paper_comparison(std::ostream& out, const PaperFigures& p, double ms,
     out << std::fixed << "  " << std::left << std::setw(20) << "vs the paper" << std::right << p.paper_scene
         << (p.same_model ? "" : " (stand-in)") << ": build " << std::setprecision(2) << ms << " ms vs " << p.ms
         << " ms (" << std::showpos << std::setprecision(0) << diff(ms, p.ms) << std::noshowpos << " %), DRAM "
-        << std::setprecision(1) << megabytes << " MB vs " << p.megabytes << " MB (" << std::showpos
-        << std::setprecision(0) << diff(megabytes, p.megabytes) << std::noshowpos << " %)";
+        << std::setprecision(2) << megabytes << " MiB vs " << std::setprecision(0) << p.megabytes << " MB ("
+        << std::showpos << diff(megabytes, p.megabytes) << std::noshowpos << " %; the paper's MB read as MiB)";
     if (sah_percent && std::isfinite(p.sah_percent))
         out << ", SAH " << std::setprecision(1) << *sah_percent << " % vs " << p.sah_percent << " % of sweep";
     out << std::defaultfloat << '\n';
@@ -102,6 +102,7 @@ nlohmann::json paper_comparison_json(const PaperFigures& p, double ms, double me
                         {"paper_megabytes", p.megabytes},
                         {"megabytes", megabytes},
                         {"megabytes_difference_percent", diff(megabytes, p.megabytes)},
+                        {"megabytes_unit", "MiB (2^20 bytes): the paper's MB read as binary"},
                         {"paper_sah_percent_of_sweep",
                          std::isfinite(p.sah_percent) ? nlohmann::json(p.sah_percent) : nlohmann::json()}};
     if (sah_percent) j["sah_percent_of_sweep"] = *sah_percent;

@@ -16,6 +16,14 @@
 
 namespace bvh::report {
 
+// Bytes in one of the paper's MB, the one unit of every comparison with its
+// traffic (the summary, the JSON's paper_comparison, paper_tables.py,
+// calibrate.py, the README): read as binary, MiB. The paper calls 192 bits x
+// 500 MHz = 12.0e9 B/s "just over 11 GB/s" (11.18 GiB/s), and its Dragon
+// footprint of "about 40MB" for twice the scene is 41.8e6 B = 39.9 MiB with
+// 24-byte records.
+constexpr double kPaperMbBytes = 1024.0 * 1024.0;
+
 struct PaperFigures {
     std::string paper_scene;       // the paper's name with its size ("Dragon (871k)")
     std::string our_scene;         // scene name (file name or built-in) that stands in
@@ -35,6 +43,7 @@ std::vector<std::string> differences_from_standard(const hw::HwConfig& c);
 // True when `c` is the paper's standard instantiation.
 bool is_standard_instantiation(const hw::HwConfig& c);
 
+// `megabytes`: ours in the paper's unit (kPaperMbBytes).
 void print_paper_comparison(std::ostream& out, const PaperFigures& p, double ms, double megabytes,
                             std::optional<double> sah_percent);
 // The one line shown instead for another instantiation: what differs.

@@ -74,6 +74,15 @@ void HostStub::upload(const std::vector<core::PrimRef>& prims) {
 }
 
 void HostStub::run() {
+    try {
+        run_frames();
+    } catch (...) {
+        m_failure = std::current_exception();
+        sc_core::sc_stop();
+    }
+}
+
+void HostStub::run_frames() {
     using C = hw::BuilderComponent;
     const unsigned R = m_cfg.ram_pairs;
     const mem::ScenePlacement place = m_cfg.placement(m_prims.size());

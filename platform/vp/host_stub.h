@@ -14,6 +14,7 @@
 
 #include <systemc>
 
+#include <exception>
 #include <functional>
 #include <vector>
 
@@ -54,9 +55,17 @@ public:
     void irq_from(sc_core::sc_signal_in_if<bool>& irq) { m_irq = &irq; }
     const std::vector<Frame>& frames() const { return m_frames; }
     bool finished() const { return m_finished; }
+    // What stopped the host's thread, if anything did: an exception of its
+    // own or of a callback (a frame that cannot be evaluated, a tree that
+    // cannot be read or checked). It is caught on the thread's own stack (an
+    // exception must not cross SystemC's coroutine switch), the simulation is
+    // stopped, and the platform rethrows it after sc_start returns, so the
+    // command reports it as what it is (a bad frame: exit 2).
+    std::exception_ptr failure() const { return m_failure; }
 
 private:
     void run();
+    void run_frames();
     void upload(const std::vector<core::PrimRef>& prims);
     void write_reg(uint32_t reg, uint32_t v);
     uint32_t read_reg(uint32_t reg);
@@ -70,6 +79,7 @@ private:
     sim::QuantumKeeper m_quantum;  // its local time ahead of simulation (temporal decoupling)
     std::vector<Frame> m_frames;
     bool m_finished = false;
+    std::exception_ptr m_failure;
 };
 
 }  // namespace bvh::vp

@@ -286,9 +286,15 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         if (transactions)
             for (const auto& ch : top.channels) ch->set_sink(transactions);
         if (activity) top.builder.set_activity_sink(activity);
-        sim::simulate_to_end(
-            "hardware builder", top.builder.clock(), [&] { return top.built && top.host.finished(); },
-            [&] { return top.builder.state(); });
+        try {
+            sim::simulate_to_end(
+                "hardware builder", top.builder.clock(), [&] { return top.built && top.host.finished(); },
+                [&] { return top.builder.state(); });
+        } catch (...) {
+            if (top.host.failure()) std::rethrow_exception(top.host.failure());  // what stopped it
+            throw;
+        }
+        if (top.host.failure()) std::rethrow_exception(top.host.failure());
         if (top.stub && !top.stub->finished()) throw std::runtime_error("traversal stub stopped unfinished");
         if (activity) trace_host_and_traversal(*activity, top.host.frames(), top.stub.get());
         out.build.bvh = std::move(top.first_tree);  // read at frame 0's interrupt: frame 2 reuses its buffer

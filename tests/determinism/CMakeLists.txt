@@ -46,3 +46,9 @@ foreach(case progress_and_outputs_change_neither_level progress_changes_nothing_
   set_tests_properties(determinism.same_answer.${case} PROPERTIES TIMEOUT 600
     ENVIRONMENT "BVHSIM=$<TARGET_FILE:bvhsim>;BVHSIM_SHARED_SCENES=${BVHSIM_SHARED_SCENES};SC_COPYRIGHT_MESSAGE=DISABLE")
 endforeach()
+
+# scripts/quantum_table.py (the README's fidelity tables) against direct runs.
+add_test(NAME determinism.quantum_table_is_that_of_direct_runs
+  COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_quantum_table.py -v)
+set_tests_properties(determinism.quantum_table_is_that_of_direct_runs PROPERTIES TIMEOUT 300
+  ENVIRONMENT "BVHSIM=$<TARGET_FILE:bvhsim>;SC_COPYRIGHT_MESSAGE=DISABLE")

@@ -186,7 +186,7 @@ if(EXISTS ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb)
   set(lego ${BVHSIM_SHARED_SCENES}/legocar_tinybvh.glb)
   bvhsim_json_test(hw_tree_counts_legocar ${lego})
   # "vs the paper" only for the standard instantiation; otherwise what differs.
-  bvhsim_cli_test(paper_standard RC 0 REGEX "vs the paper +Toasters \\(11k\\) \\(stand-in\\): build [0-9.]+ ms vs"
+  bvhsim_cli_test(paper_standard RC 0 REGEX "vs the paper +Toasters \\(11k\\) \\(stand-in\\): build [0-9.]+ ms vs [0-9.]+ ms \\([-+0-9]+ %\\), DRAM [0-9.]+ MiB vs 2 MB \\([-+0-9]+ %; the paper's MB read as MiB\\)"
     ARGS ${lego} --fidelity transaction --no-sweep --no-traversal)
   bvhsim_cli_test(paper_threads RC 0 REGEX "vs the paper +Toasters \\(11k\\): not compared, not the standard instantiation \\(subtree.threads 4 \\(standard 8\\)\\)"
     ARGS ${lego} --fidelity transaction --no-sweep --no-traversal --threads 4)
@@ -278,3 +278,9 @@ endif()
 # Issue 21: bad inputs and outputs refused by name, one frame numbering, the
 # traversal's host time said for what it is.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.cmake)
+# A frame that cannot be evaluated (a vertex past float's range at t = 1/30 s)
+# exits 2 naming the scene at every level, not 3 from an exception that
+# escaped the host's SystemC thread (issue 21, item 18).
+add_test(NAME cli.bad_frame_is_bad_input
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_frame.py $<TARGET_FILE:bvhsim> ${out}/bad_frame)
+set_tests_properties(cli.bad_frame_is_bad_input PROPERTIES TIMEOUT 120 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")

@@ -192,7 +192,7 @@ class Scripts(unittest.TestCase):
         empty = os.path.join(self.dir, "none")
         os.makedirs(empty)
         p = self.run_script("calibrate.py", "--build", BUILD, "--scenes", empty, "--no-sensitivity",
-                            "--out", os.path.join(self.dir, "cal"), "--jobs", "2")
+                            "--fidelity", "transaction", "--out", os.path.join(self.dir, "cal"), "--jobs", "2")
         self.assertEqual(p.returncode, 0, p.stderr)
         steps = re.findall(r"^calibrate: (\d+)/(\d+) runs done", p.stderr, re.M)
         self.assertEqual(sorted(int(k) for k, _ in steps), [1, 2, 3, 4])
@@ -222,9 +222,16 @@ class Scripts(unittest.TestCase):
             out = os.path.join(self.dir, "r.json")
             self.bvhsim(lego, "--fidelity", "transaction", "--no-sweep", "--no-traversal", "--json", out)
             with open(out) as f:
-                pc = json.load(f)["paper_comparison"]
+                report = json.load(f)
+            pc = report["paper_comparison"]
             row = paper["table1_build"]["scenes"]["Toasters"]
             self.assertEqual((pc["paper_ms"], pc["paper_megabytes"]), (row["hardware_ms"], row["hardware_mb"]))
+            # One unit for the paper's MB (issue 20 item 6): MiB, labelled, as calibrate.py and paper_tables.py.
+            dram = report["hardware"][0]["dram"]
+            self.assertAlmostEqual(pc["megabytes"], (dram["bytes_read"] + dram["bytes_written"]) / 2**20)
+            self.assertIn("MiB", pc["megabytes_unit"])
+            self.assertEqual(calibrate.MIB, 2**20)
+            self.assertEqual(paper_tables.MIB, 2**20)
         # No script keeps a copy of the figures or of the map.
         for name in ("calibrate.py", "paper_tables.py", "cost_tables.py", "bench_dram.py"):
             with open(os.path.join(SCRIPTS, name)) as f:

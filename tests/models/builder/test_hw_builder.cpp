@@ -488,6 +488,24 @@ TEST(HwLimits, ChannelSizeBoundaryIsExact) {
         << c.problems(prims).front();
 }
 
+TEST(HwLimits, TheTreeHeadersIdOffsetBoundsTheScene) {
+    // The header's ID offset is a 32-bit field (memory/tree_layout.h): one
+    // primitive more than it can point past is refused by name, not truncated
+    // (issue 21, item 19).
+    hw::HwConfig c;
+    c.prim_record_bytes = 28;               // IDs inline: no side-band limit
+    c.dram.size_bytes = uint64_t(1) << 40;  // room for everything: only the header is tested
+    const auto has_offset_problem = [&](uint64_t prims) {
+        for (const auto& p : c.problems(prims))
+            if (p.find("32-bit ID offset") != std::string::npos) return true;
+        return false;
+    };
+    EXPECT_FALSE(has_offset_problem(mem::TreeLayout::kMaxPrims));
+    EXPECT_LT(mem::TreeLayout::ids_offset(mem::TreeLayout::kMaxPrims), uint64_t(1) << 32);
+    EXPECT_TRUE(has_offset_problem(mem::TreeLayout::kMaxPrims + 1));
+    EXPECT_GE(mem::TreeLayout::ids_offset(mem::TreeLayout::kMaxPrims + 1), uint64_t(1) << 32);
+}
+
 TEST(HwLimits, SidebandIdsHoldTwoToThe24Primitives) {
     hw::HwConfig c;
     c.dram.size_bytes = uint64_t(4) << 30;               // room for the scene: only the ID limit is tested

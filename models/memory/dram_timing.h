@@ -44,8 +44,9 @@ struct DdrTiming {
         1024;  // per row: 2 Gb x16 has column address A0-A9 (2 KB page per device, 12 KB per channel row)
     // Requests of one initiator the controller holds at once: a request is not
     // seen before the one `queue_depth` earlier from the same initiator has
-    // completed. Assumption: 8, twice the upper builder's read-ahead of 4
-    // bursts, so the standard instantiation is not limited by it (DRAMSys's
+    // completed. Assumption: 8, four times the upper builder's read-ahead of 2
+    // bursts (twice its 4-burst write buffer), so the standard instantiation is
+    // not limited by it (DRAMSys's
     // example controllers use request buffers of this order).
     unsigned queue_depth = 8;
 };

@@ -116,11 +116,16 @@ void DramChannel::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_tim
     }
     if (!m_order) return serve(gp, delay, who);
     // Time order: first the request's own time, then the end of that time step.
-    if (sc_core::sc_get_current_process_handle().proc_kind() != sc_core::SC_THREAD_PROC_)
+    const auto kind = sc_core::sc_get_current_process_handle().proc_kind();
+    if (kind != sc_core::SC_THREAD_PROC_ && kind != sc_core::SC_CTHREAD_PROC_) {
         SC_REPORT_ERROR("bvh/dram",
                         (std::string(name()) + ": a time-ordered channel takes timed requests from SC_THREADs only "
                                                "(the caller must wait for its request's turn)")
                             .c_str());
+        gp.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);  // when reports do not throw
+        ++m_stats.errors;
+        return;
+    }
     if (delay > sc_core::SC_ZERO_TIME) {
         sc_core::wait(delay);
         delay = sc_core::SC_ZERO_TIME;
@@ -131,8 +136,16 @@ void DramChannel::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_tim
 }
 
 void DramChannel::serve_queue() {
-    // The tie rule: initiator id, then (stable) the initiator's own issue order.
-    std::stable_sort(m_queue.begin(), m_queue.end(), [](const Queued& a, const Queued& b) { return a.who < b.who; });
+    // The tie rule within a round: initiator id. An initiator's thread waits in
+    // b_transport until its request is served, so a round holds one request of
+    // each initiator; its next request of the same instant is in the next round.
+    std::sort(m_queue.begin(), m_queue.end(), [](const Queued& a, const Queued& b) { return a.who < b.who; });
+    for (std::size_t k = 1; k < m_queue.size(); ++k)
+        if (m_queue[k].who == m_queue[k - 1].who)  // two processes with one tag: their order would be the kernel's
+            SC_REPORT_ERROR("bvh/dram",
+                            (std::string(name()) + ": two requests of initiator " + std::to_string(m_queue[k].who) +
+                             " at one instant; a time-ordered channel needs one tag per process")
+                                .c_str());
     for (const Queued& q : m_queue) serve(*q.gp, *q.delay, q.who);
     m_queue.clear();
     m_served.notify();

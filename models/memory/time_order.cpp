@@ -3,14 +3,32 @@
 #include "memory/dram_channel.h"
 
 #include <algorithm>
+#include <string>
 
 namespace bvh::mem {
 
+namespace {
+// The one TimeOrder of the current simulation context: two would each see the
+// other's pending method as activity at the current time and defer forever.
+sc_core::sc_simcontext* g_context = nullptr;
+const TimeOrder* g_order = nullptr;
+}  // namespace
+
 TimeOrder::TimeOrder(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {
+    if (g_order && g_context == sc_core::sc_get_curr_simcontext())
+        SC_REPORT_ERROR("bvh/dram", (std::string(this->name()) + ": a simulation has one TimeOrder (" +
+                                     g_order->name() + " exists): give every channel the same one")
+                                        .c_str());
+    g_context = sc_core::sc_get_curr_simcontext();
+    g_order = this;
     SC_HAS_PROCESS(TimeOrder);
     SC_METHOD(step);
     sensitive << m_requested;
     dont_initialize();
+}
+
+TimeOrder::~TimeOrder() {
+    if (g_order == this) g_order = nullptr, g_context = nullptr;
 }
 
 void TimeOrder::request(DramChannel& channel) {

@@ -127,6 +127,7 @@ void MainControl::build_one() {
         for (auto& d : in_done)
             got |= sim::drain(d, [&](const PuDone& x) {
                 Thread& th = thread_of(x.thread);
+                if (x.pu >= kMaxNodeRanges) return bad_token("partitioning unit", x.pu, kMaxNodeRanges);
                 th.left_count[x.pu] = x.left_count;
                 --th.dones;
                 if (!th.dones && !th.splits) complete(x.thread);
@@ -134,7 +135,7 @@ void MainControl::build_one() {
         for (auto& s : in_split)
             got |= sim::drain(s, [&](const SplitTok& x) {
                 Thread& th = thread_of(x.thread);
-                th.result[x.right] = x;
+                th.result[x.right ? 1 : 0] = x;
                 --th.splits;
                 if (!th.dones && !th.splits) complete(x.thread);
             });
@@ -144,11 +145,17 @@ void MainControl::build_one() {
     out_node->write(NodeRec{NodeRec::kEnd, {}, 0, 0, m_prims, m_tag});  // end of the subtree
 }
 
+void MainControl::bad_token(const char* what, unsigned value, std::size_t count) const {
+    SC_REPORT_ERROR("bvh/control", (std::string(name()) + ": a token names " + what + " " + std::to_string(value) +
+                                    " of " + std::to_string(count))
+                                       .c_str());
+}
+
 MainControl::Thread& MainControl::thread_of(unsigned t) {
-    if (t >= m_threads.size())
-        SC_REPORT_ERROR("bvh/control", (std::string(name()) + ": a token names thread " + std::to_string(t) + " of " +
-                                        std::to_string(m_threads.size()))
-                                           .c_str());
+    if (t >= m_threads.size()) {
+        bad_token("thread", t, m_threads.size());
+        t = 0;  // when reports do not throw: a thread that exists
+    }
     return m_threads[t];
 }
 

@@ -90,6 +90,7 @@ private:
     void load();
     void issue(unsigned t);
     Thread& thread_of(unsigned t);  // a thread named by a token: checked, an error if out of range
+    void bad_token(const char* what, unsigned value, std::size_t count) const;
     void complete(unsigned t);
     bool next_node(Thread& th);  // pops the stack; false when it is empty
     void set_active(unsigned t, bool on);

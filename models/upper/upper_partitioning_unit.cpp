@@ -151,11 +151,14 @@ void UpperPartitioningUnit::run() {
 
 void UpperPartitioningUnit::keep(std::vector<core::PrimRef>& side, const core::PrimRef& p) {
     // Tokens point into these vectors, reserved once for `m_slots`: a push past
-    // the reserve would move them under the tokens in flight.
-    if (side.size() == side.capacity())
+    // that would move them under the tokens in flight (and the right side's
+    // slots start at m_slots).
+    if (side.size() >= m_slots) {
         SC_REPORT_ERROR("bvh/upper", (std::string(name()) + ": a node's share holds more than the unit's " +
                                       std::to_string(m_slots) + " primitive slots")
                                          .c_str());
+        return;  // when reports do not throw: the primitive is dropped, never a reallocation
+    }
     side.push_back(p);
 }
 

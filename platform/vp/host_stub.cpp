@@ -66,7 +66,8 @@ void HostStub::upload(const std::vector<core::PrimRef>& prims) {
         const sc_core::sc_time issued = sc_core::sc_time_stamp() + m_quantum.get_local_time();
         mem.write(m_map.channel(2 * r) + at * rec, burst.data(), static_cast<uint32_t>(n * rec),
                   m_quantum.get_local_time(), band ? side.data() : nullptr);
-        m_quantum.set(issued - sc_core::sc_time_stamp());
+        const sc_core::sc_time now = sc_core::sc_time_stamp();
+        m_quantum.set(issued > now ? issued - now : sc_core::SC_ZERO_TIME);
         i += n;
         m_quantum.inc(m_clk.cycles((n * rec + m_cfg.dram.bytes_per_cycle - 1) / m_cfg.dram.bytes_per_cycle));
         if (m_quantum.need_sync()) m_quantum.sync();
@@ -76,6 +77,8 @@ void HostStub::upload(const std::vector<core::PrimRef>& prims) {
 void HostStub::run() {
     try {
         run_frames();
+    } catch (const sc_core::sc_unwind_exception&) {
+        throw;  // a kill or reset of this thread: SystemC's own, it must pass
     } catch (...) {
         m_failure = std::current_exception();
         sc_core::sc_stop();

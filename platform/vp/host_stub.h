@@ -57,10 +57,10 @@ public:
     bool finished() const { return m_finished; }
     // What stopped the host's thread, if anything did: an exception of its
     // own or of a callback (a frame that cannot be evaluated, a tree that
-    // cannot be read or checked). It is caught on the thread's own stack (an
-    // exception must not cross SystemC's coroutine switch), the simulation is
-    // stopped, and the platform rethrows it after sc_start returns, so the
-    // command reports it as what it is (a bad frame: exit 2).
+    // cannot be read or checked). It is caught in the thread, the simulation
+    // is stopped, and the platform rethrows it after sc_start returns with its
+    // own type: SystemC would wrap it as an "uncaught exception" report, and
+    // the command could not tell a bad frame (exit 2) from a model error.
     std::exception_ptr failure() const { return m_failure; }
 
 private:

@@ -231,6 +231,18 @@ void trace_host_and_traversal(sim::ActivitySink& activity, const std::vector<Hos
             activity.span("traversal_stub", "trace rays", p.start_cycle, p.end_cycle);
 }
 
+// The host thread's failure with its own type; a SystemC report from it (a
+// failed DRAM or register access) worded as a simulation failure, as
+// sim::simulate_to_end words one.
+[[noreturn]] void rethrow_host_failure(const std::exception_ptr& failure) {
+    try {
+        std::rethrow_exception(failure);
+    } catch (const sc_core::sc_report& e) {
+        throw std::runtime_error(std::string("hardware builder simulation failed: ") + e.get_msg_type() + ": " +
+                                 e.get_msg());
+    }
+}
+
 }  // namespace
 
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
@@ -291,10 +303,10 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
                 "hardware builder", top.builder.clock(), [&] { return top.built && top.host.finished(); },
                 [&] { return top.builder.state(); });
         } catch (...) {
-            if (top.host.failure()) std::rethrow_exception(top.host.failure());  // what stopped it
+            if (top.host.failure()) rethrow_host_failure(top.host.failure());  // what stopped it
             throw;
         }
-        if (top.host.failure()) std::rethrow_exception(top.host.failure());
+        if (top.host.failure()) rethrow_host_failure(top.host.failure());
         if (top.stub && !top.stub->finished()) throw std::runtime_error("traversal stub stopped unfinished");
         if (activity) trace_host_and_traversal(*activity, top.host.frames(), top.stub.get());
         out.build.bvh = std::move(top.first_tree);  // read at frame 0's interrupt: frame 2 reuses its buffer

@@ -149,3 +149,44 @@ TEST_F(TimeOrderTest, AMethodMayNotCallATimeOrderedChannel) {
     const std::string msg = test::sc_start_error();
     EXPECT_NE(msg.find("from SC_THREADs only"), std::string::npos) << msg;
 }
+
+TEST_F(TimeOrderTest, ASimulationHasOneTimeOrder) {
+    // Two would each see the other's pending method as activity at the
+    // current time and defer forever: the second is refused by name.
+    mem::TimeOrder first("first");
+    test::expect_sc_reports("bvh/dram");
+    std::string msg;
+    try {
+        mem::TimeOrder second("second");
+    } catch (const sc_core::sc_report& e) {
+        msg = e.what();
+    }
+    EXPECT_NE(msg.find("a simulation has one TimeOrder (first exists)"), std::string::npos) << msg;
+}
+
+TEST_F(TimeOrderTest, TwoProcessesWithOneTagAreAnError) {
+    // Their order within a round would be the kernel's: refused, not served.
+    struct Two : sc_core::sc_module {
+        mem::TimeOrder order{"order"};
+        mem::DramChannel dram;
+        mem::MemPort p{"p", 1}, q{"q", 1};
+        explicit Two(const sc_core::sc_module_name& n) : sc_core::sc_module(n), dram("dram", 0, ddr()) {
+            dram.set_time_order(&order);
+            p.socket.bind(dram.target_socket);
+            q.socket.bind(dram.target_socket);
+            SC_HAS_PROCESS(Two);
+            SC_THREAD(run_p);
+            SC_THREAD(run_q);
+        }
+        void read(mem::MemPort& port) {
+            uint8_t d[8];
+            port.read(0, d, 8, sc_core::SC_ZERO_TIME);
+        }
+        void run_p() { read(p); }
+        void run_q() { read(q); }
+    };
+    Two two("two");
+    test::expect_sc_reports("bvh/dram");
+    const std::string msg = test::sc_start_error();
+    EXPECT_NE(msg.find("two requests of initiator 1 at one instant"), std::string::npos) << msg;
+}

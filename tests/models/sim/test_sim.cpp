@@ -1,4 +1,5 @@
 #include "sc_fixture.h"
+#include "sim/asan_stack.h"
 #include "sim/clock_domain.h"
 #include "sim/fifo_inputs.h"
 #include "sim/lazy_fifo.h"
@@ -163,4 +164,42 @@ TEST_F(SimHelpersTest, ClockDomainNowFollowsTimeAcrossWaitsAndDomains) {
     sc_core::sc_start();
     // fast: 0, 3, 6, 9 cycles; slow (5 ns): 0, 6/5, 12/5, 18/5 rounded down.
     EXPECT_EQ(top.seen, (std::vector<uint64_t>{0, 0, 0, 3, 3, 1, 6, 6, 2, 9, 9, 3}));
+}
+
+// SystemC 2.3.4 does not tell ASan of the switch out of a thread process that
+// returns, so after such a simulation ASan's record of the main thread's stack
+// is the process's stack, which is unmapped with the process; LeakSanitizer
+// scans it at exit and crashed 1 run in 30 (sim/asan_stack.h). Both ways back
+// to the test's code put the record back on the stack the test runs on.
+TEST_F(SimHelpersTest, AsanRecordsTheCallersStackAfterAThreadProcessReturns) {
+#ifndef BVHSIM_ASAN
+    GTEST_SKIP() << "not an AddressSanitizer build";
+#endif
+    struct Top : sc_core::sc_module {
+        sim::ClockDomain clk{2.0};
+        bool done = false;
+        explicit Top(const sc_core::sc_module_name& n) : sc_core::sc_module(n) {
+            SC_HAS_PROCESS(Top);
+            SC_THREAD(run);
+        }
+        void run() {
+            clk.wait_cycles(3);
+            done = true;  // returns: the process ends and SystemC aborts its coroutine
+        }
+    };
+    const void* frame = __builtin_frame_address(0);
+    {
+        Top top("top");
+        sim::simulate_to_end(
+            "top", top.clk, [&] { return top.done; }, [] { return std::string(); });
+        EXPECT_TRUE(sim::asan_stack_record().contains(frame)) << "after simulate_to_end";
+    }
+    sim::fresh_simcontext();
+    {
+        Top top("top");
+        sc_core::sc_start();
+        EXPECT_TRUE(top.done);
+    }
+    sim::fresh_simcontext();
+    EXPECT_TRUE(sim::asan_stack_record().contains(frame)) << "after fresh_simcontext";
 }

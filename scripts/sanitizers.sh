@@ -30,7 +30,11 @@ cmake --build build-asan -j"$(nproc)"
 #   own (coroutines); ASan's fake stacks for returned frames do not follow a
 #   stack switch.
 # detect_leaks=1 with tests/sanitizers/lsan.supp: the leaks it names are kept
-#   on purpose (one entry each, with its reason); any other leak fails.
+#   on purpose (one entry each, with its reason); any other leak fails. The
+#   check at exit scans the main thread's stack as ASan records it, which
+#   SystemC 2.3.4 leaves on an ended process's unmapped stack; the model puts
+#   it back (models/sim/asan_stack.h), else the scan dies at random ("Tracer
+#   caught signal 11 ... LeakSanitizer has encountered a fatal error").
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=0:detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"

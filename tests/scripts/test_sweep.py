@@ -332,14 +332,19 @@ class Sweep(unittest.TestCase):
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         try:
             sim = self.wait_for_bvhsim(proc)
-            os.kill(self.parent_of(sim), signal.SIGKILL)
+            worker = self.parent_of(sim)
+            self.assertNotEqual(worker, proc.pid, "the point's bvhsim is a worker's child, not the sweep's")
+            os.kill(worker, signal.SIGKILL)
             deadline = time.monotonic() + 5
             while time.monotonic() < deadline and self.state(sim) not in ("gone", "Z"):
                 time.sleep(0.05)
             self.assertIn(self.state(sim), ("gone", "Z"), "the killed worker's bvhsim still runs")
             self.wait_for_bvhsim(proc, other_than=sim)  # Dask runs the point again on a new worker
         finally:
-            os.killpg(proc.pid, signal.SIGKILL)
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:  # the sweep and all it started have ended already
+                pass
             proc.communicate(timeout=60)
             self.wait_for_group(proc.pid)
         left = sorted(d.split("-")[1] for d in os.listdir(self.dir) if d.startswith(("bvhsim-point-", "bvhsim-sweep-dask-")))
@@ -352,20 +357,27 @@ class Sweep(unittest.TestCase):
     def wait_for_bvhsim(self, proc, other_than=None):
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and proc.poll() is None:
-            sim = self.bvhsim_of_group(proc.pid)
+            sim = self.point_bvhsim_of_group(proc.pid)
             if sim is not None and sim != other_than:
                 return sim
             time.sleep(0.05)
         self.fail("no bvhsim of the sweep seen running")
 
-    def bvhsim_of_group(self, pgid):
+    def point_bvhsim_of_group(self, pgid):
+        """A bvhsim that runs a point: a worker's, with the point's folder in
+        its command line (`--config .../bvhsim-point-*/point.json`). The sweep
+        itself runs `bvhsim --print-config` in the same group first; taken for
+        the point's, its parent would be the sweep, not a worker."""
         for pid in os.listdir("/proc"):
             if not pid.isdigit():
                 continue
             try:
                 with open(f"/proc/{pid}/cmdline", "rb") as f:
                     argv = f.read().split(b"\0")
-                if argv[0] == os.fsencode(BVHSIM) and os.getpgid(int(pid)) == pgid:
+                if argv[0] != os.fsencode(BVHSIM) or b"--config" not in argv:
+                    continue
+                folder = os.path.basename(os.path.dirname(argv[argv.index(b"--config") + 1]))
+                if folder.startswith(b"bvhsim-point-") and os.getpgid(int(pid)) == pgid:
                     return int(pid)
             except (OSError, IndexError):
                 continue

@@ -31,3 +31,12 @@ if(BVHSIM_BENCHMARKS)
       ENVIRONMENT "BVHSIM_BUILD=${CMAKE_BINARY_DIR};SC_COPYRIGHT_MESSAGE=DISABLE")
   endforeach()
 endif()
+
+# The README's generated sections equal the scripts' last output files (issue 21, item 8):
+# scripts/readme_sections.py --check on the real README, and its failure on a changed copy.
+foreach(case readme_equals_the_generated_files a_changed_copy_fails_and_write_restores_it
+             a_changed_file_fails_the_check bad_markers_are_refused_by_line)
+  add_test(NAME docs.readme_sections.${case}
+    COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_readme_sections.py -v ReadmeSections.test_${case})
+  set_tests_properties(docs.readme_sections.${case} PROPERTIES TIMEOUT 60)
+endforeach()

@@ -67,6 +67,7 @@ struct Options {
     std::string animation;  // --animation NAME|INDEX
     double fps = 30.0;
     bool all_frames = false;
+    std::string dram_channels = "all";  // --dram-channels: which DRAM channels the energy prices
     std::string json_path, tree_path, trace_dir, config_path;
 };
 
@@ -97,8 +98,8 @@ std::string conflicts(const CLI::App& app, const Options& o) {
         return app.get_option_no_throw(name) && app.get_option_no_throw(name)->count() > 0;
     };
     const bool hw = o.builder == "hw", model = hw || o.builder == "subtree";
-    for (const char* name : {"--pairs", "--builders", "--handoff", "--record-bytes", "--frames", "--camera-rays",
-                             "--random-rays", "--check-every", "--no-traversal", "--trace"})
+    for (const char* name : {"--pairs", "--builders", "--handoff", "--record-bytes", "--dram-channels", "--frames",
+                             "--camera-rays", "--random-rays", "--check-every", "--no-traversal", "--trace"})
         if (given(name) && !hw)
             return std::string(name) + " needs --builder hw (it has no effect with --builder " + o.builder + ")";
     for (const char* name : {"--pu", "--threads", "--buffer-capacity", "--clock-ns", "--fidelity"})
@@ -406,6 +407,8 @@ void build_hw(RunState& r) {
         } else {
             check_same_tree(r, built.bvh, f);
         }
+        built.report.dram_channels_priced =
+            r.o.dram_channels == "used" ? cost::DramChannels::used : cost::DramChannels::all;
         r.hw_levels.push_back(built.report);
     }
     r.rep.stats.leaves = r.hw_levels.front().leaves;
@@ -652,6 +655,12 @@ void add_options(CLI::App& app, Options& o) {
                      "largest node handed to a subtree builder (0: its capacity), with --builder hw")
         ->capture_default_str();
     hwopt->add_option("--record-bytes", o.whole.prim_record_bytes, "bytes per primitive record in DRAM")
+        ->capture_default_str();
+    hwopt
+        ->add_option("--dram-channels", o.dram_channels,
+                     "DRAM channels the energy prices: all (idle ones' background included) or those the build "
+                     "used, with --builder hw")
+        ->check(CLI::IsMember({"all", "used"}))
         ->capture_default_str();
     app.add_option("--max-triangles", o.cfg.max_triangles,
                    "refuse a glTF file that expands to more triangles (mesh instances counted)")

@@ -284,3 +284,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.cmake)
 add_test(NAME cli.bad_frame_is_bad_input
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_frame.py $<TARGET_FILE:bvhsim> ${out}/bad_frame)
 set_tests_properties(cli.bad_frame_is_bad_input PROPERTIES TIMEOUT 120 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# --dram-channels used|all: the total energy of `used` is what an `all` run
+# states beside its total, and the summary's `priced` row says which (issue 21, item 3).
+add_test(NAME cli.dram_channels_used_or_all
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_dram_channels.py $<TARGET_FILE:bvhsim> ${out}/dram_channels)
+set_tests_properties(cli.dram_channels_used_or_all PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")

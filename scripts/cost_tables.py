@@ -10,11 +10,16 @@ off-chip to on-chip energy per byte beside the paper's claim (§4.6.3).
 Scenes are named as in every script (scripts/bvhsim_common.py): the Dragon is
 stanford_dragon_871k.glb in --scenes DIR (../shared/scenes); --scaling-scene
 is a built-in name, a .glb name in that folder or a path. A progress line on
-stderr counts the runs.
+stderr counts the runs. The markdown printed is also written to
+OUT/cost_tables.md (--out, default build/cost_tables; `--out docs/generated`
+puts it where scripts/readme_sections.py reads the README's generated
+sections from).
 
-Usage: scripts/cost_tables.py [--scenes DIR] [--build DIR] [--scaling-scene SCENE]
+Usage: scripts/cost_tables.py [--scenes DIR] [--build DIR] [--scaling-scene SCENE] [--out DIR]
 """
 import argparse
+import contextlib
+import io
 import json
 import os
 import subprocess
@@ -84,6 +89,8 @@ def main():
     ap.add_argument("--scenes", default=bvhsim_common.SCENES_DIR)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--scaling-scene", default="cloth")
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "cost_tables"),
+                    help="folder for cost_tables.md (the markdown printed)")
     a = ap.parse_args()
     dragon = bvhsim_common.scene_argument(DRAGON, a.scenes)
     scaling = bvhsim_common.scene_argument(a.scaling_scene, a.scenes)
@@ -92,6 +99,17 @@ def main():
         if problem:
             sys.exit(f"cost_tables: {problem} (--scenes DIR, --scaling-scene)")
 
+    md = io.StringIO()
+    with contextlib.redirect_stdout(md):
+        tables(a, dragon, scaling)
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, "cost_tables.md"), "w") as f:
+        f.write(md.getvalue())
+    sys.stdout.write(md.getvalue())
+
+
+def tables(a, dragon, scaling):
+    """The tables, printed."""
     std = bvhsim(a.build, dragon)
     small = bvhsim(a.build, dragon, "--config", os.path.join(ROOT, "platform", "configs", "scaled_down.json"))
     print("### Energy of one Dragon build (871,414 triangles)\n")

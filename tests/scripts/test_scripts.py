@@ -177,8 +177,13 @@ class Scripts(unittest.TestCase):
         scenes = os.path.join(self.dir, "scenes")
         os.makedirs(scenes)
         os.symlink(DEFAULT_GLB, os.path.join(scenes, "stanford_dragon_871k.glb"))
-        p = self.run_script("cost_tables.py", "--build", BUILD, "--scenes", scenes, "--scaling-scene", "default")
+        out = os.path.join(self.dir, "cost_out")
+        p = self.run_script("cost_tables.py", "--build", BUILD, "--scenes", scenes, "--scaling-scene", "default",
+                            "--out", out)
         self.assertEqual(p.returncode, 0, p.stderr)
+        # The markdown printed is the file written (what a README generated section copies).
+        with open(os.path.join(out, "cost_tables.md")) as f:
+            self.assertEqual(f.read(), p.stdout)
         steps = re.findall(r"^cost_tables: (\d+)/(\d+) runs done \(last: ([^)]*)\)", p.stderr, re.M)
         self.assertEqual([int(k) for k, _, _ in steps], list(range(1, 12)))
         self.assertEqual({int(n) for _, n, _ in steps}, {11})

@@ -55,7 +55,11 @@ install(EXPORT bvhsimTargets NAMESPACE bvhsim:: DESTINATION ${CMAKE_INSTALL_LIBD
 # only the same major.minor is compatible.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/bvhsimConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
-install(FILES cmake/bvhsimConfig.cmake ${PROJECT_BINARY_DIR}/bvhsimConfigVersion.cmake
+# The package's paths to the installed configurations, scripts and command,
+# relative to the config file's own folder (so the prefix can move).
+file(RELATIVE_PATH BVHSIM_CONFIG_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/cmake/bvhsim" "/prefix")
+configure_file(cmake/bvhsimConfig.cmake ${PROJECT_BINARY_DIR}/bvhsimConfig.cmake @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/bvhsimConfig.cmake ${PROJECT_BINARY_DIR}/bvhsimConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bvhsim)
 
 include(CTest)

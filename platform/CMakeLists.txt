@@ -59,8 +59,20 @@ find_package(Threads REQUIRED)  # the progress line's ticker
 target_link_libraries(bvh_platform PUBLIC bvh_output bvh_core bvh_models bvh_harness bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
                                  PRIVATE bvhsim_warnings)
 
+# `bvhsim --version`: the project's version (the one the package's version file
+# has), written into a header at configure time.
+configure_file(cli/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.h" @ONLY)
 add_executable(bvhsim cli/bvhsim_main.cpp cli/frame_log.cpp)
+target_include_directories(bvhsim PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(bvhsim PRIVATE bvh_platform bvh_models bvh_scenes CLI11::CLI11 bvhsim_warnings)
 
-# `cmake --install` puts the command beside the package.
+# `cmake --install` puts the command beside the package, the shipped
+# configurations (sweep grids among them) under share/bvhsim/configs/ and the
+# user-facing scripts under share/bvhsim/scripts/ (bvhsim_common.py beside the
+# ones that import it; sweep.py runs the bvhsim of PREFIX/bin from there).
 install(TARGETS bvhsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/bvhsim/configs FILES_MATCHING PATTERN "*.json")
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/sweep.py ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py
+                 ${PROJECT_SOURCE_DIR}/scripts/plot_bandwidth.py ${PROJECT_SOURCE_DIR}/scripts/plot_frames.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bvhsim/scripts)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/bvhsim_common.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bvhsim/scripts)

@@ -57,6 +57,10 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import bvhsim_common  # noqa: E402
 
 DEFAULT_BVHSIM = os.path.join(ROOT, "build", "platform", "bvhsim")
+# Installed (PREFIX/share/bvhsim/scripts/sweep.py): the bvhsim of PREFIX/bin.
+_INSTALLED_BVHSIM = os.path.normpath(os.path.join(ROOT, "..", "..", "bin", "bvhsim"))
+if not os.path.exists(DEFAULT_BVHSIM) and os.path.exists(_INSTALLED_BVHSIM):
+    DEFAULT_BVHSIM = _INSTALLED_BVHSIM
 DEFAULT_SCENES_DIR = bvhsim_common.SCENES_DIR
 GRID_KEYS = {"description", "scenes", "scenes_dir", "fidelity", "sweep_reference", "base", "grid", "zip", "out"}
 # A bvhsim killed by one of these was interrupted (Ctrl-C, a stopping worker):

@@ -3,6 +3,7 @@
 // 3 a build that failed its own checks, 4 an output file that could not be written.
 #include "cli/child_process.h"
 #include "cli/frame_log.h"
+#include "cli/version.h"
 #include "config/run_config.h"
 #include "core/build_params.h"
 #include "core/bvh_validate.h"
@@ -626,6 +627,7 @@ std::optional<int> read_config_file(int argc, char** argv, Options& o) {
 void add_options(CLI::App& app, Options& o) {
     app.add_option("scene", o.scene, "glTF file (.gltf/.glb) or built-in scene name (see --list-scenes)")
         ->capture_default_str();
+    app.set_version_flag("--version", std::string("bvhsim ") + BVHSIM_VERSION, "print the version and exit");
     app.add_flag("--list-scenes", o.list_scenes, "list the built-in scenes and exit");
     app.add_option("--config", o.config_path, "read the configuration from this JSON file (options below override it)");
     app.add_flag("--print-config", o.print_config, "print the effective configuration as JSON and exit");

@@ -1,9 +1,12 @@
 # Installs bvhsim from BUILD into a fresh prefix, runs the installed command,
-# checks what the package holds (version file, public headers only, includes
+# checks what the package holds (version file and `bvhsim --version`, the
+# configurations and scripts under share/bvhsim/, public headers only, includes
 # as <bvhsim/...>, no warning flags exported), builds the example platform
-# against the installed package with find_package(bvhsim 0.2), and runs it;
+# against the installed package with find_package(bvhsim 0.2), and runs it
+# with the installed standard.json;
 # then configures a project that adds bvhsim with add_subdirectory()
 # (BVHSIM_SOURCE) and checks its tests name bvhsim's folders.
+cmake_policy(SET CMP0057 NEW)  # if(... IN_LIST ...)
 set(work "${WORK}")
 file(REMOVE_RECURSE "${work}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${work}/prefix" RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -16,6 +19,8 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "cloth")
   message(FATAL_ERROR "the installed bin/bvhsim does not run (${rc}):\n${out}${err}")
 endif()
 set(prefix "${work}/prefix")
+set(bvhsim_exe "${prefix}/bin/bvhsim")
+
 set(package "${prefix}/lib/cmake/bvhsim")
 if(NOT EXISTS "${package}")
   file(GLOB package "${prefix}/lib*/cmake/bvhsim" "${prefix}/lib/*/cmake/bvhsim")
@@ -37,6 +42,52 @@ foreach(pair "0.2=TRUE" "0.2.0=TRUE" "0.1=FALSE" "0.3=FALSE" "1.0=FALSE")
                         "compatible = '${PACKAGE_VERSION_COMPATIBLE}', expected ${expected}")
   endif()
 endforeach()
+
+# `bvhsim --version` is the package's version (both from project(bvhsim VERSION ...)).
+execute_process(COMMAND "${bvhsim_exe}" --version RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out STREQUAL "bvhsim ${PACKAGE_VERSION}\n")
+  message(FATAL_ERROR "bvhsim --version (exit ${rc}) printed '${out}${err}', the package is ${PACKAGE_VERSION}")
+endif()
+
+# The configurations: every shipped one (sweep grids too) under share/bvhsim/configs/, as in the sources.
+set(configs "${prefix}/share/bvhsim/configs")
+file(GLOB_RECURSE shipped RELATIVE "${BVHSIM_SOURCE}/platform/configs" "${BVHSIM_SOURCE}/platform/configs/*.json")
+if(NOT "standard.json" IN_LIST shipped OR NOT "sweeps/fig3.json" IN_LIST shipped)
+  message(FATAL_ERROR "the sources ship no standard.json or sweeps/fig3.json: ${shipped}")
+endif()
+foreach(config IN LISTS shipped)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${BVHSIM_SOURCE}/platform/configs/${config}" "${configs}/${config}"
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "share/bvhsim/configs/${config}: not installed, or not the shipped file")
+  endif()
+endforeach()
+# The installed bvhsim reads the installed standard.json as its defaults.
+execute_process(COMMAND "${bvhsim_exe}" --config "${configs}/standard.json" --print-config RESULT_VARIABLE rc
+                OUTPUT_VARIABLE from_file ERROR_VARIABLE err)
+execute_process(COMMAND "${bvhsim_exe}" --print-config OUTPUT_VARIABLE defaults)
+if(NOT rc EQUAL 0 OR NOT from_file STREQUAL defaults)
+  message(FATAL_ERROR "bvhsim --config share/bvhsim/configs/standard.json (exit ${rc}) is not the standard instantiation:\n"
+                      "${from_file}${err}")
+endif()
+
+# The user-facing scripts, runnable from the installed tree: sweep.py checks a
+# shipped grid's keys with the installed bvhsim (its default there) and lists its points.
+foreach(script sweep.py plot_sweep.py plot_bandwidth.py plot_frames.py bvhsim_common.py)
+  if(NOT EXISTS "${prefix}/share/bvhsim/scripts/${script}")
+    message(FATAL_ERROR "share/bvhsim/scripts/${script}: not installed")
+  endif()
+endforeach()
+execute_process(COMMAND "${prefix}/share/bvhsim/scripts/sweep.py" "${configs}/sweeps/fig3.json" --scenes cloth --dry-run
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ "${configs}/sweeps/fig3.json" grid)
+string(JSON zipped LENGTH "${grid}" zip upper.subtree_builders)
+string(REGEX MATCHALL "[^\n]*cloth[^\n]*\n" points "${out}")
+list(LENGTH points listed)
+if(NOT rc EQUAL 0 OR NOT listed EQUAL zipped)
+  message(FATAL_ERROR "the installed sweep.py --dry-run of the installed fig3.json (exit ${rc}) listed ${listed} "
+                      "points of cloth, the grid has ${zipped}:\n${out}${err}")
+endif()
 
 # Headers: under include/bvhsim/ only, the harness and runners not among
 # them, and every include of one another written <bvhsim/...> and installed.
@@ -91,6 +142,16 @@ endif()
 execute_process(COMMAND "${work}/build/example_platform" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "tree of [1-9][0-9]* nodes")
   message(FATAL_ERROR "the example platform failed (${rc}):\n${out}${err}")
+endif()
+# It read the installed standard.json (found through bvhsim_CONFIGS_DIR).
+file(READ "${configs}/standard.json" standard)
+string(JSON pairs GET "${standard}" upper ram_pairs)
+string(JSON builders GET "${standard}" upper subtree_builders)
+string(JSON pus GET "${standard}" subtree partitioning_units)
+string(JSON threads GET "${standard}" subtree threads)
+string(FIND "${out}" "configuration ${configs}/standard.json: R ${pairs}, S ${builders}, P ${pus}, T ${threads}," at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the example platform did not use the installed ${configs}/standard.json:\n${out}")
 endif()
 set(example_out "${out}")
 

@@ -237,6 +237,11 @@ std::vector<NamedPath> outputs_of(const Options& o) {
         std::vector<const char*> files = {"transactions.csv", "activity.json", "bandwidth.csv"};
         if (o.frames > 1 || !o.animation.empty()) files.push_back("frames.csv");
         for (const char* f : files) out.push_back({"--trace", (std::filesystem::path(o.trace_dir) / f).string()});
+        for (unsigned c = 0; c < o.whole.channels(); ++c)
+            for (const char* f : {"dram_channel_", "ramulator_channel_"})
+                out.push_back({"--trace", (std::filesystem::path(o.trace_dir) /
+                                           (f + std::to_string(c) + (f[0] == 'd' ? ".stl" : ".trace")))
+                                              .string()});
     }
     return out;
 }
@@ -335,9 +340,9 @@ void prepare(RunState& r) {
     if (o.trace_dir.empty()) return;
     if (o.builder != "hw") throw Stop{1, "--trace needs --builder hw (the DRAM is modelled there)"};
     try {
-        r.tracer =
-            std::make_unique<trace::TraceWriter>(o.trace_dir, vp::platform_initiators(o.whole), o.whole.channels(),
-                                                 o.whole.subtree.clock_period_ns, o.trace_window);
+        r.tracer = std::make_unique<trace::TraceWriter>(o.trace_dir, vp::platform_initiators(o.whole),
+                                                        o.whole.channels(), o.whole.subtree.clock_period_ns,
+                                                        o.trace_window, o.whole.dram.clock_period_ns);
     } catch (const std::exception& e) {
         throw Stop{4, e.what()};
     }
@@ -667,7 +672,8 @@ void add_options(CLI::App& app, Options& o) {
     app.add_option("--json", o.json_path, "write every figure as JSON to this file");
     app.add_option("--tree-out", o.tree_path, "write the tree as bvhsim-tree-1 JSON to this file");
     app.add_option("--trace", o.trace_dir,
-                   "write trace dumps into this folder: transactions.csv, bandwidth.csv, activity.json (--builder hw)");
+                   "write trace dumps into this folder: transactions.csv, bandwidth.csv, activity.json, per DRAM "
+                   "channel a DRAMSys .stl and a Ramulator 2 trace (--builder hw)");
     auto* tr = app.add_option_group("traversal stub", "after the build, with --builder hw");
     tr->add_option("--camera-rays", o.traversal.width, "primary rays per side of the camera (N x N)")
         ->capture_default_str();

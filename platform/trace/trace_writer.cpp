@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 namespace bvh::trace {
@@ -33,7 +34,7 @@ std::string json_string(const std::string& s) {
 }  // namespace
 
 TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initiators, unsigned channels,
-                         double clock_ns, uint64_t window_cycles)
+                         double clock_ns, uint64_t window_cycles, double dram_clock_ns)
     : m_dir(dir),
       m_initiators(std::move(initiators)),
       m_channels(channels),
@@ -54,6 +55,23 @@ TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initia
     *m_json << "{\"name\": \"process_name\", \"ph\": \"M\", \"pid\": " << kChannelsPid
             << ", \"args\": {\"name\": \"DRAM channels\"}}";
     m_first_event = false;
+    // The DRAM simulators' request traces, one of each per channel.
+    const double dram_ns = dram_clock_ns > 0 ? dram_clock_ns : clock_ns;
+    std::ostringstream mhz;
+    mhz << 1e3 / dram_ns;
+    for (unsigned c = 0; c < m_channels; ++c) {
+        const std::string n = std::to_string(c);
+        m_stl_files.push_back(std::make_unique<report::AtomicFile>(path(("dram_channel_" + n + ".stl").c_str())));
+        m_ramulator_files.push_back(
+            std::make_unique<report::AtomicFile>(path(("ramulator_channel_" + n + ".trace").c_str())));
+        m_stl_files.back()->stream()
+            << "# bvhsim DRAM channel " << n << ": every request of transactions.csv on this channel, in the order\n"
+            << "# the channel served them (DRAMSys absolute STL trace: cycle: (bytes) read|write 0xaddress).\n"
+            << "# Times are cycles of the DRAM clock, period " << dram_ns << " ns (" << mhz.str()
+            << " MHz): replay with \"clkMhz\": " << mhz.str() << ".\n"
+            << "# Addresses are channel-local bytes; lengths are the requests' bytes (DRAMSys needs a length\n"
+            << "# converter for those that are not one burst).\n";
+    }
 }
 
 // Times are printed from whole picoseconds (SystemC's default time resolution,
@@ -83,6 +101,12 @@ void TraceWriter::record(const mem::TransactionRecord& r) {
     *m_csv << r.request_cycle << ',' << r.start_cycle << ',' << r.end_cycle << ',' << nanos(r.start_cycle) << ','
            << r.channel << ',' << who << ',' << (r.write ? 'W' : 'R') << ",0x" << std::hex << r.address << std::dec
            << ',' << r.bytes << '\n';
+    if (r.channel < m_channels) {
+        m_stl_files[r.channel]->stream() << r.request_cycle << ": (" << r.bytes << ") " << (r.write ? "write" : "read")
+                                         << " 0x" << std::hex << r.address << std::dec << '\n';
+        m_ramulator_files[r.channel]->stream()
+            << (r.write ? "ST" : "LD") << " 0x" << std::hex << r.address << std::dec << '\n';
+    }
     // Spread the bytes over the data cycles they occupy, window by window.
     const uint64_t cycles = r.end_cycle > r.start_cycle ? r.end_cycle - r.start_cycle : 1;
     uint64_t left = r.bytes;
@@ -139,12 +163,17 @@ void TraceWriter::finish() {
                     << ", \"write\": " << double(v[c][1]) / seconds * 1e-9 << "}}";
         }
     *m_json << "\n]}\n";
-    // All three or none: check every stream before the first rename.
-    for (std::ostream* o : {m_csv, m_json, &bw})
+    // All or none: check every stream before the first rename.
+    std::vector<std::ostream*> streams{m_csv, m_json, &bw};
+    for (auto* files : {&m_stl_files, &m_ramulator_files})
+        for (auto& f : *files) streams.push_back(&f->stream());
+    for (std::ostream* o : streams)
         if (!o->flush()) throw std::runtime_error(m_dir + ": writing the trace failed");
     m_csv_file->commit();
     m_json_file->commit();
     m_bandwidth_file->commit();
+    for (auto* files : {&m_stl_files, &m_ramulator_files})
+        for (auto& f : *files) f->commit();
 }
 
 }  // namespace bvh::trace

@@ -5,6 +5,14 @@
 //                     events (START, the interrupt, per frame), the bandwidth of
 //                     each channel as counter tracks; named processes and
 //                     threads; timestamps exact to the picosecond
+//   dram_channel_C.stl        per channel C, every request of transactions.csv in
+//                             DRAMSys's trace-player format ("CYCLE: (BYTES) read|write
+//                             0xADDRESS", absolute STL; '#' comment header with the clock)
+//   ramulator_channel_C.trace per channel C, the same requests in Ramulator 2's
+//                             LoadStoreTrace format ("LD|ST 0xADDRESS"; no times, sizes
+//                             or comments in that format: one request per line, in order)
+// Both hold the requests in the order the channel served them (the order of
+// transactions.csv), at the cycle each was requested, in DRAM clock cycles.
 // Files are written as report::AtomicFile (temporary names renamed by finish());
 // a run that fails, never calls finish or is killed by SIGTERM/SIGINT leaves
 // nothing behind.
@@ -27,8 +35,10 @@ namespace bvh::trace {
 class TraceWriter : public mem::TransactionSink, public sim::ActivitySink {
 public:
     // Throws std::runtime_error naming the folder when it cannot be written.
+    // dram_clock_ns: the DRAM channels' clock, whose cycles the records carry
+    // (0: clock_ns); the .stl headers and replay clock state it.
     TraceWriter(const std::string& dir, std::vector<std::string> initiators, unsigned channels, double clock_ns,
-                uint64_t window_cycles);
+                uint64_t window_cycles, double dram_clock_ns = 0);
     ~TraceWriter() override;
 
     void record(const mem::TransactionRecord& r) override;
@@ -54,6 +64,7 @@ private:
     double m_clock_ns;
     uint64_t m_window;
     std::unique_ptr<report::AtomicFile> m_csv_file, m_json_file, m_bandwidth_file;
+    std::vector<std::unique_ptr<report::AtomicFile>> m_stl_files, m_ramulator_files;  // one each per channel
     std::ostream *m_csv = nullptr, *m_json = nullptr;
     bool m_first_event = true;
     uint64_t m_count = 0;

@@ -287,3 +287,14 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.cmake)
 add_test(NAME cli.bad_frame_is_bad_input
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_frame.py $<TARGET_FILE:bvhsim> ${out}/bad_frame)
 set_tests_properties(cli.bad_frame_is_bad_input PROPERTIES TIMEOUT 120 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# Issue 25, item 1: the trace's DRAM-simulator files (DRAMSys .stl, Ramulator 2
+# LoadStoreTrace, one of each per channel) hold every request of transactions.csv.
+add_test(NAME cli.trace_dram_simulator_formats
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_formats_check.py $<TARGET_FILE:bvhsim> ${out}/trace_formats)
+set_tests_properties(cli.trace_dram_simulator_formats PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# A build that fails once the trace is open (a stack too shallow: exit 3) leaves
+# none of them behind (they are atomic files too).
+file(WRITE ${out}/shallow_stack.json "{\"subtree\": {\"stack_depth\": 1}}")
+bvhsim_cli_test(trace_formats_not_left_by_a_failed_run RC 3 REGEX "wide stack is full"
+  NO_FILE ${out}/failed_trace/dram_channel_0.stl
+  ARGS --config ${out}/shallow_stack.json --fidelity transaction --no-sweep --trace ${out}/failed_trace)

@@ -39,6 +39,7 @@ TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initia
       m_initiators(std::move(initiators)),
       m_channels(channels),
       m_clock_ns(clock_ns),
+      m_dram_clock_ns(dram_clock_ns > 0 ? dram_clock_ns : clock_ns),
       m_window(window_cycles ? window_cycles : 1) {
     std::error_code ec;
     fs::create_directories(m_dir, ec);
@@ -56,7 +57,7 @@ TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initia
             << ", \"args\": {\"name\": \"DRAM channels\"}}";
     m_first_event = false;
     // The DRAM simulators' request traces, one of each per channel.
-    const double dram_ns = dram_clock_ns > 0 ? dram_clock_ns : clock_ns;
+    const double dram_ns = m_dram_clock_ns;
     std::ostringstream mhz;
     mhz << 1e3 / dram_ns;
     for (unsigned c = 0; c < m_channels; ++c) {
@@ -77,14 +78,16 @@ TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initia
 // Times are printed from whole picoseconds (SystemC's default time resolution,
 // so a clock period is whole picoseconds): two events a cycle apart never share
 // a timestamp and the spans nest as simulated, however long the run.
-uint64_t TraceWriter::picos(uint64_t cycles) const {
-    return cycles * static_cast<uint64_t>(std::llround(m_clock_ns * 1e3));
+// The units' spans are cycles of the builder's clock; the DRAM records (and so
+// the bandwidth windows) cycles of the DRAM clock.
+uint64_t TraceWriter::picos(uint64_t cycles, bool dram) const {
+    return cycles * static_cast<uint64_t>(std::llround((dram ? m_dram_clock_ns : m_clock_ns) * 1e3));
 }
 
 // Trace-event times are microseconds.
-std::string TraceWriter::micros(uint64_t cycles) const { return fixed_point(picos(cycles), 6); }
+std::string TraceWriter::micros(uint64_t cycles, bool dram) const { return fixed_point(picos(cycles, dram), 6); }
 
-std::string TraceWriter::nanos(uint64_t cycles) const { return fixed_point(picos(cycles), 3); }
+std::string TraceWriter::nanos(uint64_t cycles, bool dram) const { return fixed_point(picos(cycles, dram), 3); }
 
 void TraceWriter::event_separator() {
     *m_json << (m_first_event ? "" : ",\n");
@@ -98,7 +101,7 @@ std::string TraceWriter::path(const char* name) const { return (fs::path(m_dir) 
 void TraceWriter::record(const mem::TransactionRecord& r) {
     ++m_count;
     const std::string& who = r.initiator < m_initiators.size() ? m_initiators[r.initiator] : "?";
-    *m_csv << r.request_cycle << ',' << r.start_cycle << ',' << r.end_cycle << ',' << nanos(r.start_cycle) << ','
+    *m_csv << r.request_cycle << ',' << r.start_cycle << ',' << r.end_cycle << ',' << nanos(r.start_cycle, true) << ','
            << r.channel << ',' << who << ',' << (r.write ? 'W' : 'R') << ",0x" << std::hex << r.address << std::dec
            << ',' << r.bytes << '\n';
     if (r.channel < m_channels) {
@@ -150,15 +153,15 @@ void TraceWriter::instant(const std::string& unit, const std::string& what, uint
 void TraceWriter::finish() {
     std::ostream& bw = m_bandwidth_file->stream();
     bw << "window_start_cycle,window_start_ns,channel,read_bytes,write_bytes,read_GBps,write_GBps\n";
-    const double seconds = double(m_window) * m_clock_ns * 1e-9;
+    const double seconds = double(m_window) * m_dram_clock_ns * 1e-9;
     for (const auto& [w, v] : m_windows)
         for (unsigned c = 0; c < m_channels; ++c) {
-            bw << w * m_window << ',' << nanos(w * m_window) << ',' << c << ',' << v[c][0] << ',' << v[c][1] << ','
-               << double(v[c][0]) / seconds * 1e-9 << ',' << double(v[c][1]) / seconds * 1e-9 << '\n';
+            bw << w * m_window << ',' << nanos(w * m_window, true) << ',' << c << ',' << v[c][0] << ',' << v[c][1]
+               << ',' << double(v[c][0]) / seconds * 1e-9 << ',' << double(v[c][1]) / seconds * 1e-9 << '\n';
             // Counter track per channel in the activity trace.
             event_separator();
             *m_json << "{\"name\": \"dram_" << c << " GB/s\", \"ph\": \"C\", \"pid\": " << kChannelsPid << ", "
-                    << "\"ts\": " << micros(w * m_window)
+                    << "\"ts\": " << micros(w * m_window, true)
                     << ", \"args\": {\"read\": " << double(v[c][0]) / seconds * 1e-9
                     << ", \"write\": " << double(v[c][1]) / seconds * 1e-9 << "}}";
         }

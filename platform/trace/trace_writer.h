@@ -53,15 +53,16 @@ public:
 private:
     std::string path(const char* name) const;
     unsigned tid_of(const std::string& unit);
-    uint64_t picos(uint64_t cycles) const;
-    std::string micros(uint64_t cycles) const;  // a trace-event time, exact
-    std::string nanos(uint64_t cycles) const;   // the CSV files' times, exact
+    // dram: cycles of the DRAM clock (the records, the bandwidth windows), else the builder's.
+    uint64_t picos(uint64_t cycles, bool dram = false) const;
+    std::string micros(uint64_t cycles, bool dram = false) const;  // a trace-event time, exact
+    std::string nanos(uint64_t cycles, bool dram = false) const;   // the CSV files' times, exact
     void event_separator();
 
     std::string m_dir;
     std::vector<std::string> m_initiators;
     unsigned m_channels;
-    double m_clock_ns;
+    double m_clock_ns, m_dram_clock_ns;
     uint64_t m_window;
     std::unique_ptr<report::AtomicFile> m_csv_file, m_json_file, m_bandwidth_file;
     std::vector<std::unique_ptr<report::AtomicFile>> m_stl_files, m_ramulator_files;  // one each per channel

@@ -291,7 +291,13 @@ set_tests_properties(cli.bad_frame_is_bad_input PROPERTIES TIMEOUT 120 ENVIRONME
 # LoadStoreTrace, one of each per channel) hold every request of transactions.csv.
 add_test(NAME cli.trace_dram_simulator_formats
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_formats_check.py $<TARGET_FILE:bvhsim> ${out}/trace_formats)
-set_tests_properties(cli.trace_dram_simulator_formats PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# The same at a builder clock that is not the DRAM's (250 against 500 MHz): the
+# traces' times are DRAM cycles and say so.
+add_test(NAME cli.trace_dram_simulator_formats_scaled_down
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_formats_check.py $<TARGET_FILE:bvhsim> ${out}/trace_formats_sd
+          --config ${PROJECT_SOURCE_DIR}/platform/configs/scaled_down.json)
+set_tests_properties(cli.trace_dram_simulator_formats cli.trace_dram_simulator_formats_scaled_down
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 # A build that fails once the trace is open (a stack too shallow: exit 3) leaves
 # none of them behind (they are atomic files too).
 file(WRITE ${out}/shallow_stack.json "{\"subtree\": {\"stack_depth\": 1}}")

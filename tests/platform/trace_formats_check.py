@@ -7,9 +7,11 @@ hex-address"; Ramulator 2's LoadStoreTrace: exactly "LD|ST address" per line),
 and every request of transactions.csv must be in them: the same count per
 channel, in the same order, with the same request cycle, length, address and
 direction (Ramulator's format has no times or lengths). The .stl header must
-state the DRAM clock of the run's configuration.
+state the DRAM clock of the run's configuration, and the times of
+transactions.csv and bandwidth.csv must be DRAM cycles at that clock (run with
+scaled_down.json too, whose builder clock is not the DRAM's).
 
-usage: trace_formats_check.py BVHSIM WORKDIR
+usage: trace_formats_check.py BVHSIM WORKDIR [BVHSIM OPTIONS...]
 """
 import csv
 import json
@@ -27,16 +29,16 @@ def fail(msg):
 
 
 def main():
-    bvhsim, work = sys.argv[1], sys.argv[2]
+    bvhsim, work, extra = sys.argv[1], sys.argv[2], sys.argv[3:]
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     trace = os.path.join(work, "trace")
     env = dict(os.environ, SC_COPYRIGHT_MESSAGE="DISABLE", BVHSIM_PROGRESS="0")
-    run = subprocess.run([bvhsim, "--fidelity", "transaction", "--no-sweep", "--camera-rays", "8",
+    run = subprocess.run([bvhsim] + extra + ["--fidelity", "transaction", "--no-sweep", "--camera-rays", "8",
                           "--random-rays", "64", "--trace", trace], capture_output=True, text=True, env=env)
     if run.returncode != 0:
         fail(f"bvhsim --trace failed ({run.returncode}): {run.stderr}")
-    config = json.loads(subprocess.run([bvhsim, "--print-config"], capture_output=True, text=True,
+    config = json.loads(subprocess.run([bvhsim] + extra + ["--print-config"], capture_output=True, text=True,
                                        env=env, check=True).stdout)
     channels = 2 * config["upper"]["ram_pairs"]
     mhz = 1e3 / config["dram"]["clock_period_ns"]
@@ -45,6 +47,16 @@ def main():
         rows = list(csv.DictReader(f))
     if not rows:
         fail("transactions.csv holds no transaction")
+    # Times: DRAM cycles at the DRAM clock (picoseconds, exact).
+    period_ps = round(config["dram"]["clock_period_ns"] * 1000)
+    for r in rows:
+        if round(float(r["start_ns"]) * 1000) != int(r["start_cycle"]) * period_ps:
+            fail(f"transactions.csv: start_ns {r['start_ns']} is not start_cycle {r['start_cycle']} DRAM cycles")
+    with open(os.path.join(trace, "bandwidth.csv")) as f:
+        for w in csv.DictReader(f):
+            if round(float(w["window_start_ns"]) * 1000) != int(w["window_start_cycle"]) * period_ps:
+                fail(f"bandwidth.csv: window_start_ns {w['window_start_ns']} is not window_start_cycle "
+                     f"{w['window_start_cycle']} DRAM cycles")
     by_channel = {c: [r for r in rows if int(r["channel"]) == c] for c in range(channels)}
     if sum(len(v) for v in by_channel.values()) != len(rows):
         fail("transactions.csv names a channel the configuration does not have")

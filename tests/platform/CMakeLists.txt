@@ -47,6 +47,9 @@ set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 file(MAKE_DIRECTORY ${out})
 bvhsim_cli_test(help RC 0 REGEX "--tree-out" ARGS --help)
 bvhsim_cli_test(list_scenes RC 0 REGEX "cloth" ARGS --list-scenes)
+# The version is the project's (project(bvhsim VERSION ...), the package's version file too), alone on its line.
+string(REPLACE "." "\\." _version_re "${PROJECT_VERSION}")
+bvhsim_cli_test(version RC 0 REGEX "^bvhsim ${_version_re} $" ARGS --version)
 bvhsim_cli_test(default_scene RC 0 REGEX "SAH vs sweep +[0-9.]+ %.*cycles +[0-9]+ .*fidelity +transaction +[0-9]+ cycles, error" ARGS --json ${out}/default.json)
 bvhsim_cli_test(missing_file RC nonzero REGEX "/nonexistent/scene.glb" ARGS /nonexistent/scene.glb)
 bvhsim_cli_test(unknown_scene RC nonzero REGEX "no-such-scene" ARGS no-such-scene)
@@ -289,3 +292,20 @@ set_tests_properties(cli.bad_frame_is_bad_input PROPERTIES TIMEOUT 120 ENVIRONME
 add_test(NAME cli.dram_channels_used_or_all
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_dram_channels.py $<TARGET_FILE:bvhsim> ${out}/dram_channels)
 set_tests_properties(cli.dram_channels_used_or_all PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# Issue 25, item 1: the trace's DRAM-simulator files (DRAMSys .stl, Ramulator 2
+# LoadStoreTrace, one of each per channel) hold every request of transactions.csv.
+add_test(NAME cli.trace_dram_simulator_formats
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_formats_check.py $<TARGET_FILE:bvhsim> ${out}/trace_formats)
+# The same at a builder clock that is not the DRAM's (250 against 500 MHz): the
+# traces' times are DRAM cycles and say so.
+add_test(NAME cli.trace_dram_simulator_formats_scaled_down
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_formats_check.py $<TARGET_FILE:bvhsim> ${out}/trace_formats_sd
+          --config ${PROJECT_SOURCE_DIR}/platform/configs/scaled_down.json)
+set_tests_properties(cli.trace_dram_simulator_formats cli.trace_dram_simulator_formats_scaled_down
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# A build that fails once the trace is open (a stack too shallow: exit 3) leaves
+# none of them behind (they are atomic files too).
+file(WRITE ${out}/shallow_stack.json "{\"subtree\": {\"stack_depth\": 1}}")
+bvhsim_cli_test(trace_formats_not_left_by_a_failed_run RC 3 REGEX "wide stack is full"
+  NO_FILE ${out}/failed_trace/dram_channel_0.stl
+  ARGS --config ${out}/shallow_stack.json --fidelity transaction --no-sweep --trace ${out}/failed_trace)

@@ -8,7 +8,7 @@ add_library(bvh_output STATIC
   report/tree_json.cpp
 )
 target_include_directories(bvh_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bvh_output PUBLIC bvh_core nlohmann_json::nlohmann_json PRIVATE bvhsim_warnings)
+target_link_libraries(bvh_output PUBLIC bvh_core nlohmann_json::nlohmann_json PRIVATE bvh_scenes bvhsim_warnings)
 
 # The paper's figures and the stand-in scene map, copied into the build at
 # configure time (issue 21, item 7): ../shared/paper/paper_figures.json is the

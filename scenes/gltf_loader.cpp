@@ -77,18 +77,6 @@ std::string urldecode(const std::string& s) {
     return out;
 }
 
-// What a path that is not a regular file is, for a message.
-const char* file_kind(fs::file_type t) {
-    switch (t) {
-        case fs::file_type::directory: return "a directory";
-        case fs::file_type::fifo: return "a FIFO";
-        case fs::file_type::character:
-        case fs::file_type::block: return "a device";
-        case fs::file_type::socket: return "a socket";
-        default: return "of an unknown type";
-    }
-}
-
 // Whole file into `out` (sized read: istreambuf_iterator is slow on big files).
 bool read_file(const std::string& path, std::vector<unsigned char>& out) {
     std::ifstream f(path, std::ios::binary | std::ios::ate);

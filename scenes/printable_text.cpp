@@ -79,4 +79,16 @@ std::string printable(std::string_view text, std::size_t max_bytes) {
     return out;
 }
 
+const char* file_kind(std::filesystem::file_type t) {
+    using std::filesystem::file_type;
+    switch (t) {
+        case file_type::directory: return "a directory";
+        case file_type::fifo: return "a FIFO";
+        case file_type::character:
+        case file_type::block: return "a device";
+        case file_type::socket: return "a socket";
+        default: return "of an unknown type";
+    }
+}
+
 }  // namespace bvh::scenes

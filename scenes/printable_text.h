@@ -3,6 +3,7 @@
 // animation names) made safe, and short enough, to print on one terminal line.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -17,5 +18,9 @@ namespace bvh::scenes {
 // ends in "... (N bytes in all)": a message never carries a whole 1 MB name.
 constexpr std::size_t kPrintableBytes = 200;
 std::string printable(std::string_view text, std::size_t max_bytes = kPrintableBytes);
+
+// What a path that is not a regular file is, for a message that refuses it
+// ("a FIFO", "a device", ...): the scene loader's and the output files' one wording.
+const char* file_kind(std::filesystem::file_type t);
 
 }  // namespace bvh::scenes

@@ -130,6 +130,15 @@ void DramChannel::b_transport(int, tlm::tlm_generic_payload& gp, sc_core::sc_tim
         sc_core::wait(delay);
         delay = sc_core::SC_ZERO_TIME;
     }
+    for (const Queued& q : m_queue)
+        if (q.who == who) {  // two processes with one tag: their order would be the kernel's
+            SC_REPORT_ERROR("bvh/dram", (std::string(name()) + ": two requests of initiator " + std::to_string(who) +
+                                         " at one instant; a time-ordered channel needs one tag per process")
+                                            .c_str());
+            gp.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);  // when reports do not throw
+            ++m_stats.errors;
+            return;
+        }
     m_queue.push_back(Queued{who, &gp, &delay});
     if (m_queue.size() == 1) m_order->request(*this);
     sc_core::wait(m_served);
@@ -140,12 +149,6 @@ void DramChannel::serve_queue() {
     // b_transport until its request is served, so a round holds one request of
     // each initiator; its next request of the same instant is in the next round.
     std::sort(m_queue.begin(), m_queue.end(), [](const Queued& a, const Queued& b) { return a.who < b.who; });
-    for (std::size_t k = 1; k < m_queue.size(); ++k)
-        if (m_queue[k].who == m_queue[k - 1].who)  // two processes with one tag: their order would be the kernel's
-            SC_REPORT_ERROR("bvh/dram",
-                            (std::string(name()) + ": two requests of initiator " + std::to_string(m_queue[k].who) +
-                             " at one instant; a time-ordered channel needs one tag per process")
-                                .c_str());
     for (const Queued& q : m_queue) serve(*q.gp, *q.delay, q.who);
     m_queue.clear();
     m_served.notify();

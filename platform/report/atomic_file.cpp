@@ -1,6 +1,7 @@
 #include "report/atomic_file.h"
 
 #include "report/temp_registry.h"
+#include "scenes/printable_text.h"
 
 #include <unistd.h>
 #include <cstdio>
@@ -30,23 +31,12 @@ fs::path follow_symlinks(const std::string& path) {
     }
 }
 
-const char* kind_of(fs::file_type t) {
-    switch (t) {
-        case fs::file_type::directory: return "a directory";
-        case fs::file_type::fifo: return "a FIFO";
-        case fs::file_type::character:
-        case fs::file_type::block: return "a device";
-        case fs::file_type::socket: return "a socket";
-        default: return "not a regular file";
-    }
-}
-
 // Throws when something that is not a regular file sits at `target`.
 void refuse_non_regular(const std::string& path, const fs::path& target) {
     std::error_code ec;
     const fs::file_type t = fs::status(target, ec).type();
     if (t == fs::file_type::not_found || t == fs::file_type::regular) return;
-    throw std::runtime_error(path + ": is " + std::string(kind_of(t)) +
+    throw std::runtime_error(path + ": is " + std::string(scenes::file_kind(t)) +
                              ", not a regular file; bvhsim writes its outputs to regular files only");
 }
 

@@ -25,14 +25,9 @@ sys.path.insert(0, SCRIPTS)
 import bvhsim_common  # noqa: E402
 import calibrate  # noqa: E402
 import plot_bandwidth  # noqa: E402
+from sweep import flatten  # noqa: E402  (the grid's own: {"a": {"b": 1}} -> {"a.b": 1})
 
 
-def flatten(obj, prefix=""):
-    out = {}
-    for k, v in obj.items():
-        p = f"{prefix}.{k}" if prefix else k
-        out.update(flatten(v, p) if isinstance(v, dict) else {p: v})
-    return out
 
 
 def nest(key, value):

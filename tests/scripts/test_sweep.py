@@ -28,6 +28,7 @@ FAST = {"traversal.enabled": False}
 
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import plot_sweep  # noqa: E402
+from sweep import flatten  # noqa: E402  (the grid's own: {"a": {"b": 1}} -> {"a.b": 1})
 
 
 def read_table(path):
@@ -40,12 +41,6 @@ def read_records(path):
         return [json.loads(line) for line in f]
 
 
-def flatten(obj, prefix=""):
-    out = {}
-    for k, v in obj.items():
-        p = f"{prefix}.{k}" if prefix else k
-        out.update(flatten(v, p) if isinstance(v, dict) else {p: v})
-    return out
 
 
 class Sweep(unittest.TestCase):

@@ -28,19 +28,7 @@ void Progress::phase(const std::string& name, const std::string& level) {
     m_phase = name;
     m_level = level;
     m_detail = m_follow ? m_follow() : std::string();
-    m_detail_shown = false;
     draw_locked();  // at once, so even a short phase is named
-}
-
-void Progress::detail(const std::string& text) {
-    std::lock_guard<std::mutex> lock(m_mutex);
-    m_detail = text;
-    // The first figures of a phase at once (a short phase may end before the
-    // next redraw); later ones with the ticker.
-    if (!m_detail_shown && !text.empty()) {
-        draw_locked();
-        m_detail_shown = m_drawn != 0;
-    }
 }
 
 void Progress::follow(std::function<std::string()> detail) {

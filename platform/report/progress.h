@@ -28,8 +28,6 @@ public:
 
     // A new phase; `level` names the fidelity level when the phase has one.
     void phase(const std::string& name, const std::string& level = {});
-    // What the current phase has done so far (simulated cycles, rays...).
-    void detail(const std::string& text);
     // The detail from now on, asked for at each redraw (on the ticker's thread:
     // `detail` must only read what is safe to read from another thread); an
     // empty function stops it.
@@ -59,7 +57,6 @@ private:
     std::function<std::string()> m_follow;
     std::size_t m_drawn = 0;  // characters on the line now
     bool m_stopped = false;
-    bool m_detail_shown = false;  // this phase's detail was drawn
     std::thread m_ticker;
 };
 

@@ -19,11 +19,11 @@ set(BVHSIM_PUBLIC_HEADERS
   memory/backing_store.h memory/channel_timing.h memory/ddr_controller.h memory/dram_channel.h memory/dram_timing.h
   memory/fixed_latency_timing.h memory/mem_port.h memory/prim_record.h memory/scene_placement.h
   memory/sideband.h memory/time_order.h memory/transaction_record.h memory/tree_layout.h
-  subtree/binning_unit.h subtree/buffer_pair.h subtree/control_timing.h subtree/main_control.h
-  subtree/node_collector.h subtree/node_schedule.h subtree/partitioning_unit.h subtree/sah_calculator.h
-  subtree/subtree_builder.h subtree/subtree_config.h subtree/tokens.h
-  upper/handoff.h upper/upper_builder.h upper/upper_control.h upper/upper_partitioning_unit.h
-  builder/builder_component.h builder/dram_tree_writer.h builder/hw_config.h builder/work_dispatcher.h
+  units/binning_unit.h subtree/buffer_pair.h subtree/control_timing.h subtree/main_control.h
+  subtree/node_collector.h units/node_schedule.h subtree/partitioning_unit.h units/sah_calculator.h
+  subtree/subtree_builder.h params/subtree_config.h protocol/tokens.h
+  protocol/handoff.h protocol/load_run.h upper/upper_builder.h upper/upper_control.h upper/upper_partitioning_unit.h
+  builder/builder_component.h builder/dram_tree_writer.h params/hw_config.h builder/work_dispatcher.h
 )
 
 # The headers as consumers see them, generated into the build tree, so that a

@@ -59,9 +59,9 @@
 #pragma once
 
 #include "builder/dram_tree_writer.h"
-#include "builder/hw_config.h"
 #include "builder/work_dispatcher.h"
 #include "core/aabb.h"
+#include "params/hw_config.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
 #include "subtree/subtree_builder.h"

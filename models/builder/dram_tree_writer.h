@@ -5,12 +5,12 @@
 // layout of memory/tree_layout.h, combining consecutive records into bursts.
 #pragma once
 
-#include "builder/hw_config.h"
 #include "memory/mem_port.h"
+#include "params/hw_config.h"
+#include "protocol/tokens.h"
 #include "sim/clock_domain.h"
 #include "sim/fifo_inputs.h"
 #include "sim/run_progress.h"
-#include "subtree/tokens.h"
 
 #include <systemc>
 

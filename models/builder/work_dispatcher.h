@@ -4,8 +4,8 @@
 // load once every pair has sent its part.
 #pragma once
 
+#include "protocol/handoff.h"
 #include "subtree/main_control.h"
-#include "upper/handoff.h"
 
 #include <systemc>
 

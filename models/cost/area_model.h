@@ -28,7 +28,7 @@ struct FpCores {
 FpCores fp_cores(uint64_t add, uint64_t sub, uint64_t mul, uint64_t inv, uint64_t cmp);
 
 // The stack depth Table 3's 10 KB of thread registers per partitioning unit
-// hold beside the context (subtree/subtree_config.h derives it: 462 elements of
+// hold beside the context (params/subtree_config.h derives it: 462 elements of
 // 707 bits and one element's worth of context in 40 KB per thread at P = 4).
 constexpr unsigned kStackDepthOf10KB = 462;
 

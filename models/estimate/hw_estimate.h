@@ -20,10 +20,10 @@
 // command counts, the units' activity and so the energy, the footprint).
 #pragma once
 
-#include "builder/hw_config.h"
 #include "core/bvh.h"
 #include "core/prim_ref.h"
-#include "harness/hw_run.h"
+#include "params/hw_config.h"
+#include "results/hw_results.h"
 
 #include <vector>
 

@@ -5,14 +5,15 @@
 // next thread round-robin instead of stalling for a split.
 #pragma once
 
+#include "params/subtree_config.h"
+#include "protocol/load_run.h"
+#include "protocol/tokens.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
 #include "sim/fifo_inputs.h"
 #include "subtree/buffer_pair.h"
 #include "subtree/control_timing.h"
-#include "subtree/node_schedule.h"
-#include "subtree/subtree_config.h"
-#include "subtree/tokens.h"
+#include "units/node_schedule.h"
 
 #include <systemc>
 
@@ -21,21 +22,6 @@
 #include <vector>
 
 namespace bvh::hw {
-
-// A run of primitives arriving at the loading port; `last` ends the load of one
-// subtree, whose tag (NodeRec::subtree) is `subtree`.
-struct LoadRun {
-    std::shared_ptr<const std::vector<core::PrimRef>> prims;
-    std::size_t begin = 0, end = 0;
-    bool last = false;
-    uint32_t subtree = 0;
-    uint64_t produced = 0;  // cycle a paced sender sent the run's last primitive (0: not paced)
-    // Cycle it sent the run's first primitive (0: not paced): the primitives
-    // enter the port as they come, so a run's load starts then, not when the
-    // whole run is in (a transaction-level run arrives whole at its end).
-    uint64_t first = 0;
-};
-inline std::ostream& operator<<(std::ostream& o, const LoadRun& r) { return o << "LoadRun{" << r.end - r.begin << "}"; }
 
 class MainControl : public sc_core::sc_module {
 public:

@@ -11,10 +11,10 @@
 // cycles without a thread's context switch at each of them.
 #pragma once
 
+#include "params/subtree_config.h"
+#include "protocol/tokens.h"
 #include "sim/clock_domain.h"
 #include "subtree/buffer_pair.h"
-#include "subtree/subtree_config.h"
-#include "subtree/tokens.h"
 
 #include <systemc>
 

@@ -7,13 +7,13 @@
 // subtree finished, when the builder is ready for the next one.
 #pragma once
 
+#include "params/subtree_config.h"
 #include "sim/clock_domain.h"
-#include "subtree/binning_unit.h"
 #include "subtree/buffer_pair.h"
 #include "subtree/main_control.h"
 #include "subtree/partitioning_unit.h"
-#include "subtree/sah_calculator.h"
-#include "subtree/subtree_config.h"
+#include "units/binning_unit.h"
+#include "units/sah_calculator.h"
 
 #include <systemc>
 

@@ -10,13 +10,13 @@
 // Memory: mem[2r] and mem[2r + 1] are RAM pair r's two RAMs.
 #pragma once
 
-#include "builder/hw_config.h"
 #include "core/aabb.h"
+#include "params/hw_config.h"
+#include "protocol/handoff.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
-#include "subtree/binning_unit.h"
-#include "subtree/sah_calculator.h"
-#include "upper/handoff.h"
+#include "units/binning_unit.h"
+#include "units/sah_calculator.h"
 #include "upper/upper_control.h"
 #include "upper/upper_partitioning_unit.h"
 

@@ -4,14 +4,14 @@
 // into an idle subtree builder and goes on; stalls when none is idle.
 #pragma once
 
-#include "builder/hw_config.h"
 #include "core/aabb.h"
+#include "params/hw_config.h"
+#include "protocol/handoff.h"
+#include "protocol/tokens.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
 #include "sim/fifo_inputs.h"
-#include "subtree/node_schedule.h"
-#include "subtree/tokens.h"
-#include "upper/handoff.h"
+#include "units/node_schedule.h"
 
 #include <systemc>
 

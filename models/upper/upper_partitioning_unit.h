@@ -8,14 +8,14 @@
 // writes the primitive IDs to the tree writer.
 #pragma once
 
-#include "builder/hw_config.h"
 #include "core/prim_ref.h"
 #include "memory/mem_port.h"
+#include "params/hw_config.h"
+#include "protocol/handoff.h"
+#include "protocol/tokens.h"
 #include "sim/activity.h"
 #include "sim/clock_domain.h"
 #include "sim/quantum_keeper.h"
-#include "subtree/tokens.h"
-#include "upper/handoff.h"
 
 #include <systemc>
 

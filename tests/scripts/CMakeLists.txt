@@ -75,3 +75,17 @@ foreach(case files_over_the_limit_are_listed_in_the_folders_asked_for bad_input_
     COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_source_size.py -v SourceSize.test_${case})
   set_tests_properties(scripts.check_source_size.${case} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# models/ as a stack the build enforces (issue 23, item 1): scripts/check_include_stack.py
+# asks the compiler, with each folder's own flags from compile_commands.json, which
+# folders' headers it can include; they must form no cycle. Its own cases use a
+# made-up tree of two folders (a cycle, a "../" include, a clean stack).
+add_test(NAME source.include_stack
+  COMMAND ${BVHSIM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_include_stack.py --source ${PROJECT_SOURCE_DIR}
+          --build ${CMAKE_BINARY_DIR})
+set_tests_properties(source.include_stack PROPERTIES TIMEOUT 300 PROCESSORS 2)
+foreach(case a_clean_stack_passes folders_that_see_each_other_are_a_cycle parent_includes_are_refused)
+  add_test(NAME scripts.check_include_stack.${case}
+    COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_include_stack.py -v IncludeStack.test_${case})
+  set_tests_properties(scripts.check_include_stack.${case} PROPERTIES TIMEOUT 120)
+endforeach()

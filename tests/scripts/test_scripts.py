@@ -104,8 +104,8 @@ class Scripts(unittest.TestCase):
                 self.assertEqual(p.returncode, 0, f"{key} = {v}: {p.stderr}")
                 self.assertEqual(flatten(json.loads(p.stdout))[key], v, key)
 
-    HEADERS = {"build": "models/core/build_params.h", "subtree": "models/subtree/subtree_config.h",
-               "upper": "models/builder/hw_config.h", "dram": "models/memory/dram_timing.h"}
+    HEADERS = {"build": "models/core/build_params.h", "subtree": "models/params/subtree_config.h",
+               "upper": "models/params/hw_config.h", "dram": "models/memory/dram_timing.h"}
 
     def comment_kind(self, key):
         """What the comment block at a key's default says it is: Assumption,

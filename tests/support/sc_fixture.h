@@ -7,10 +7,10 @@
 #pragma once
 
 #include "memory/transaction_record.h"
+#include "params/subtree_config.h"
 #include "sc_report_hook.h"
 #include "sim/clock_domain.h"
 #include "sim/simcontext.h"
-#include "subtree/subtree_config.h"
 
 #include <gtest/gtest.h>
 #include <systemc>

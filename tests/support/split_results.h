@@ -5,7 +5,7 @@
 #pragma once
 
 #include "core/bin_mapping.h"
-#include "subtree/tokens.h"
+#include "protocol/tokens.h"
 
 #include <gtest/gtest.h>
 

@@ -4,10 +4,10 @@
 #include "core/bvh_validate.h"
 #include "core/canonical_tree.h"
 #include "core/reference_builder.h"
-#include "harness/cost_counts.h"
 #include "harness/hw_run.h"
 #include "memory/transaction_record.h"
 #include "memory/tree_layout.h"
+#include "results/cost_counts.h"
 #include "sc_report_hook.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
@@ -425,7 +425,7 @@ TEST(HwElaboration, OnlyWhatTheSceneNeeds) {
     EXPECT_TRUE(big.left_out.empty());
 }
 
-// --- what the cost model is given (harness/cost_counts.h) ----------------------------
+// --- what the cost model is given (results/cost_counts.h) ----------------------------
 
 // Every primitive passing a partitioning unit is read from its buffer and
 // binned on three axes into one SAH calculator; every leaf's IDs are read once

@@ -5,6 +5,7 @@
 // takes from the tree exactly; its refusals.
 #include "core/reference_builder.h"
 #include "estimate/hw_estimate.h"
+#include "harness/hw_run.h"
 #include "sc_report_hook.h"
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"

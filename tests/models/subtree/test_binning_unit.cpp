@@ -1,5 +1,5 @@
 #include "sc_fixture.h"
-#include "subtree/binning_unit.h"
+#include "units/binning_unit.h"
 
 using namespace bvh;
 

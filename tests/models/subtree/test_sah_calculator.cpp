@@ -1,6 +1,6 @@
 #include "sc_fixture.h"
-#include "subtree/sah_calculator.h"
 #include "test_util.h"
+#include "units/sah_calculator.h"
 
 using namespace bvh;
 

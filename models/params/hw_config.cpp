@@ -1,4 +1,4 @@
-#include "builder/hw_config.h"
+#include "params/hw_config.h"
 
 #include "memory/prim_record.h"
 #include "memory/tree_layout.h"

@@ -15,9 +15,9 @@
 #pragma once
 
 #include "core/bins.h"
+#include "params/subtree_config.h"
+#include "protocol/tokens.h"
 #include "sim/clock_domain.h"
-#include "subtree/subtree_config.h"
-#include "subtree/tokens.h"
 
 #include <systemc>
 

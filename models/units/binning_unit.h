@@ -13,9 +13,9 @@
 // each run; the FIFO channel and the process switches are not.
 #pragma once
 
+#include "params/subtree_config.h"
+#include "protocol/tokens.h"
 #include "sim/clock_domain.h"
-#include "subtree/subtree_config.h"
-#include "subtree/tokens.h"
 
 #include <systemc>
 

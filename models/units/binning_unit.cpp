@@ -1,4 +1,4 @@
-#include "subtree/binning_unit.h"
+#include "units/binning_unit.h"
 
 #include <algorithm>
 

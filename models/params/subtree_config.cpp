@@ -1,4 +1,4 @@
-#include "subtree/subtree_config.h"
+#include "params/subtree_config.h"
 
 namespace bvh::hw {
 

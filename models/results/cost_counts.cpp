@@ -1,4 +1,4 @@
-#include "harness/cost_counts.h"
+#include "results/cost_counts.h"
 
 #include "builder/builder_component.h"
 

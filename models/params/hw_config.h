@@ -5,7 +5,7 @@
 
 #include "memory/dram_timing.h"
 #include "memory/scene_placement.h"
-#include "subtree/subtree_config.h"
+#include "params/subtree_config.h"
 
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
 // Tokens between the upper builder's units.
 #pragma once
 
-#include "subtree/main_control.h"
-#include "subtree/tokens.h"
+#include "protocol/load_run.h"
+#include "protocol/tokens.h"
 
 #include <ostream>
 

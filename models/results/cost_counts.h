@@ -4,9 +4,9 @@
 // channel model counts its commands, they are taken there.
 #pragma once
 
-#include "builder/hw_config.h"
 #include "cost/energy_model.h"
-#include "harness/hw_run.h"
+#include "params/hw_config.h"
+#include "results/hw_results.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "subtree/sah_calculator.h"
+#include "units/sah_calculator.h"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,4 @@
-#include "subtree/node_schedule.h"
+#include "units/node_schedule.h"
 
 #include <algorithm>
 

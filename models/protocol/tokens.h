@@ -8,7 +8,7 @@
 #include "core/bin_mapping.h"
 #include "core/bins.h"
 #include "core/prim_ref.h"
-#include "subtree/subtree_config.h"
+#include "params/subtree_config.h"
 
 #include <cstdint>
 #include <ostream>

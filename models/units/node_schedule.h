@@ -9,7 +9,7 @@
 
 #include "core/aabb.h"
 #include "core/bins.h"
-#include "subtree/tokens.h"
+#include "protocol/tokens.h"
 
 #include <cstdint>
 

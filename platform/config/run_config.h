@@ -4,7 +4,7 @@
 // --print-config shows the result. Keys are documented in the README.
 #pragma once
 
-#include "builder/hw_config.h"
+#include "params/hw_config.h"
 #include "scenes/gltf_loader.h"
 #include "traversal/traversal_config.h"
 

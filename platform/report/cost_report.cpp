@@ -1,9 +1,9 @@
 #include "report/cost_report.h"
 
 #include "cost/tech_scaling.h"
-#include "harness/cost_counts.h"
 #include "report/format.h"
 #include "report/stat_table.h"
+#include "results/cost_counts.h"
 
 #include <iomanip>
 #include <ostream>

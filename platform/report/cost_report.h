@@ -6,7 +6,7 @@
 
 #include "cost/area_model.h"
 #include "cost/energy_model.h"
-#include "harness/hw_run.h"
+#include "results/hw_results.h"
 #include "trace/trace_writer.h"
 #include "traversal/traversal_config.h"
 

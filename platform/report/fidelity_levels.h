@@ -4,8 +4,8 @@
 // `fidelity` rows, and the keys every level's JSON has.
 #pragma once
 
-#include "harness/hw_run.h"
 #include "report/format.h"
+#include "results/hw_results.h"
 
 #include <nlohmann/json.hpp>
 

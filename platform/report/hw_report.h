@@ -2,7 +2,7 @@
 // people and as JSON, one HwReport per fidelity level.
 #pragma once
 
-#include "harness/hw_run.h"
+#include "results/hw_results.h"
 #include "traversal/traversal_config.h"
 
 #include <nlohmann/json.hpp>

@@ -3,7 +3,7 @@
 // (report/fidelity_levels.h).
 #pragma once
 
-#include "harness/subtree_run.h"
+#include "results/subtree_results.h"
 
 #include <nlohmann/json.hpp>
 

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "core/bvh.h"
-#include "harness/hw_run.h"
+#include "results/hw_results.h"
 
 #include <string>
 

@@ -5,7 +5,7 @@
 // copied them at configure time (report/paper_data.h).
 #pragma once
 
-#include "builder/hw_config.h"
+#include "params/hw_config.h"
 
 #include <nlohmann/json.hpp>
 

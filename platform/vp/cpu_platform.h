@@ -13,7 +13,7 @@
 #pragma once
 
 #include "cpu/riscv_core.h"
-#include "harness/hw_run.h"
+#include "results/hw_results.h"
 #include "scenes/scene.h"
 #include "traversal/traversal_config.h"
 

@@ -5,9 +5,9 @@
 // The host-stub platform and the CPU platform wire their DRAM the same way.
 #pragma once
 
-#include "builder/hw_config.h"
 #include "memory/dram_channel.h"
 #include "memory/time_order.h"
+#include "params/hw_config.h"
 #include "vp/host_stub.h"
 #include "vp/memory_router.h"
 

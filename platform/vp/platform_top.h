@@ -11,8 +11,8 @@
 // frame, taken when its interrupt comes; each frame's own are in `frames`.
 #pragma once
 
-#include "harness/hw_run.h"
 #include "memory/transaction_record.h"
+#include "results/hw_results.h"
 #include "scenes/scene.h"
 #include "sim/activity.h"
 #include "traversal/traversal_stub.h"

@@ -8,56 +8,70 @@ namespace bvh::report {
 
 namespace {
 
-// Every field of a HwReport, in one list used both ways. A field added to
-// HwReport must be added here: the size check below fails until it is (on
-// x86-64, the project's platform). The config is plain numbers, sent as bytes
-// (the builder may change it: it elaborates fewer subtree builders than asked
-// for a small scene).
+// Every member of a HwReport, from the one list that declares them
+// (harness/hw_report_stats.def), used both ways: a member added there is sent
+// without a change here. The config is plain numbers, sent as bytes (the
+// builder may change it: it elaborates fewer subtree builders than asked for a
+// small scene).
 static_assert(std::is_trivially_copyable_v<hw::HwConfig>, "HwConfig is sent as bytes");
-// 696 since the technology node and the estimate level's not_estimated (664 since the DRAM channels priced, 656
-// since the stacks' deepest; 640 since upper_jobs counts the four JobKinds, a hand-off being `handoffs`).
-static_assert(sizeof(hw::HwReport) - sizeof(hw::HwConfig) == 696,
-              "HwReport changed: add the new field to report_fields() in level_codec.cpp, then update this size");
+
+// The report's members as the list declares them, nothing else: a member
+// written into HwReport by hand (not in the list) makes the two sizes differ.
+namespace listed {
+using namespace hw;
+struct Report {
+#define BVH_FIELD(type, name, init) type name init;
+#define BVH_STAT(type, name, path, unit, kind, summary, word, from, description) type name{};
+#include "harness/hw_report_stats.def"
+#undef BVH_FIELD
+#undef BVH_STAT
+};
+}  // namespace listed
+static_assert(sizeof(listed::Report) == sizeof(hw::HwReport),
+              "HwReport has a member harness/hw_report_stats.def does not declare: declare it there");
 
 template <class Io, class Report>
 void report_fields(Io& io, Report& r) {
-    io(r.config), io(r.primitives), io(r.cycles), io(r.milliseconds), io(r.channels);
-    io(r.initiators), io(r.bytes_read), io(r.bytes_written), io(r.scene_bytes), io(r.footprint_bytes), io(r.tree_bytes);
-    io(r.upper_inner_nodes), io(r.handoffs), io(r.upper_oversize_leaves), io(r.upper_centre_fallbacks),
-        io(r.upper_jobs);
-    io(r.upper_idle_wait_cycles), io(r.upper_sah_wait_cycles), io(r.upper_dram_stall_cycles), io(r.upper_finish_cycle);
-    io(r.upper_max_stack_depth), io(r.subtree_max_stack_depth);
-    io(r.phase_upper_cycles), io(r.phase_parallel_cycles), io(r.phase_tail_cycles), io(r.limiters);
-    io(r.upper_pu_activity), io(r.fp_class_activity), io(r.buffer_read_activity), io(r.buffer_write_activity);
-    io(r.busiest_buffer_port_activity), io(r.subtrees_per_builder), io(r.subtree_busy_cycles);
-    io(r.subtree_oversize_leaves), io(r.subtree_centre_fallbacks), io(r.subtree_units), io(r.nodes), io(r.leaves);
-    io(r.left_out), io(r.not_estimated), io(r.host_seconds), io(r.frame_cycles), io(r.dram_channels_priced),
-        io(r.tech_nm);
-    auto& a = r.activity;
-    io(a.pu_prims), io(a.pu_partitioned), io(a.pu_jobs), io(a.binning_prims), io(a.sah_prims), io(a.sah_evaluations);
-    io(a.buffer_reads), io(a.buffer_writes), io(a.upper_pu_prims), io(a.upper_pu_jobs), io(a.upper_binning_prims);
-    io(a.upper_sah_prims), io(a.upper_sah_evaluations), io(a.dram), io(a.cycles), io(a.clock_period_ns),
-        io(a.primitives);
+#define BVH_FIELD(type, name, init) io(r.name);
+#define BVH_STAT(type, name, path, unit, kind, summary, word, from, description) io(r.name);
+#include "harness/hw_report_stats.def"
+#undef BVH_FIELD
+#undef BVH_STAT
 }
 
-// The structs inside a report that are not plain bytes (they hold strings).
+// The structs inside a report that are not plain bytes (they hold strings or
+// vectors), each member by a structured binding: a member added to one of them
+// fails to compile here until it is named.
 template <class Io, class T>
 void struct_fields(Io& io, T& v) {
-    if constexpr (std::is_same_v<std::remove_const_t<T>, hw::InitiatorTraffic>)
-        io(v.name), io(v.bytes_read), io(v.bytes_written);
-    else if constexpr (std::is_same_v<std::remove_const_t<T>, hw::Limiter>)
-        io(v.name), io(v.cycles), io(v.share);
-    else if constexpr (std::is_same_v<std::remove_const_t<T>, hw::UnitActivity>)
-        io(v.unit), io(v.instances), io(v.busy_cycles), io(v.activity);
-    else
+    using U = std::remove_const_t<T>;
+    if constexpr (std::is_same_v<U, hw::InitiatorTraffic>) {
+        auto& [name, bytes_read, bytes_written] = v;
+        io(name), io(bytes_read), io(bytes_written);
+    } else if constexpr (std::is_same_v<U, hw::Limiter>) {
+        auto& [name, cycles, share] = v;
+        io(name), io(cycles), io(share);
+    } else if constexpr (std::is_same_v<U, hw::UnitActivity>) {
+        auto& [unit, instances, busy_cycles, activity] = v;
+        io(unit), io(instances), io(busy_cycles), io(activity);
+    } else if constexpr (std::is_same_v<U, cost::ActivityCounts>) {
+        auto& [pu_prims, pu_partitioned, pu_jobs, binning_prims, sah_prims, sah_evaluations, buffer_reads,
+               buffer_writes, upper_pu_prims, upper_pu_jobs, upper_binning_prims, upper_sah_prims,
+               upper_sah_evaluations, dram, cycles, clock_period_ns, primitives] = v;
+        io(pu_prims), io(pu_partitioned), io(pu_jobs), io(binning_prims), io(sah_prims), io(sah_evaluations);
+        io(buffer_reads), io(buffer_writes), io(upper_pu_prims), io(upper_pu_jobs), io(upper_binning_prims);
+        io(upper_sah_prims), io(upper_sah_evaluations), io(dram), io(cycles), io(clock_period_ns), io(primitives);
+    } else {
         static_assert(std::is_trivially_copyable_v<T>, "a struct with strings needs its fields listed");
+    }
 }
 
 template <class T>
 constexpr bool is_plain() {
     using U = std::remove_const_t<T>;
     return std::is_trivially_copyable_v<U> && !std::is_same_v<U, hw::InitiatorTraffic> &&
-           !std::is_same_v<U, hw::Limiter> && !std::is_same_v<U, hw::UnitActivity>;
+           !std::is_same_v<U, hw::Limiter> && !std::is_same_v<U, hw::UnitActivity> &&
+           !std::is_same_v<U, cost::ActivityCounts>;
 }
 
 class Writer {

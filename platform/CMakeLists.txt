@@ -42,6 +42,7 @@ add_library(bvh_platform STATIC
   report/build_report.cpp
   report/hw_summary.cpp
   report/hw_report.cpp
+  report/hw_stats.cpp
   report/fidelity_levels.cpp
   report/level_codec.cpp
   report/cost_report.cpp

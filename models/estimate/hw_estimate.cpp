@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 namespace bvh::hw {
 
@@ -501,6 +502,13 @@ HwReport estimate_hw(const std::vector<core::PrimRef>& prims, const core::Bvh& b
                        // The cost model's energy needs the units' activity; the area is the instantiation's own.
                        "cost.energy_mj", "cost.energy_by_dram_channels", "cost.operations", "cost.dram_commands",
                        "cost.buffer_accesses", "cost.average_power_w", "cost.nj_per_triangle", "cost.pj_per_byte"};
+    // And every statistic read from a unit of the simulated builder (harness/hw_report_stats.def).
+#define BVH_FIELD(type, name, init)
+#define BVH_STAT(type, name, path, unit, kind, summary, word, from, description) \
+    if (std::string_view(#from) != "by_hand") r.not_estimated.push_back(path);
+#include "harness/hw_report_stats.def"
+#undef BVH_FIELD
+#undef BVH_STAT
     r.host_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

@@ -11,12 +11,22 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace bvh::hw {
 
 namespace {
 void add_upper(const BuilderComponent& b, HwReport& r);
 void add_subtree_builders(const BuilderComponent& b, HwReport& r);
+
+// A statistic's `from` in harness/hw_report_stats.def: by_hand (set below),
+// or an expression on the builder `b` it is read from.
+struct ByHand {};
+constexpr ByHand by_hand;
+template <class T, class From>
+void take(T& stat, const From& from) {
+    if constexpr (!std::is_same_v<From, ByHand>) stat = from;
+}
 }  // namespace
 
 HwReport collect_report(const HwBuilder& b) {
@@ -71,6 +81,11 @@ HwReport collect_report(const BuilderComponent& b, const std::vector<std::unique
     r.nodes += r.upper_inner_nodes + r.upper_oversize_leaves;
     r.leaves += r.upper_oversize_leaves;
     r.activity = collect_activity(b, r.channels, r.cycles);
+#define BVH_FIELD(type, name, init)
+#define BVH_STAT(type, name, path, unit, kind, summary, word, from, description) take(r.name, from);
+#include "harness/hw_report_stats.def"
+#undef BVH_FIELD
+#undef BVH_STAT
     return r;
 }
 

@@ -5,6 +5,7 @@
 #include "report/cpu_report.h"
 #include "report/format.h"
 #include "report/hw_report.h"
+#include "report/hw_stats.h"
 #include "report/hw_summary.h"
 #include "report/tree_json.h"
 #include "scenes/builtin_scenes.h"
@@ -77,6 +78,7 @@ nlohmann::json run_json(const RunState& r) {
     if (!r.levels.empty()) j["hardware"] = report::subtree_json(r.levels);
     if (!r.hw_levels.empty()) {
         j["hardware"] = report::hw_json(r.hw_levels);
+        j["hardware_statistics"] = report::hw_stats_json();  // each level's statistics: unit, kind, description
         // The platform's other initiators, listed apart from the builder's (which add up to its totals).
         if (!r.platform_initiators.empty())
             j["hardware"][0]["dram"]["platform_initiators"] = report::initiators_json(r.platform_initiators);

@@ -5,6 +5,7 @@
 #include "report/cost_report.h"
 #include "report/fidelity_levels.h"
 #include "report/format.h"
+#include "report/hw_stats.h"
 #include "report/hw_summary.h"
 #include "report/stat_table.h"
 
@@ -37,15 +38,6 @@ nlohmann::json config_json(const hw::HwConfig& c) {
         config::group_json(rc, "subtree", {"partitioning_units", "threads", "buffer_capacity", "clock_period_ns"});
     return j;
 }
-using R = hw::HwReport;
-// The upper builder's counts as the summary's "upper builder" row lists them
-// and the JSON's "upper" block holds them: its work, then its stalls.
-const Count<R> kUpperWork[] = {{"inner_nodes", &R::upper_inner_nodes, "nodes split"},
-                               {"handoffs", &R::handoffs, "subtrees handed off"},
-                               {"oversize_leaves", &R::upper_oversize_leaves, "oversize leaves"}};
-const Count<R> kUpperStalls[] = {{"idle_wait_cycles", &R::upper_idle_wait_cycles, "cycles for an idle subtree builder"},
-                                 {"sah_wait_cycles", &R::upper_sah_wait_cycles, "for splits"},
-                                 {"dram_stall_cycles", &R::upper_dram_stall_cycles, "unit-cycles for DRAM data"}};
 using K = mem::DramCommandCounts;
 // A channel's DDR command counts, as the JSON's "commands" block holds them.
 const Count<K> kCommands[] = {{"activates", &K::activates},
@@ -65,12 +57,6 @@ const Stat<C> kChannel[] = {
     {"busy_cycles", member<&C::busy_cycles>},   {"turnaround_cycles", member<&C::turnaround_cycles>},
     {"transactions", member<&C::transactions>}, {"dram_cycles", member<&C::dram_cycles>},
     {"utilisation", member<&C::utilisation>}};
-// The builder's DRAM totals, the JSON "dram" block beside its lists.
-const Count<R> kDramTotals[] = {{"bytes_read", &R::bytes_read},
-                                {"bytes_written", &R::bytes_written},
-                                {"footprint_bytes", &R::footprint_bytes},
-                                {"scene_bytes", &R::scene_bytes},
-                                {"tree_bytes", &R::tree_bytes}};
 using I = hw::InitiatorTraffic;
 const Stat<I> kInitiator[] = {
     {"name", member<&I::name>}, {"bytes_read", member<&I::bytes_read>}, {"bytes_written", member<&I::bytes_written>}};
@@ -140,13 +126,15 @@ void print_dram(std::ostream& out, const hw::HwReport& r) {
                                << (r.scene_bytes ? double(r.footprint_bytes) / r.scene_bytes : 0.0) << "x the scene's "
                                << figure(mb(r.scene_bytes), 2) << " MB); tree " << figure(mb(r.tree_bytes), 2)
                                << " MB\n";
+    if (!summary_list_empty(SummaryList::tree_writer))
+        print_summary_list(row(out, "tree writer"), r, SummaryList::tree_writer) << '\n';
 }
 
 void print_upper(std::ostream& out, const hw::HwReport& r) {
-    print_counts(row(out, "upper builder"), r, kUpperWork)
+    print_summary_list(row(out, "upper builder"), r, SummaryList::upper_work)
         << "; deepest stack " << r.upper_max_stack_depth << " of " << r.config.stack_depth << "; activity "
         << std::setprecision(1) << 100.0 * r.upper_pu_activity << " %; stalls: ";
-    print_counts(out, r, kUpperStalls) << '\n';
+    print_summary_list(out, r, SummaryList::upper_stalls) << '\n';
     const auto pct = [&r](uint64_t c) { return r.cycles ? 100.0 * double(c) / double(r.cycles) : 0.0; };
     row(out, "phases") << "upper levels " << r.phase_upper_cycles << " cycles (" << std::setprecision(1)
                        << pct(r.phase_upper_cycles) << " %), parallel " << r.phase_parallel_cycles << " ("
@@ -238,8 +226,10 @@ void null_paths(nlohmann::json& j, const std::string& path) {
 }
 
 // The JSON blocks of one level, one step each.
+// The JSON blocks' lists and names; their statistics are added from the
+// registry (report/hw_stats.h) by add_stats_json.
 nlohmann::json dram_json(const hw::HwReport& r) {
-    nlohmann::json j = counts_json(r, kDramTotals);
+    nlohmann::json j = nlohmann::json::object();
     for (const auto& ch : r.channels) {
         nlohmann::json c = stats_json(ch, kChannel);
         c["commands"] = counts_json(ch.commands, kCommands);
@@ -249,39 +239,18 @@ nlohmann::json dram_json(const hw::HwReport& r) {
     return j;
 }
 
-nlohmann::json upper_json(const hw::HwReport& r) {
-    nlohmann::json j = counts_json(r, kUpperWork);
-    add_counts(j, r, kUpperStalls);
-    j["centre_fallbacks"] = r.upper_centre_fallbacks;
-    j["max_stack_depth"] = r.upper_max_stack_depth;
-    j["activity"] = r.upper_pu_activity;
-    j["finish_cycle"] = r.upper_finish_cycle;
-    return j;
-}
-
 nlohmann::json bottleneck_json(const hw::HwReport& r) {
-    nlohmann::json j = {{"phases",
-                         {{"upper_levels_cycles", r.phase_upper_cycles},
-                          {"parallel_cycles", r.phase_parallel_cycles},
-                          {"tail_cycles", r.phase_tail_cycles}}},
-                        {"limiters", nlohmann::json::array()}};
+    nlohmann::json j = {{"limiters", nlohmann::json::array()}};
     for (const auto& l : r.limiters)
         j["limiters"].push_back({{"name", l.name}, {"cycles", l.cycles}, {"share", l.share}});
     return j;
 }
 
 nlohmann::json subtree_builders_json(const hw::HwReport& r) {
-    nlohmann::json j = {{"subtrees", r.subtrees_per_builder},
-                        {"busy_cycles", r.subtree_busy_cycles},
-                        {"oversize_leaves", r.subtree_oversize_leaves},
-                        {"centre_fallbacks", r.subtree_centre_fallbacks},
-                        {"max_stack_depth", r.subtree_max_stack_depth}};
+    nlohmann::json j = nlohmann::json::object();
     for (unsigned k = 0; k < cost::kFpClasses; ++k)
         j["fp_class_activity"][cost::to_string(cost::FpClass(k))] = r.fp_class_activity[k];
-    j["buffer_port_activity"] = {{"reads", r.buffer_read_activity},
-                                 {"writes", r.buffer_write_activity},
-                                 {"busiest_port", r.busiest_buffer_port_activity},
-                                 {"paper", "within 20 % (4.6.3)"}};
+    j["buffer_port_activity"] = {{"paper", "within 20 % (4.6.3)"}};
     if (!r.subtree_units.empty()) j["units"] = units_json(r.subtree_units);
     return j;
 }
@@ -328,12 +297,12 @@ nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
     return levels_json(levels, [&levels](const hw::HwReport& r, nlohmann::json& j) {
         j["config"] = config_json(r.config);
         j["dram"] = dram_json(r);
-        j["upper"] = upper_json(r);
         j["bottleneck"] = bottleneck_json(r);
         j["subtree_builders"] = subtree_builders_json(r);
         j["cost"] = cost_json(r);
         j["not_elaborated"] = r.left_out;
         j["frames"] = frames_json(r, detailed_level(levels));
+        add_stats_json(j, r);
         if (!r.not_estimated.empty()) {
             for (const auto& p : r.not_estimated) null_paths(j, p);
             j["not_estimated"] = r.not_estimated;

@@ -242,6 +242,33 @@ TEST(HwTraffic, BusBusyIsDataBusCyclesAtTheDramsOwnClock) {
         }
 }
 
+namespace {
+// The DRAM writes of one initiator, as the channels carried them.
+struct WritesOf : mem::TransactionSink {
+    unsigned initiator = 0;
+    uint64_t writes = 0, bytes = 0;
+    void record(const mem::TransactionRecord& r) override {
+        if (r.write && r.initiator == initiator) ++writes, bytes += r.bytes;
+    }
+};
+}  // namespace
+
+TEST(HwTraffic, TreeWritesAreTheTreeWritersTransactions) {
+    // The report's tree_writes (issue 23 item 2's added statistic) against the
+    // channels' own record of the tree writer's writes, at both levels.
+    for (const auto f : {hw::Fidelity::transaction, hw::Fidelity::detailed}) {
+        const hw::HwConfig c = config(2, 2, f);
+        WritesOf w;
+        w.initiator = 1 + 2 * c.ram_pairs;  // the tree writer (builder_component.cpp's initiator_names)
+        const hw::HwReport r = hw::run_hw(cloth(), c, &w).report;
+        EXPECT_EQ(r.initiators.back().name, "tree_writer") << to_string(f);
+        EXPECT_EQ(w.bytes, r.tree_bytes) << to_string(f);  // these writes are the tree, and all of it
+        EXPECT_EQ(r.tree_writes, w.writes) << to_string(f);
+        // A write is at most one burst.
+        EXPECT_GE(r.tree_writes * c.dram.burst_words * c.dram.bytes_per_cycle, r.tree_bytes) << to_string(f);
+    }
+}
+
 TEST(HwTiming, TwoSubtreeBuildersBeatOne) {
     const auto t1 = hw::run_hw(cloth(), config(1, 2, hw::Fidelity::transaction)).report;
     const auto t2 = hw::run_hw(cloth(), config(2, 2, hw::Fidelity::transaction)).report;

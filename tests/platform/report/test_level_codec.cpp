@@ -29,6 +29,8 @@ TEST(LevelCodec, AReportAndItsTreeComeBackTheSame) {
     EXPECT_EQ(back.build.report.dram_channels_priced, cost::DramChannels::used);
     EXPECT_EQ(back.build.report.nodes, out.build.report.nodes);
     EXPECT_EQ(back.build.report.leaves, out.build.report.leaves);
+    ASSERT_GT(out.build.report.tree_writes, 0u);  // a statistic read from a unit (harness/hw_report_stats.def)
+    EXPECT_EQ(back.build.report.tree_writes, out.build.report.tree_writes);
     EXPECT_EQ(back.build.report.activity.dram.size(), out.build.report.activity.dram.size());
     EXPECT_EQ(back.build.bvh.root, out.build.bvh.root);
     ASSERT_EQ(back.build.bvh.nodes.size(), out.build.bvh.nodes.size());

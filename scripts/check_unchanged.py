@@ -119,8 +119,10 @@ def load_manifest_sizes(scenes_dir):
     return sizes
 
 
-def golden_record(bvhsim, scene, config, extra):
-    """The detailed level's statistics of one scene, flat: path -> value."""
+def golden_record(bvhsim, scene, config, extra, described=None):
+    """The detailed level's statistics of one scene, flat: path -> value.
+    `described`, a dict, receives the report's "hardware_statistics" block
+    (bvhsim's registry of its statistics: path -> unit, kind, description)."""
     with tempfile.TemporaryDirectory(prefix="golden.") as workdir:
         json_path = os.path.join(workdir, "run.json")
         tree_path = os.path.join(workdir, "tree.json")
@@ -137,6 +139,8 @@ def golden_record(bvhsim, scene, config, extra):
             report = json.load(f)
         with open(tree_path, "rb") as f:
             flat = {"tree_sha256": hashlib.sha256(f.read()).hexdigest(), "triangles": report.get("triangles")}
+    if described is not None:
+        described.update(report.get("hardware_statistics") or {})
     levels = report.get("hardware", [])
     if len(levels) != 1 or levels[0].get("fidelity") != "detailed":
         sys.exit(f"check_unchanged: {scene}: expected one detailed level in the report")
@@ -146,6 +150,18 @@ def golden_record(bvhsim, scene, config, extra):
     for key, value in integer_leaves(report.get("traversal") or {}, "", {}).items():
         flat[f"traversal.{key}"] = value
     return flat
+
+
+def difference_line(scene, key, want, got, about, file):
+    """One differing statistic, with its unit and description when bvhsim's
+    registry has them; one the file lacks but the registry describes is a new
+    statistic (the file is updated in the commit that adds it), not a moved one."""
+    line = f"{scene}: {key}: {want} -> {got}"
+    if about:
+        line += f" {about.get('unit')} ({about.get('description')})"
+        if want is None:
+            line += f"; a new statistic, not yet in {os.path.basename(file)}"
+    return line
 
 
 def golden(args):
@@ -159,7 +175,8 @@ def golden(args):
         with open(args.file) as f:
             kept = json.load(f)
         extra = kept.get("args", [])
-    got = golden_record(bvhsim, scene, args.config, extra)
+    described = {}
+    got = golden_record(bvhsim, scene, args.config, extra, described)
     if args.update:
         tmp = args.file + ".tmp"
         with open(tmp, "w") as f:
@@ -170,7 +187,7 @@ def golden(args):
         print(f"check_unchanged: {args.file}: {len(got)} statistics of {args.scene} written")
         return 0
     want = kept["statistics"]
-    differences = [f"{args.scene}: {key}: {want.get(key)} -> {got.get(key)}"
+    differences = [difference_line(args.scene, key, want.get(key), got.get(key), described.get(key), args.file)
                    for key in sorted(set(want) | set(got)) if want.get(key) != got.get(key)]
     for line in differences[: args.max_lines]:
         print(line)

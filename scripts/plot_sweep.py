@@ -63,7 +63,7 @@ def pareto_front(points):
 
 
 def config_columns(rows):
-    cols = [c for c in rows[0] if c not in NON_CONFIG and not c.startswith(("area", "energy"))]
+    cols = [c for c in rows[0] if c not in NON_CONFIG and not c.startswith(("area", "energy", "stat."))]
     return [c for c in cols if len({r[c] for r in rows}) > 1]
 
 

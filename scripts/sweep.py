@@ -504,6 +504,30 @@ def extra_figures(report):
     return out
 
 
+# Statistic columns: every counter of the report's "hardware_statistics" block
+# (bvhsim's registry of its statistics, models/harness/hw_report_stats.def), of
+# the first hardware level, named STAT_PREFIX + its JSON path; a statistic
+# added to bvhsim becomes a column without a change here.
+STAT_PREFIX = "stat."
+
+
+def statistic_figures(report):
+    out = {}
+    hw = report.get("hardware")
+    stats = report.get("hardware_statistics")
+    if not (isinstance(hw, list) and hw and isinstance(hw[0], dict) and isinstance(stats, dict)):
+        return out
+    for path, about in stats.items():
+        if not isinstance(about, dict) or about.get("kind") != "counter":
+            continue
+        node = hw[0]
+        for k in path.split("."):
+            node = node.get(k) if isinstance(node, dict) else None
+        if isinstance(node, int) and not isinstance(node, bool):  # null: not estimated
+            out[STAT_PREFIX + path] = node
+    return out
+
+
 def row_of(rec, defaults):
     """One CSV row: the point's whole configuration, its status and its figures."""
     row = {"point": rec["key"], "scene": rec["scene"], "status": rec["status"], "exit_code": rec["exit_code"],
@@ -529,6 +553,7 @@ def row_of(rec, defaults):
         if dram.get("footprint_bytes") is not None:  # null: not estimated (--fidelity estimate)
             row["footprint_mb"] = dram["footprint_bytes"] / 1e6
     row.update(extra_figures(rep))
+    row.update(statistic_figures(rep))
     return row
 
 
@@ -544,7 +569,7 @@ def write_table(path, records, keys_in_order, defaults):
     rows = [row_of(records.by_key[k], defaults) for k in order]
     extras = sorted({c for r in rows for c in r} - set(RESULT_COLUMNS) - set(defaults) -
                     {"point", "scene", "status", "exit_code", "message"})
-    extra_cfg = [c for c in extras if not (c.startswith("area") or c.startswith("energy"))]
+    extra_cfg = [c for c in extras if not c.startswith(("area", "energy", STAT_PREFIX))]
     figures = [c for c in extras if c not in extra_cfg]
     columns = (["point", "scene", "status", "exit_code", "message"] + list(defaults) + extra_cfg +
                RESULT_COLUMNS + figures)

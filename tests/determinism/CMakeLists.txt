@@ -36,6 +36,18 @@ add_test(NAME GoldenStatistics.one_cycle_more_is_seen
 set_tests_properties(GoldenStatistics.one_cycle_more_is_seen PROPERTIES TIMEOUT 120
   ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 
+# A statistic the golden file lacks is named with its unit from bvhsim's
+# registry ("hardware_statistics") as a new one: few-prims' file without dram.tree_writes.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/golden/few-prims.json _few_prims_golden)
+string(REGEX REPLACE "\n  \"dram\\.tree_writes\": [0-9]+," "" _few_prims_golden "${_few_prims_golden}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/few_prims_without_tree_writes.json "${_few_prims_golden}")
+add_test(NAME GoldenStatistics.a_new_statistic_is_named_new
+  COMMAND ${BVHSIM_PYTHON} ${_golden_check} golden $<TARGET_FILE:bvhsim> few-prims
+          ${CMAKE_CURRENT_BINARY_DIR}/few_prims_without_tree_writes.json)
+set_tests_properties(GoldenStatistics.a_new_statistic_is_named_new PROPERTIES TIMEOUT 120
+  ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE"
+  PASS_REGULAR_EXPRESSION "few-prims: dram.tree_writes: None -> [1-9][0-9]* writes [(]DRAM writes the tree writer posted.*a new statistic, not yet in few_prims_without_tree_writes.json\ncheck_unchanged: 1 of [0-9]+ golden statistics of few-prims differ")
+
 # Nothing that is not hardware moves a result: the progress display, a
 # terminal, the output options (both levels), the builder's and the traversal
 # stub's quanta (the detailed level). One ctest per case.

@@ -5,7 +5,7 @@ foreach(case grid_matches_direct_runs interrupted_sweeps_complete_without_runnin
              failed_point_gets_a_row_and_is_not_rerun bad_grids_are_refused_by_name pareto_front
              area_and_energy_become_columns_and_plots incomplete_records_are_dropped_by_name
              grid_paths_are_relative_to_the_grid_file a_killed_worker_takes_its_bvhsim_and_leaves_no_folder
-             refine_reruns_the_front_at_the_transaction_level)
+             refine_reruns_the_front_at_the_transaction_level statistics_become_columns)
   add_test(NAME scripts.sweep.${case}
     COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py -v Sweep.test_${case})
   set_tests_properties(scripts.sweep.${case} PROPERTIES TIMEOUT 300

@@ -323,6 +323,30 @@ class Sweep(unittest.TestCase):
         self.assertIn("## Pareto front, ms against mm2", p.stdout)
         self.assertIn("## Pareto front, ms against mJ", p.stdout)
 
+    def test_statistics_become_columns(self):
+        # Every counter bvhsim's report describes (its "hardware_statistics"
+        # block) is a column, with the value a direct run gives; ratios are not.
+        grid = self.grid(grid={"subtree.threads": [4]})
+        p = self.run_sweep(grid, "--workers", "1")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        rows = read_table(self.table)
+        self.assertEqual(len(rows), 1)
+        out = os.path.join(self.dir, "direct.json")
+        self.bvhsim(SCENE, "--threads", "4", "--fidelity", "transaction", "--no-traversal", "--no-sweep",
+                    "--json", out)
+        with open(out) as f:
+            report = json.load(f)
+        level, described = report["hardware"][0], report["hardware_statistics"]
+        counters = [path for path, about in described.items() if about["kind"] == "counter"]
+        self.assertIn("dram.tree_writes", counters)
+        for path in counters:
+            value = level
+            for k in path.split("."):
+                value = value[k]
+            self.assertEqual(int(rows[0]["stat." + path]), value, path)
+        self.assertGreater(int(rows[0]["stat.dram.tree_writes"]), 0)
+        self.assertEqual(sorted(c for c in rows[0] if c.startswith("stat.")), sorted("stat." + c for c in counters))
+
     def test_incomplete_records_are_dropped_by_name(self):
         # A whole JSON line that is not a whole record (no report, or an unknown
         # field) is dropped with a message, as a cut line is; its point runs again.

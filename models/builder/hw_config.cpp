@@ -1,5 +1,7 @@
 #include "builder/hw_config.h"
 
+#include "config/parameter_table.h"
+
 #include "memory/prim_record.h"
 #include "memory/tree_layout.h"
 
@@ -11,16 +13,26 @@ unsigned HwConfig::prims_per_burst() const {
     return std::max(1u, dram.burst_words * dram.bytes_per_cycle / std::max(1u, prim_record_bytes));
 }
 
+static_assert(config::parameter("upper.ram_pairs").hi == HwConfig::kMaxRamPairs &&
+                  config::parameter("upper.subtree_builders").hi == HwConfig::kMaxSubtreeBuilders,
+              "config/parameters.def's R and S bounds size the register block and unit arrays");
+static_assert(config::parameter("upper.prim_record_bytes").lo == mem::kPrimRecordSidebandBytes,
+              "upper.prim_record_bytes: config/parameters.def's lower bound is the side-band record");
+
+// The ranges are config/parameters.def's; what relates two keys is checked here.
 std::vector<std::string> HwConfig::problems(uint64_t prims) const {
     std::vector<std::string> out = subtree.problems();
     for (const auto& p : dram.problems()) out.push_back(p);
-    auto range = [&out](const char* name, unsigned v, unsigned lo, unsigned hi) {
-        if (v < lo || v > hi)
-            out.push_back(std::string(name) + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) + ", " +
-                          std::to_string(hi) + "]");
-    };
-    range("ram_pairs", ram_pairs, 1, kMaxRamPairs);
-    range("subtree_builders", subtree_builders, 1, kMaxSubtreeBuilders);
+    config::check_range(out, "upper.ram_pairs", ram_pairs);
+    config::check_range(out, "upper.subtree_builders", subtree_builders);
+    config::check_range(out, "upper.handoff_threshold", handoff_threshold);
+    config::check_range(out, "upper.prim_record_bytes", prim_record_bytes);
+    config::check_range(out, "upper.read_ahead_bursts", read_ahead_bursts);
+    config::check_range(out, "upper.write_buffer_bursts", write_buffer_bursts);
+    config::check_range(out, "upper.quantum_cycles", quantum_cycles);
+    config::check_range(out, "upper.tree_channel", tree_channel);
+    config::check_range(out, "upper.tree_writer_posted_writes", tree_writer_posted_writes);
+    config::check_range(out, "upper.stack_depth", stack_depth);
     if (handoff_threshold > subtree.capacity())
         out.push_back("handoff_threshold = " + std::to_string(handoff_threshold) +
                       ": above the subtree builders' capacity of " + std::to_string(subtree.capacity()));
@@ -32,12 +44,6 @@ std::vector<std::string> HwConfig::problems(uint64_t prims) const {
     if (tree_channel >= channels())
         out.push_back("tree_channel = " + std::to_string(tree_channel) + ": there are only " +
                       std::to_string(channels()) + " channels");
-    if (read_ahead_bursts < 1) out.push_back("read_ahead_bursts must be >= 1");
-    if (write_buffer_bursts < 1) out.push_back("write_buffer_bursts must be >= 1");
-    if (stack_depth < 1) out.push_back("stack_depth must be >= 1");
-    if (tree_writer_posted_writes < 1 || tree_writer_posted_writes > 1024)
-        out.push_back("tree_writer_posted_writes = " + std::to_string(tree_writer_posted_writes) +
-                      ": must be in [1, 1024]");
     if (prims > mem::TreeLayout::kMaxPrims)
         out.push_back(std::to_string(prims) + " primitives: the tree header's 32-bit ID offset holds at most " +
                       std::to_string(mem::TreeLayout::kMaxPrims) + " (memory/tree_layout.h)");

@@ -1,17 +1,23 @@
 #include "core/build_params.h"
 
+#include "config/parameter_table.h"
+
 #include <cmath>
 
 namespace bvh::core {
 
+// The bin arrays are sized by the bounds of config/parameters.def.
+static_assert(config::parameter("build.bins").lo == BuildParams::kMinBins &&
+                  config::parameter("build.bins").hi == BuildParams::kMaxBins,
+              "build.bins: config/parameters.def and BuildParams::kMinBins/kMaxBins disagree");
+
+// The ranges are config/parameters.def's (K_T >= 0 and K_I > 0 finite in float).
 std::vector<std::string> BuildParams::problems() const {
     std::vector<std::string> out;
-    if (bins < kMinBins || bins > kMaxBins)
-        out.push_back("bins = " + std::to_string(bins) + ": must be in [" + std::to_string(kMinBins) + ", " +
-                      std::to_string(kMaxBins) + "]");
-    if (max_leaf < 1) out.push_back("max_leaf = 0: a leaf must hold at least one primitive");
-    if (!std::isfinite(k_t) || k_t < 0.0f) out.push_back("k_t = " + std::to_string(k_t) + ": must be finite and >= 0");
-    if (!std::isfinite(k_i) || k_i <= 0.0f) out.push_back("k_i = " + std::to_string(k_i) + ": must be finite and > 0");
+    config::check_range(out, "build.bins", bins);
+    config::check_range(out, "build.max_leaf", max_leaf);
+    config::check_range(out, "build.k_t", k_t);
+    config::check_range(out, "build.k_i", k_i);
     return out;
 }
 

@@ -1,5 +1,7 @@
 #include "cost/area_model.h"
 
+#include "config/parameter_table.h"
+
 #include <stdexcept>
 
 namespace bvh::cost {
@@ -26,21 +28,18 @@ FpCores fp_cores(uint64_t add, uint64_t sub, uint64_t mul, uint64_t inv, uint64_
     return c;
 }
 
+// The configuration's own ranges (config/parameters.def), so that the cost
+// model prices what the reader and the simulation accept, and nothing else.
 std::vector<std::string> Instantiation::problems() const {
     std::vector<std::string> out;
-    auto range = [&](const char* name, unsigned v, unsigned lo, unsigned hi) {
-        if (v < lo || v > hi)
-            out.push_back(std::string(name) + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) + ", " +
-                          std::to_string(hi) + "]");
-    };
-    range("partitioning_units", partitioning_units, 1, 16);
-    range("bins", bins, 2, 64);
-    range("threads", threads, 1, 16);
-    range("buffer_capacity", buffer_capacity, 1, ~0u);
-    range("subtree_builders", subtree_builders, 1, 16);
-    range("ram_pairs", ram_pairs, 1, 16);            // HwConfig::kMaxRamPairs
-    range("stack_depth", stack_depth, 1, 1u << 24);  // run_config's bounds
-    range("upper_stack_depth", upper_stack_depth, 1, 1u << 24);
+    config::check_range(out, "subtree.partitioning_units", partitioning_units);
+    config::check_range(out, "build.bins", bins);
+    config::check_range(out, "subtree.threads", threads);
+    config::check_range(out, "subtree.buffer_capacity", buffer_capacity);
+    config::check_range(out, "upper.subtree_builders", subtree_builders);
+    config::check_range(out, "upper.ram_pairs", ram_pairs);
+    config::check_range(out, "subtree.stack_depth", stack_depth);
+    config::check_range(out, "upper.stack_depth", upper_stack_depth);
     return out;
 }
 

@@ -1,10 +1,15 @@
 #include "cost/tech_scaling.h"
 
+#include "config/parameter_table.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 namespace bvh::cost {
+
+static_assert(config::parameter("cost.tech_nm").lo == kMinNodeNm && config::parameter("cost.tech_nm").hi == kMaxNodeNm,
+              "cost.tech_nm: config/parameters.def and the scaling rule's range disagree");
 
 double supply_voltage(double nm) {
     struct Point {

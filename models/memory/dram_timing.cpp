@@ -1,5 +1,7 @@
 #include "memory/dram_timing.h"
 
+#include "config/parameter_table.h"
+
 namespace bvh::mem {
 
 const char* to_string(DramModel m) { return m == DramModel::simple ? "simple" : "ddr"; }
@@ -10,9 +12,13 @@ std::string key(const char* name, unsigned v) { return std::string("dram.ddr.") 
 
 std::vector<std::string> DramTiming::problems() const {
     std::vector<std::string> out;
-    if (bytes_per_cycle < 1) out.push_back("dram.bytes_per_cycle must be >= 1");
-    if (!(clock_period_ns > 0.0)) out.push_back("dram.clock_period_ns must be > 0");
-    if (burst_words < 1) out.push_back("dram.burst_words must be >= 1");
+    // The ranges are config/parameters.def's; what relates two keys is checked here.
+    config::check_range(out, "dram.bytes_per_cycle", bytes_per_cycle);
+    config::check_range(out, "dram.clock_period_ns", clock_period_ns);
+    config::check_range(out, "dram.latency_cycles", latency_cycles);
+    config::check_range(out, "dram.burst_words", burst_words);
+    config::check_range(out, "dram.turnaround_cycles", turnaround_cycles);
+    config::check_range(out, "dram.size_bytes", double(size_bytes));
     if (size_bytes < bytes_per_cycle) out.push_back("dram.size_bytes is smaller than one word");
     if (model != DramModel::ddr) return out;
     // Only what would make the DDR timing meaningless is refused; the rest of
@@ -22,22 +28,28 @@ std::vector<std::string> DramTiming::problems() const {
         out.push_back("dram.bytes_per_cycle = " + std::to_string(bytes_per_cycle) +
                       ": must be even for dram.model ddr (two transfers per cycle)");
     const struct {
-        const char* name;
-        unsigned v, lo, hi;
-    } ranges[] = {{"cl", d.cl, 1, 64},
-                  {"cwl", d.cwl, 1, 64},
-                  {"trcd", d.trcd, 1, 256},
-                  {"trp", d.trp, 1, 256},
-                  {"tccd", d.tccd, 1, 64},
-                  {"trefi", d.trefi, 1, 1u << 20},
-                  {"banks", d.banks, 1, 64},
-                  {"columns", d.columns, 2, 1u << 16},
-                  {"burst_length", d.burst_length, 2, 64},
-                  {"queue_depth", d.queue_depth, 1, 4096}};
-    for (const auto& r : ranges)
-        if (r.v < r.lo || r.v > r.hi)
-            out.push_back(key(r.name, r.v) + ": must be in [" + std::to_string(r.lo) + ", " + std::to_string(r.hi) +
-                          "]");
+        const char* path;
+        unsigned v;
+    } ranges[] = {{"dram.ddr.cl", d.cl},
+                  {"dram.ddr.cwl", d.cwl},
+                  {"dram.ddr.trcd", d.trcd},
+                  {"dram.ddr.trp", d.trp},
+                  {"dram.ddr.tras", d.tras},
+                  {"dram.ddr.trc", d.trc},
+                  {"dram.ddr.trrd", d.trrd},
+                  {"dram.ddr.tfaw", d.tfaw},
+                  {"dram.ddr.tccd", d.tccd},
+                  {"dram.ddr.twr", d.twr},
+                  {"dram.ddr.twtr", d.twtr},
+                  {"dram.ddr.trtp", d.trtp},
+                  {"dram.ddr.trtw", d.trtw},
+                  {"dram.ddr.trefi", d.trefi},
+                  {"dram.ddr.trfc", d.trfc},
+                  {"dram.ddr.burst_length", d.burst_length},
+                  {"dram.ddr.banks", d.banks},
+                  {"dram.ddr.columns", d.columns},
+                  {"dram.ddr.queue_depth", d.queue_depth}};
+    for (const auto& r : ranges) config::check_range(out, r.path, r.v);
     if (d.burst_length % 2)
         out.push_back(key("burst_length", d.burst_length) + ": must be even (two transfers per cycle)");
     if (d.burst_length && d.columns % d.burst_length)

@@ -1,5 +1,7 @@
 #include "subtree/subtree_config.h"
 
+#include "config/parameter_table.h"
+
 namespace bvh::hw {
 
 const char* to_string(Fidelity f) {
@@ -7,25 +9,28 @@ const char* to_string(Fidelity f) {
 }
 const char* to_string(SpawnPolicy p) { return p == SpawnPolicy::until_t ? "until_t" : "refill"; }
 
+static_assert(config::parameter("subtree.partitioning_units").hi == SubtreeConfig::kMaxUnits &&
+                  config::parameter("subtree.threads").hi == SubtreeConfig::kMaxUnits,
+              "config/parameters.def's P and T bounds size the unit arrays (SubtreeConfig::kMaxUnits)");
+
+// The ranges are config/parameters.def's; what relates two keys is checked here.
 std::vector<std::string> SubtreeConfig::problems() const {
     std::vector<std::string> out = build.problems();
-    auto range = [&out](const char* name, unsigned v, unsigned lo, unsigned hi) {
-        if (v < lo || v > hi)
-            out.push_back(std::string(name) + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) + ", " +
-                          std::to_string(hi) + "]");
-    };
-    range("partitioning_units", partitioning_units, 1, kMaxUnits);
-    range("threads", threads, 1, kMaxUnits);
+    config::check_range(out, "subtree.partitioning_units", partitioning_units);
+    config::check_range(out, "subtree.threads", threads);
+    config::check_range(out, "subtree.buffer_capacity", buffer_capacity);
+    config::check_range(out, "subtree.clock_period_ns", clock_period_ns);
+    config::check_range(out, "subtree.buffer_latency_cycles", buffer_latency_cycles);
+    config::check_range(out, "subtree.binning_latency_cycles", binning_latency_cycles);
+    config::check_range(out, "subtree.sah_eval_latency_cycles", sah_eval_latency_cycles);
+    config::check_range(out, "subtree.thread_switch_cycles", thread_switch_cycles);
+    config::check_range(out, "subtree.load_prims_per_cycle", load_prims_per_cycle);
+    config::check_range(out, "subtree.control_datapath_bits", control_datapath_bits);
+    config::check_range(out, "subtree.fifo_depth", fifo_depth);
+    config::check_range(out, "subtree.stack_depth", stack_depth);
     if (buffer_capacity < build.max_leaf)
         out.push_back("buffer_capacity = " + std::to_string(buffer_capacity) + ": must be at least max_leaf (" +
                       std::to_string(build.max_leaf) + ")");
-    if (!(clock_period_ns > 0.0)) out.push_back("clock_period_ns must be > 0");
-    if (load_prims_per_cycle < 1) out.push_back("load_prims_per_cycle must be >= 1");
-    if (control_datapath_bits > 4096)
-        out.push_back("control_datapath_bits = " + std::to_string(control_datapath_bits) +
-                      ": must be in [0, 4096] (0: a control that costs nothing)");
-    if (fifo_depth < 1) out.push_back("fifo_depth must be >= 1");
-    if (stack_depth < 1) out.push_back("stack_depth must be >= 1");
     return out;
 }
 

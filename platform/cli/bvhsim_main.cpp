@@ -36,6 +36,10 @@ int main(int argc, char** argv) {
         std::cout << config::to_json(o.cfg).dump(2) << '\n';
         return 0;
     }
+    if (o.print_parameters) {
+        std::cout << config::parameters_json(o.cfg).dump(2) << '\n';
+        return 0;
+    }
     try {
         return run(o);
     } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 
 #include "cli/failure.h"
 #include "cli/version.h"
+#include "config/parameter_table.h"
 #include "trace/vcd_writer.h"
 
 #include <cmath>
@@ -91,6 +92,18 @@ void add_traversal_options(CLI::App& app, Options& o) {
     tr->add_flag("--all-frames", o.all_frames, "every frame of the animation's clip at --fps (floor(end * fps) + 1)");
 }
 
+// Each option that sets a configuration key ends its help with the key's range,
+// from its row of config/parameters.def, the bounds the reader and the models
+// check (a key's option missing from the command line is a programming error).
+void describe_ranges(CLI::App& app) {
+    for (const config::Parameter& p : config::kParameters) {
+        if (!p.option) continue;
+        CLI::Option* opt = app.get_option_no_throw(p.option);
+        if (!opt) throw std::logic_error("config/parameters.def: " + std::string(p.path) + ": no option " + p.option);
+        if (p.ranged()) opt->description(opt->get_description() + " " + config::range_text(p));
+    }
+}
+
 }  // namespace
 
 // --config is read before the other options, which then override it.
@@ -118,12 +131,14 @@ void add_options(CLI::App& app, Options& o) {
     app.add_flag("--list-scenes", o.list_scenes, "list the built-in scenes and exit");
     app.add_option("--config", o.config_path, "read the configuration from this JSON file (options below override it)");
     app.add_flag("--print-config", o.print_config, "print the effective configuration as JSON and exit");
+    app.add_flag("--print-parameters", o.print_parameters,
+                 "print every configuration key's value, range, kind and source as JSON and exit");
     app.add_option("--builder", o.builder, "which builder builds the tree")
         ->check(CLI::IsMember({"reference", "sweep", "subtree", "hw"}))
         ->capture_default_str();
     auto* hwopt = app.add_option_group("hardware model", "with --builder subtree or hw");
-    hwopt->add_option("--pu", o.hw.partitioning_units, "partitioning units P (1-16)")->capture_default_str();
-    hwopt->add_option("--threads", o.hw.threads, "threads T (1-16)")->capture_default_str();
+    hwopt->add_option("--pu", o.hw.partitioning_units, "partitioning units P")->capture_default_str();
+    hwopt->add_option("--threads", o.hw.threads, "threads T")->capture_default_str();
     hwopt->add_option("--buffer-capacity", o.hw.buffer_capacity, "primitives per buffer")->capture_default_str();
     hwopt->add_option("--clock-ns", o.hw.clock_period_ns, "clock period in ns")->capture_default_str();
     // The README's option table says the same, word for word (cli.help_fidelity_is_readme's).
@@ -135,8 +150,8 @@ void add_options(CLI::App& app, Options& o) {
                      "estimate+detailed = the estimate and its error against the detailed level")
         ->check(CLI::IsMember({"detailed", "transaction", "both", "estimate", "estimate+detailed"}))
         ->capture_default_str();
-    hwopt->add_option("--pairs", o.whole.ram_pairs, "RAM pairs R (1-16), with --builder hw")->capture_default_str();
-    hwopt->add_option("--builders", o.whole.subtree_builders, "subtree builders S (1-16), with --builder hw")
+    hwopt->add_option("--pairs", o.whole.ram_pairs, "RAM pairs R, with --builder hw")->capture_default_str();
+    hwopt->add_option("--builders", o.whole.subtree_builders, "subtree builders S, with --builder hw")
         ->capture_default_str();
     hwopt
         ->add_option("--handoff", o.whole.handoff_threshold,
@@ -158,9 +173,8 @@ void add_options(CLI::App& app, Options& o) {
         ->capture_default_str();
     app.add_option("--max-triangles", o.cfg.max_triangles,
                    "refuse a glTF file that expands to more triangles (mesh instances counted)")
-        ->capture_default_str()
-        ->check(CLI::Range(uint64_t(1), uint64_t(2147483647)));
-    app.add_option("--bins", o.hw.build.bins, "bins per axis (2-64)")->capture_default_str();
+        ->capture_default_str();
+    app.add_option("--bins", o.hw.build.bins, "bins per axis")->capture_default_str();
     app.add_option("--max-leaf", o.hw.build.max_leaf, "most primitives in a leaf")->capture_default_str();
     app.add_option("--kt", o.hw.build.k_t, "SAH traversal cost K_T")->capture_default_str();
     app.add_option("--ki", o.hw.build.k_i, "SAH intersection cost K_I")->capture_default_str();
@@ -177,6 +191,7 @@ void add_options(CLI::App& app, Options& o) {
                    "DRAM channel's data-bus busy (--builder hw)");
     app.add_option("--vcd-window", o.vcd_window,
                    "the waveform's window FROM:TO in builder cycles, at most 1048576 cycles long (default 0:100000)");
+    describe_ranges(app);
 }
 
 // After parsing: options the run would ignore (exit 1), then values out of range (exit 2).

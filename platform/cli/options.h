@@ -22,6 +22,7 @@ struct Options {
     vp::TraversalConfig& traversal = cfg.traversal;
     std::string scene = "default";
     bool no_sweep = false, list_scenes = false, no_traversal = false, print_config = false;
+    bool print_parameters = false;  // --print-parameters: config::parameters_json
     unsigned frames = 1;
     std::string animation;  // --animation NAME|INDEX
     double fps = 30.0;

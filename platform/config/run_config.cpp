@@ -262,6 +262,25 @@ json group_json(const RunConfig& c, const std::string& group, const std::vector<
     return out;
 }
 
+json parameters_json(const RunConfig& c) {
+    json out = json::array();
+    for (const Parameter& p : kParameters) {
+        const std::string key(p.path);
+        json range = nullptr;
+        if (p.ranged())
+            range = p.type == Type::real || p.type == Type::single ? json{p.lo, p.hi}
+                                                                   : json{uint64_t(p.lo), uint64_t(p.hi)};
+        out.push_back({{"key", key},
+                       {"value", fields().at(key).get(c)},
+                       {"option", p.option ? json(p.option) : json(nullptr)},
+                       {"range", range},
+                       {"range_reason", p.why},
+                       {"kind", to_string(p.kind)},
+                       {"source", p.source}});
+    }
+    return out;
+}
+
 RunConfig from_json(const json& j, RunConfig base) {
     read(j, "", base);
     base.traversal.height = base.traversal.width;  // traversal.camera_rays: a square camera

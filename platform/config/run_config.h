@@ -53,5 +53,10 @@ nlohmann::json group_json(const RunConfig& c, const std::string& group, const st
 RunConfig from_json(const nlohmann::json& j, RunConfig base = {});
 // Reads a file; errors name the file as well.
 RunConfig load(const std::string& path, RunConfig base = {});
+// Every key of config/parameters.def in its order, as an array of objects:
+// key, value (c's, as to_json gives it), option (or null), range ([lo, hi], or
+// null for a choice or a flag), range_reason, kind, source. What
+// bvhsim --print-parameters prints and scripts/calibrate.py reads.
+nlohmann::json parameters_json(const RunConfig& c);
 
 }  // namespace bvh::config

@@ -11,8 +11,9 @@ faster level), prints in markdown:
     with the signed error and the units;
   - every parameter of the configuration that can change the build, each
     with its kind (stated by the paper, from a standard, fitted, our
-    assumption, or a simulation knob) and source (`--parameters` prints
-    that table alone, running nothing);
+    assumption, or a simulation knob) and source, as the program describes
+    them (bvhsim --print-parameters, from models/config/parameters.def;
+    `--parameters` prints that table alone, running no simulation);
   - a sensitivity table: each parameter at half and one and a half times its
     value (other values for enumerations and tied DDR3 timings), and the
     change in ms on the cloth (--sensitivity-scenes Cloth,Dragon adds the Dragon);
@@ -54,69 +55,37 @@ MIB = 1024 * 1024
 STANDIN = bvhsim_common.standin_map()
 FIT_SCENES = ["Dragon", "Cloth"]  # the issue's fit set; the others are held out
 
-# Every parameter of the configuration that can change the build (bvhsim
-# --print-config; the test scripts.calibrate.parameters_are_every_key holds
-# this list and EXCLUDED to its keys): (key, kind, source). Kinds:
+# Every parameter of the configuration that can change the build, each with
+# its kind and source: read from the program (bvhsim --print-parameters, made
+# from models/config/parameters.def, the one place they are described), in its
+# order, less EXCLUDED. Kinds (config/parameter_table.h):
 #   paper       stated by the paper (section given)
 #   standard    from a named standard or data sheet (JESD79-3F DDR3-1066F at tCK 2 ns)
 #   fitted      fitted by --fit on the Dragon and the cloth
 #   assumption  ours: the paper gives no value; the reason is next to the default
 #   simulation  a simulation-accuracy knob, not hardware
-# The kinds are those of the comments next to each default (the file is named).
-PARAMETERS = [
-    ("build.bins", "paper", "§4: 16 bins per axis (core/build_params.h)"),
-    ("build.max_leaf", "paper", "§4: at most 4 primitives per leaf (core/build_params.h)"),
-    ("build.k_t", "assumption", "§2 names K_T, gives no value: 1 as Embree (core/build_params.h); scales costs only"),
-    ("build.k_i", "assumption", "§2 names K_I, gives no value: 1 as Embree (core/build_params.h); scales costs only"),
-    ("subtree.partitioning_units", "paper", "§4: P = 4"),
-    ("subtree.threads", "paper", "§4: T = 8 (16 SAH calculators)"),
-    ("subtree.buffer_capacity", "paper", "§4: 2048 primitives per buffer"),
-    ("subtree.clock_period_ns", "paper", "§4: 500 MHz"),
-    ("subtree.buffer_latency_cycles", "paper", "§4: Block RAM, one cycle latency, one word per cycle"),
-    ("subtree.binning_latency_cycles", "assumption",
-     "§3.2.3 gives only binning + SAH about 40 cycles in all; the split 1 + 8 + 16 + 16 is ours (subtree_config.h)"),
-    ("subtree.sah_eval_latency_cycles", "assumption", "as above: 16 so that the sum is 41 (subtree_config.h)"),
-    ("subtree.thread_switch_cycles", "assumption", "a register-file read: 1 cycle (subtree_config.h)"),
-    ("subtree.load_prims_per_cycle", "assumption",
-     "one per buffer pair, each buffer one write port (subtree_config.h)"),
-    ("subtree.control_datapath_bits", "fitted", "Dragon and cloth (--fit); the paper gives no control timing"),
-    ("subtree.spawn_policy", "paper", "§3.2.3: new threads \"until a predetermined number of threads is reached\""),
-    ("subtree.fifo_depth", "assumption", "the paper gives no FIFO depth; 64 tokens (subtree_config.h)"),
-    ("subtree.stack_depth", "assumption",
-     "no depth in the paper: Table 3's 10 KB per thread per unit / 707-bit elements = 462 (subtree_config.h)"),
-    ("upper.ram_pairs", "paper", "§4: R = 2 (four DDR ports)"),
-    ("upper.subtree_builders", "paper", "§4: S = 2"),
-    ("upper.handoff_threshold", "assumption",
-     "§3 hands off 'a node smaller than a predetermined size (typically, several thousand primitives)'; "
-     "the size, 0 = a subtree builder's capacity (8192), is ours"),
-    ("upper.prim_record_bytes", "paper",
-     "§4.2: the Dragon's footprint, 2x the scene = about 40 MB, is 24 bytes per primitive (memory/prim_record.h)"),
-    ("upper.read_ahead_bursts", "fitted", "Dragon and cloth (--fit); the paper: reads 'in bursts' (hw_config.h)"),
-    ("upper.write_buffer_bursts", "assumption", "§3.2.4 'buffers writes into bursts', no size: 4 (hw_config.h)"),
-    ("upper.quantum_cycles", "simulation",
-     "the TLM quantum of the transaction level, not hardware: 16 keeps it within 2 % of detailed (hw_config.h)"),
-    ("upper.tree_channel", "assumption", "the paper does not say where the tree goes: channel B of pair 0 (hw_config.h)"),
-    ("upper.tree_writer_posted_writes", "assumption",
-     "a DRAM controller port's queue: 8; §3.2.1 says only 'written out to RAM' (hw_config.h)"),
-    ("upper.pair_split", "assumption",
-     "the paper does not say how the scene lies over the pairs: interleaved bursts (memory/scene_placement.h)"),
-    ("upper.stack_depth", "assumption", "the paper gives the upper builder no registers: a thread's 462 (hw_config.h)"),
-    ("dram.model", "assumption",
-     "the paper used 'a generic DDR model from DRC'; ours is a DDR3 controller model (memory/ddr_controller.h)"),
-    ("dram.bytes_per_cycle", "paper", "§4: one 192-bit word per cycle"),
-    ("dram.clock_period_ns", "paper", "§4: the DRAM at 500 MHz"),
-    ("dram.burst_words", "assumption", "16 words, four DDR3 bursts of one open row (memory/dram_timing.h)"),
-    ("dram.size_bytes", "assumption", "no size in the paper: six x16 devices of 2 Gb (memory/dram_timing.h)"),
-    ("dram.latency_cycles", "assumption", "simple model only: 40 ns, about a row miss (memory/dram_timing.h)"),
-    ("dram.turnaround_cycles", "assumption", "simple model only: 4, tWTR-like (memory/dram_timing.h)"),
-] + [(f"dram.ddr.{k}", "standard", f"JESD79-3F DDR3-1066F at tCK 2 ns: {why} (memory/dram_timing.h)") for k, why in (
-    ("cl", "tAA 13.125 ns"), ("cwl", "CWL 6"), ("trcd", "13.125 ns"), ("trp", "13.125 ns"), ("tras", "37.5 ns"),
-    ("trc", "50.625 ns"), ("trrd", "10 ns, 2 KB page"), ("tfaw", "50 ns, 2 KB page"), ("tccd", "4 nCK"),
-    ("twr", "15 ns"), ("twtr", "7.5 ns"), ("trtp", "7.5 ns"), ("trtw", "RL + tCCD + 2 - WL"),
-    ("trefi", "7.8 us"), ("trfc", "160 ns of a 2 Gb device"), ("burst_length", "BL8"), ("banks", "8 banks"),
-    ("columns", "A0-A9 of a 2 Gb x16 device"))] + [
-    ("dram.ddr.queue_depth", "assumption", "requests per initiator in the controller: 8 (memory/dram_timing.h)"),
-]
+#   knob        a choice of the run (what runs, what is written): all EXCLUDED
+# The test scripts.calibrate_lists_every_parameter_with_its_kind holds the
+# kinds to the comments next to each default.
+
+
+def parameters(build):
+    """[(key, kind, source)] of every parameter that can change the build, as
+    the program describes them (bvhsim --print-parameters)."""
+    exe = os.path.join(build, "platform", "bvhsim")
+    try:
+        r = subprocess.run([exe, "--print-parameters"], capture_output=True, text=True, timeout=60)
+    except OSError as e:
+        sys.exit(f"calibrate: {exe}: cannot run ({e.strerror}); build it first or give --build DIR")
+    if r.returncode != 0:
+        sys.exit(f"calibrate: {exe} --print-parameters failed ({r.returncode}): {r.stderr.strip()}")
+    rows = json.loads(r.stdout)
+    knobs = [p["key"] for p in rows if p["kind"] == "knob" and p["key"] not in EXCLUDED]
+    if knobs:
+        sys.exit(f"calibrate: {', '.join(knobs)}: of kind knob but not in EXCLUDED (say why it is not swept)")
+    return [(p["key"], p["kind"], p["source"]) for p in rows if p["key"] not in EXCLUDED]
+
+
 # The configuration's keys that do not change the build, and why.
 EXCLUDED = {
     "builder": "which builder runs (calibration runs the whole hardware model)",
@@ -251,8 +220,9 @@ def main():
                     help="print the parameter table (key, value, kind, source, sensitivity values) and exit")
     a = ap.parse_args()
     std = json.load(open(os.path.join(ROOT, "platform", "configs", "standard.json")))
+    params = parameters(a.build)
     if a.parameters:
-        print("\n".join(parameter_table(std, with_variants=True)))
+        print("\n".join(parameter_table(params, std, with_variants=True)))
         return
     sens_scenes = [x.strip() for x in a.sensitivity_scenes.split(",") if x.strip()]
     for x in sens_scenes:
@@ -274,7 +244,7 @@ def main():
         fig3[k] = run.submit("cloth", c)
     sens = {}
     if not a.no_sensitivity:
-        for key, _, _ in PARAMETERS:
+        for key, _, _ in params:
             for nv in variants(key, get(std, key)):
                 c = copy.deepcopy(std)
                 put(c, key, nv)
@@ -323,14 +293,14 @@ def main():
     for k, ms in f3.items():
         sp = f3[1] / ms
         out.append(f"| {k} | {ms:.3f} | {sp:.2f}x | {k}x | {err(sp, k):+.1f} % |")
-    out += ["", "## Parameters", ""] + parameter_table(std)
+    out += ["", "## Parameters", ""] + parameter_table(params, std)
     if sens:
         out += ["", "## Sensitivity: each parameter at other values (change in ms against the standard run)", "",
                 "Numbers at half and one and a half times the default; enumerations and values the DDR3 rules "
                 "tie to others at the values given (`VARIANTS` in scripts/calibrate.py).", "",
                 "| key | standard | " + " | ".join(f"{s}: value, change in ms" for s in sens_scenes) + " |",
                 "|---|---:|" + "---|" * len(sens_scenes)]
-        for key, _, _ in PARAMETERS:
+        for key, _, _ in params:
             cells = []
             for s in sens_scenes:
                 parts = []
@@ -371,11 +341,11 @@ def main():
     plot(os.path.join(a.out, "calibration.png"), rows, f3)
 
 
-def parameter_table(std, with_variants=False):
+def parameter_table(params, std, with_variants=False):
     """The parameters in markdown: key, standard value, kind, source (and the sensitivity values)."""
     head = "| key | value | kind | source |" + (" sensitivity values |" if with_variants else "")
     rows = [head, "|---|---:|---|---|" + ("---|" if with_variants else "")]
-    for key, kind, src in PARAMETERS:
+    for key, kind, src in params:
         extra = (" " + ", ".join(str(v) for v in variants(key, get(std, key))) + " |") if with_variants else ""
         rows.append(f"| `{key}` | {get(std, key)} | {kind} | {src} |" + extra)
     return rows

@@ -13,7 +13,8 @@ foreach(case grid_matches_direct_runs interrupted_sweeps_complete_without_runnin
 endforeach()
 
 # The other scripts against the real bvhsim (issue 21, items 6, 7, 21, 22).
-foreach(case calibrate_lists_every_parameter_with_its_kind calibrate_sensitivity_values_are_valid_configurations
+foreach(case calibrate_lists_every_parameter_with_its_kind calibrate_table_is_the_programs
+             calibrate_sensitivity_values_are_valid_configurations
              bench_dram_finds_scenes_by_name scene_names_are_found_one_way cost_tables_shows_progress_on_stderr
              calibrate_shows_progress_on_stderr paper_figures_are_read_from_the_shared_file
              bandwidth_plot_leaves_out_an_initiator_and_crops_to_the_builds bandwidth_plot_power_panel

@@ -64,34 +64,57 @@ class Scripts(unittest.TestCase):
 
     def test_calibrate_lists_every_parameter_with_its_kind(self):
         keys = self.print_config()
-        listed = [k for k, _, _ in calibrate.PARAMETERS]
+        params = calibrate.parameters(BUILD)
+        listed = [k for k, _, _ in params]
         self.assertEqual(len(listed), len(set(listed)), "a parameter listed twice")
         self.assertFalse(set(listed) & set(calibrate.EXCLUDED))
         # Every key of the configuration is a parameter or excluded with a reason, and no other.
         self.assertEqual(set(listed) | set(calibrate.EXCLUDED), set(keys))
         kinds = {"paper", "standard", "fitted", "assumption", "simulation"}
-        for key, kind, source in calibrate.PARAMETERS:
+        for key, kind, source in params:
             self.assertIn(kind, kinds, key)
             self.assertTrue(source, key)
         # The kind is the one the comment next to the default gives.
-        for key, kind, _ in calibrate.PARAMETERS:
+        for key, kind, _ in params:
             said = self.comment_kind(key)
             if said:
                 self.assertEqual(kind, said, f"{key}: its default's comment says {said}")
-        self.assertEqual(set(calibrate.FITTED), {k for k, kind, _ in calibrate.PARAMETERS if kind == "fitted"})
+        self.assertEqual(set(calibrate.FITTED), {k for k, kind, _ in params if kind == "fitted"})
         # --parameters prints a row for each, with bvhsim's own default.
-        p = self.run_script("calibrate.py", "--parameters")
+        p = self.run_script("calibrate.py", "--parameters", "--build", BUILD)
         self.assertEqual(p.returncode, 0, p.stderr)
         rows = {m.group(1): m.group(2) for m in re.finditer(r"^\| `([^`]+)` \| ([^|]+) \|", p.stdout, re.M)}
         self.assertEqual(set(rows), set(listed))
         for k in listed:
             self.assertEqual(rows[k].strip(), str(keys[k]), k)
 
+    def test_calibrate_table_is_the_programs(self):
+        # Issue 23 item 2: calibrate.py's kinds and sources are the program's
+        # (bvhsim --print-parameters), row for row, in its order; the printed
+        # table quotes them as they are.
+        rows = json.loads(self.bvhsim("--print-parameters").stdout)
+        self.assertEqual([r["key"] for r in rows], list(dict.fromkeys(r["key"] for r in rows)), "a key twice")
+        self.assertEqual({r["key"] for r in rows}, set(self.print_config()))
+        ours = [(r["key"], r["kind"], r["source"]) for r in rows if r["key"] not in calibrate.EXCLUDED]
+        self.assertEqual(calibrate.parameters(BUILD), ours)
+        p = self.run_script("calibrate.py", "--parameters", "--build", BUILD)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        printed = re.findall(r"^\| `([^`]+)` \| [^|]+ \| ([^|]+) \| (.+?) \| [^|]* \|$", p.stdout, re.M)
+        self.assertEqual([(k, kind.strip(), src.strip()) for k, kind, src in printed], ours)
+        # Every excluded key says why; a knob (a choice of the run) is never swept.
+        self.assertTrue(all(calibrate.EXCLUDED.values()))
+        self.assertFalse([r["key"] for r in rows if r["kind"] == "knob" and r["key"] not in calibrate.EXCLUDED])
+        # Without the program, calibrate.py says so and stops (no table of its own to fall back on).
+        p = self.run_script("calibrate.py", "--parameters", "--build", os.path.join(self.dir, "nothing"))
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("cannot run", p.stderr)
+        self.assertEqual(p.stdout, "")
+
     def test_calibrate_sensitivity_values_are_valid_configurations(self):
         # A sensitivity row for every parameter: each value is one bvhsim accepts
         # for that key (and takes as given), and not the default.
         keys = self.print_config()
-        for key, _, _ in calibrate.PARAMETERS:
+        for key, _, _ in calibrate.parameters(BUILD):
             values = calibrate.variants(key, keys[key])
             self.assertTrue(values, key)
             for v in values:

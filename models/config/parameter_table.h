@@ -41,6 +41,16 @@ constexpr const char* to_string(Kind k) {
 // How a value is held: whole numbers, a double, a float (its range checked in
 // float), or text (a choice, a flag, the seed: no numeric range).
 enum class Type { whole, whole64, real, single, text };
+constexpr const char* to_string(Type t) {
+    switch (t) {
+        case Type::whole: return "whole";
+        case Type::whole64: return "whole64";
+        case Type::real: return "real";
+        case Type::single: return "single";
+        case Type::text: return "text";
+    }
+    return "?";
+}
 
 struct Parameter {
     std::string_view path;  // "dram.ddr.cl"

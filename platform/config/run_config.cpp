@@ -273,6 +273,7 @@ json parameters_json(const RunConfig& c) {
         out.push_back({{"key", key},
                        {"value", fields().at(key).get(c)},
                        {"option", p.option ? json(p.option) : json(nullptr)},
+                       {"type", to_string(p.type)},
                        {"range", range},
                        {"range_reason", p.why},
                        {"kind", to_string(p.kind)},

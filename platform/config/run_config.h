@@ -54,7 +54,8 @@ RunConfig from_json(const nlohmann::json& j, RunConfig base = {});
 // Reads a file; errors name the file as well.
 RunConfig load(const std::string& path, RunConfig base = {});
 // Every key of config/parameters.def in its order, as an array of objects:
-// key, value (c's, as to_json gives it), option (or null), range ([lo, hi], or
+// key, value (c's, as to_json gives it), option (or null), type (whole: 32
+// bits, whole64, real, single: a float, text), range ([lo, hi], or
 // null for a choice or a flag), range_reason, kind, source. What
 // bvhsim --print-parameters prints and scripts/calibrate.py reads.
 nlohmann::json parameters_json(const RunConfig& c);

@@ -10,7 +10,7 @@ bvhsim_add_test(test_trace SYSTEMC
   SOURCES trace/test_trace.cpp
   LIBS bvh_platform bvh_models bvh_scenes)
 bvhsim_add_test(test_config SYSTEMC
-  SOURCES config/test_config.cpp
+  SOURCES config/test_config.cpp config/test_parameter_table.cpp
   LIBS bvh_platform)
 target_compile_definitions(test_config PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The ray queries the traversal's walks share (traversal/): header-only, no SystemC.
@@ -334,6 +334,11 @@ set_tests_properties(cli.trace_dram_simulator_formats cli.trace_dram_simulator_f
 add_test(NAME cli.tech_nm_and_power_per_window
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_tech_power.py $<TARGET_FILE:bvhsim> ${out}/tech_power)
 set_tests_properties(cli.tech_nm_and_power_per_window PROPERTIES TIMEOUT 300 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
+# Issue 23 item 2: the option and --config refuse a value just outside each
+# bound of models/config/parameters.def with one message, and take the bound.
+add_test(NAME cli.parameter_bounds_are_the_tables
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_parameter_bounds.py $<TARGET_FILE:bvhsim> ${out}/bounds)
+set_tests_properties(cli.parameter_bounds_are_the_tables PROPERTIES TIMEOUT 120 ENVIRONMENT "SC_COPYRIGHT_MESSAGE=DISABLE")
 file(WRITE ${out}/tech_7nm.json "{\"cost\": {\"tech_nm\": 7}}")
 bvhsim_cli_test(tech_nm_out_of_range RC 2 REGEX "cost.tech_nm = 7: must be in \\[22, 90\\]"
   ARGS --config ${out}/tech_7nm.json --print-config)

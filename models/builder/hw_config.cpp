@@ -19,20 +19,12 @@ static_assert(config::parameter("upper.ram_pairs").hi == HwConfig::kMaxRamPairs 
 static_assert(config::parameter("upper.prim_record_bytes").lo == mem::kPrimRecordSidebandBytes,
               "upper.prim_record_bytes: config/parameters.def's lower bound is the side-band record");
 
-// The ranges are config/parameters.def's; what relates two keys is checked here.
+// Every UPPER key's range, from config/parameters.def; what relates two keys is checked here.
 std::vector<std::string> HwConfig::problems(uint64_t prims) const {
     std::vector<std::string> out = subtree.problems();
     for (const auto& p : dram.problems()) out.push_back(p);
-    config::check_range(out, "upper.ram_pairs", ram_pairs);
-    config::check_range(out, "upper.subtree_builders", subtree_builders);
-    config::check_range(out, "upper.handoff_threshold", handoff_threshold);
-    config::check_range(out, "upper.prim_record_bytes", prim_record_bytes);
-    config::check_range(out, "upper.read_ahead_bursts", read_ahead_bursts);
-    config::check_range(out, "upper.write_buffer_bursts", write_buffer_bursts);
-    config::check_range(out, "upper.quantum_cycles", quantum_cycles);
-    config::check_range(out, "upper.tree_channel", tree_channel);
-    config::check_range(out, "upper.tree_writer_posted_writes", tree_writer_posted_writes);
-    config::check_range(out, "upper.stack_depth", stack_depth);
+#define BVH_PARAM_UPPER(path, option, type, member, ...) BVH_CHECK_RANGE_##type(out, path, member)
+#include "config/parameters.def"
     if (handoff_threshold > subtree.capacity())
         out.push_back("handoff_threshold = " + std::to_string(handoff_threshold) +
                       ": above the subtree builders' capacity of " + std::to_string(subtree.capacity()));

@@ -109,6 +109,12 @@ using namespace bounds;
 inline constexpr Parameter kTable[] = {
 #define BVH_PARAM(path, option, type, member, lo, hi, kind, source, why) \
     {path, option, BVH_PARAM_TYPE_##type, double(lo), double(hi), Kind::kind, source, why},
+#define BVH_PARAM_BUILD BVH_PARAM
+#define BVH_PARAM_SUBTREE BVH_PARAM
+#define BVH_PARAM_UPPER BVH_PARAM
+#define BVH_PARAM_DRAM BVH_PARAM
+#define BVH_PARAM_DDR BVH_PARAM
+#define BVH_PARAM_RUN BVH_PARAM
 #define BVH_PARAM_TYPE_U Type::whole
 #define BVH_PARAM_TYPE_U64 Type::whole64
 #define BVH_PARAM_TYPE_D Type::real
@@ -168,3 +174,15 @@ void check_range(List& out, std::string_view path, double value) {
 }
 
 }  // namespace bvh::config
+
+// A model's problems() checks every key it owns: it defines its owner's
+// BVH_PARAM_<OWNER> as BVH_CHECK_RANGE(its list, what holds the member) and
+// includes config/parameters.def, so a key added there is checked with no
+// other line. A text key (a choice) has no range.
+#define BVH_CHECK_RANGE_U(out, path, value) ::bvh::config::check_range(out, path, double(value));
+#define BVH_CHECK_RANGE_U64 BVH_CHECK_RANGE_U
+#define BVH_CHECK_RANGE_D BVH_CHECK_RANGE_U
+#define BVH_CHECK_RANGE_F BVH_CHECK_RANGE_U
+#define BVH_CHECK_RANGE_X(out, path, value)
+
+namespace bvh::config {}  // namespace bvh::config

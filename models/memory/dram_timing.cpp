@@ -12,13 +12,9 @@ std::string key(const char* name, unsigned v) { return std::string("dram.ddr.") 
 
 std::vector<std::string> DramTiming::problems() const {
     std::vector<std::string> out;
-    // The ranges are config/parameters.def's; what relates two keys is checked here.
-    config::check_range(out, "dram.bytes_per_cycle", bytes_per_cycle);
-    config::check_range(out, "dram.clock_period_ns", clock_period_ns);
-    config::check_range(out, "dram.latency_cycles", latency_cycles);
-    config::check_range(out, "dram.burst_words", burst_words);
-    config::check_range(out, "dram.turnaround_cycles", turnaround_cycles);
-    config::check_range(out, "dram.size_bytes", double(size_bytes));
+    // Every DRAM key's range, from config/parameters.def; what relates two keys is checked here.
+#define BVH_PARAM_DRAM(path, option, type, member, ...) BVH_CHECK_RANGE_##type(out, path, member)
+#include "config/parameters.def"
     if (size_bytes < bytes_per_cycle) out.push_back("dram.size_bytes is smaller than one word");
     if (model != DramModel::ddr) return out;
     // Only what would make the DDR timing meaningless is refused; the rest of
@@ -27,29 +23,9 @@ std::vector<std::string> DramTiming::problems() const {
     if (bytes_per_cycle % 2)
         out.push_back("dram.bytes_per_cycle = " + std::to_string(bytes_per_cycle) +
                       ": must be even for dram.model ddr (two transfers per cycle)");
-    const struct {
-        const char* path;
-        unsigned v;
-    } ranges[] = {{"dram.ddr.cl", d.cl},
-                  {"dram.ddr.cwl", d.cwl},
-                  {"dram.ddr.trcd", d.trcd},
-                  {"dram.ddr.trp", d.trp},
-                  {"dram.ddr.tras", d.tras},
-                  {"dram.ddr.trc", d.trc},
-                  {"dram.ddr.trrd", d.trrd},
-                  {"dram.ddr.tfaw", d.tfaw},
-                  {"dram.ddr.tccd", d.tccd},
-                  {"dram.ddr.twr", d.twr},
-                  {"dram.ddr.twtr", d.twtr},
-                  {"dram.ddr.trtp", d.trtp},
-                  {"dram.ddr.trtw", d.trtw},
-                  {"dram.ddr.trefi", d.trefi},
-                  {"dram.ddr.trfc", d.trfc},
-                  {"dram.ddr.burst_length", d.burst_length},
-                  {"dram.ddr.banks", d.banks},
-                  {"dram.ddr.columns", d.columns},
-                  {"dram.ddr.queue_depth", d.queue_depth}};
-    for (const auto& r : ranges) config::check_range(out, r.path, r.v);
+        // Every DDR key's range (config/parameters.def).
+#define BVH_PARAM_DDR(path, option, type, member, ...) BVH_CHECK_RANGE_##type(out, path, d.member)
+#include "config/parameters.def"
     if (d.burst_length % 2)
         out.push_back(key("burst_length", d.burst_length) + ": must be even (two transfers per cycle)");
     if (d.burst_length && d.columns % d.burst_length)

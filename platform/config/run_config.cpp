@@ -136,7 +136,12 @@ const std::map<std::string, std::pair<Get, Set>>& text_fields() {
 
 // The numeric keys: made from config/parameters.def, so that a new one is one
 // line there (and its member with the default and its reason).
-#define BVH_PARAM(path, option, type, member, lo, hi, kind, source, why) BVH_FIELD_##type(path, member)
+#define BVH_PARAM_BUILD(path, option, type, member, ...) BVH_FIELD_##type(path, hw.subtree.build.member)
+#define BVH_PARAM_SUBTREE(path, option, type, member, ...) BVH_FIELD_##type(path, hw.subtree.member)
+#define BVH_PARAM_UPPER(path, option, type, member, ...) BVH_FIELD_##type(path, hw.member)
+#define BVH_PARAM_DRAM(path, option, type, member, ...) BVH_FIELD_##type(path, hw.dram.member)
+#define BVH_PARAM_DDR(path, option, type, member, ...) BVH_FIELD_##type(path, hw.dram.ddr.member)
+#define BVH_PARAM_RUN(path, option, type, member, ...) BVH_FIELD_##type(path, member)
 #define BVH_FIELD(path, member, read)                                      \
     {path,                                                                 \
      {&parameter(path), [](const RunConfig& c) { return json(c.member); }, \
@@ -162,7 +167,6 @@ const std::map<std::string, Field>& fields() {
     return f;
 }
 
-#undef BVH_PARAM
 #undef BVH_FIELD
 #undef BVH_FIELD_U
 #undef BVH_FIELD_U64

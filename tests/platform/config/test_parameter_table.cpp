@@ -22,20 +22,24 @@ namespace {
 // Each numeric key's member, from the same .def the reader is made from.
 struct Member {
     std::string_view path;
-    const char* member;  // as written in the .def: "hw.dram.ddr.cl"
+    bool model;  // held by a model's struct (BUILD, SUBTREE, UPPER, DRAM, DDR), not by RUN
     void (*set)(config::RunConfig&, double);
 };
-#define BVH_PARAM(path, option, type, member, lo, hi, kind, source, why) BVH_MEMBER_##type(path, member)
-#define BVH_MEMBER(path, member, T) {path, #member, [](config::RunConfig& c, double v) { c.member = T(v); }},
-#define BVH_MEMBER_U(path, member) BVH_MEMBER(path, member, unsigned)
-#define BVH_MEMBER_U64(path, member) BVH_MEMBER(path, member, uint64_t)
-#define BVH_MEMBER_D(path, member) BVH_MEMBER(path, member, double)
-#define BVH_MEMBER_F(path, member) BVH_MEMBER(path, member, float)
-#define BVH_MEMBER_X(path, member)
+#define BVH_PARAM_BUILD(path, option, type, member, ...) BVH_MEMBER_##type(path, hw.subtree.build.member, true)
+#define BVH_PARAM_SUBTREE(path, option, type, member, ...) BVH_MEMBER_##type(path, hw.subtree.member, true)
+#define BVH_PARAM_UPPER(path, option, type, member, ...) BVH_MEMBER_##type(path, hw.member, true)
+#define BVH_PARAM_DRAM(path, option, type, member, ...) BVH_MEMBER_##type(path, hw.dram.member, true)
+#define BVH_PARAM_DDR(path, option, type, member, ...) BVH_MEMBER_##type(path, hw.dram.ddr.member, true)
+#define BVH_PARAM_RUN(path, option, type, member, ...) BVH_MEMBER_##type(path, member, false)
+#define BVH_MEMBER(path, member, T, model) {path, model, [](config::RunConfig& c, double v) { c.member = T(v); }},
+#define BVH_MEMBER_U(path, member, model) BVH_MEMBER(path, member, unsigned, model)
+#define BVH_MEMBER_U64(path, member, model) BVH_MEMBER(path, member, uint64_t, model)
+#define BVH_MEMBER_D(path, member, model) BVH_MEMBER(path, member, double, model)
+#define BVH_MEMBER_F(path, member, model) BVH_MEMBER(path, member, float, model)
+#define BVH_MEMBER_X(path, member, model)
 const Member kMembers[] = {
 #include "config/parameters.def"
 };
-#undef BVH_PARAM
 #undef BVH_MEMBER
 #undef BVH_MEMBER_U
 #undef BVH_MEMBER_U64
@@ -148,7 +152,7 @@ TEST(ParameterTable, ReaderAndModelsRefuseJustOutsideEachBound) {
                 << key << ": " << error;
             // The models' own checks (HwConfig::problems and those it calls), given the
             // same value past the reader: the same key and range, without the option.
-            if (std::string(m.member).rfind("hw.", 0) != 0) continue;
+            if (!m.model) continue;
             config::RunConfig c;
             m.set(c, *v);
             const auto problems = c.hw.problems(0);

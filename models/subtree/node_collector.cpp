@@ -9,7 +9,10 @@
 namespace bvh::hw {
 
 NodeCollector::NodeCollector(const sc_core::sc_module_name& name, const SubtreeConfig& cfg, const sim::ClockDomain& clk)
-    : sc_core::sc_module(name), in_ids("in_ids", cfg.partitioning_units), m_clk(clk) {
+    : sc_core::sc_module(name),
+      in_ids("in_ids", cfg.partitioning_units),
+      m_clk(clk),
+      m_bytes_per_cycle(cfg.collector_bytes_per_cycle) {
     SC_HAS_PROCESS(NodeCollector);
     SC_THREAD(run);
 }
@@ -19,7 +22,8 @@ void NodeCollector::run() {
     inputs << in_node << in_ids;
     bool ended = false;
     uint64_t expected_ids = 0, free_at = 0;
-    auto words = [](uint64_t bytes) { return (bytes + kBytesPerCycle - 1) / kBytesPerCycle; };
+    const uint64_t width = m_bytes_per_cycle;
+    auto words = [width](uint64_t bytes) { return (bytes + width - 1) / width; };
     auto account = [&](uint64_t bytes, uint64_t cycles) {
         m_stats.bytes += bytes;
         m_stats.busy_cycles += cycles;

@@ -22,11 +22,12 @@ public:
     sc_core::sc_fifo_in<NodeRec> in_node{"in_node"};
     sc_core::sc_vector<sc_core::sc_fifo_in<IdTok>> in_ids;  // one per partitioning unit
 
-    // Assumptions: a node record is 32 bytes (six float32 bounds, two 32-bit
-    // words: children or first/count); an ID is 4 bytes; the writer moves one
-    // 192-bit word (24 bytes) per cycle, a DRAM channel's width (§4). A node
-    // record takes whole words (two); a leaf's IDs are packed six to a word.
-    static constexpr unsigned kNodeBytes = 32, kIdBytes = 4, kBytesPerCycle = 24;
+    // A node record is 32 bytes (six float32 bounds, two 32-bit words:
+    // children or first/count) and an ID 4 (memory/tree_layout.h); the writer
+    // moves subtree.collector_bytes_per_cycle a cycle (an assumption, 24 by
+    // default: SubtreeConfig). A record takes whole words (two at 24); a
+    // leaf's IDs are packed into words (six to a word at 24).
+    static constexpr unsigned kNodeBytes = 32, kIdBytes = 4;
 
     struct Stats {
         uint64_t nodes = 0, ids = 0, bytes = 0, busy_cycles = 0;
@@ -45,6 +46,7 @@ private:
     void run();
 
     const sim::ClockDomain& m_clk;
+    const unsigned m_bytes_per_cycle;
     std::vector<core::BvhNode> m_nodes;
     std::vector<std::vector<uint32_t>> m_leaf_ids;  // by node id
     sc_core::sc_event m_done;

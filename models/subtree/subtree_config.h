@@ -81,6 +81,11 @@ struct SubtreeConfig {
     // four buffer ranges, side bit); one element's worth is the context itself:
     // 327,680 / 707 - 1 = 462. The deepest built-in scene needs 35 (area-overflow).
     unsigned stack_depth = 462;
+    // Bytes the node collector (subtree/node_collector.h: the subtree builder's
+    // tree writer in a --builder subtree run) writes per cycle. Assumption: 24,
+    // one 192-bit word, a DRAM channel's width (§4); the paper gives the
+    // writer no width. A node record (32 bytes) takes two words at 24.
+    unsigned collector_bytes_per_cycle = 24;
 
     static constexpr unsigned kMaxUnits = 16;
 

@@ -42,6 +42,14 @@ foreach(case the_generated_file_is_the_tables a_changed_table_fails_the_check a_
   set_tests_properties(docs.register_table.${case} PROPERTIES TIMEOUT 60)
 endforeach()
 
+# The configuration table (issue 23 item 2): scripts/parameter_table.py against bvhsim --print-parameters.
+foreach(case the_generated_file_is_the_programs a_changed_program_fails_the_check)
+  add_test(NAME docs.parameter_table.${case}
+    COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_parameter_table.py -v ParameterTable.test_${case})
+  set_tests_properties(docs.parameter_table.${case} PROPERTIES TIMEOUT 60
+    ENVIRONMENT "BVHSIM_BUILD=${CMAKE_BINARY_DIR};SC_COPYRIGHT_MESSAGE=DISABLE")
+endforeach()
+
 # The README's generated sections equal the scripts' last output files (issue 21, item 8):
 # scripts/readme_sections.py --check on the real README, and its failure on a changed copy.
 foreach(case readme_equals_the_generated_files a_changed_copy_fails_and_write_restores_it

@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""The README's parameter table from the program's one description.
+
+Runs bvhsim --print-parameters (made from models/config/parameters.def, the
+table the reader, the CLI's help, the models' checks and calibrate.py read)
+and writes every key's option, range and its reason, kind and source as
+markdown: docs/generated/parameters.md with --out docs/generated; the README's
+section "Configuration" holds a copy (scripts/readme_sections.py).
+
+Usage: scripts/parameter_table.py [--build DIR | --from FILE] [--out DIR | --check]
+  --from   read --print-parameters' JSON from FILE instead of running bvhsim
+  --check  exit 1 when docs/generated/parameters.md is not the program's
+           table (the test docs.parameter_table).
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+OUT = os.path.join(ROOT, "docs", "generated", "parameters.md")
+
+
+def rows_of(build, path):
+    if path:
+        try:
+            with open(path) as f:
+                return json.load(f)
+        except (OSError, ValueError) as e:
+            sys.exit(f"parameter_table: {path}: {e}")
+    exe = os.path.join(build, "platform", "bvhsim")
+    try:
+        r = subprocess.run([exe, "--print-parameters"], capture_output=True, text=True, timeout=60)
+    except OSError as e:
+        sys.exit(f"parameter_table: {exe}: cannot run ({e.strerror}); build it first or give --build DIR")
+    if r.returncode != 0:
+        sys.exit(f"parameter_table: {exe} --print-parameters failed ({r.returncode}): {r.stderr.strip()}")
+    return json.loads(r.stdout)
+
+
+def cell(text):
+    return str(text).replace("|", "\\|")
+
+
+def table(rows):
+    out = ["| key | option | range | kind | source | why the range |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        try:
+            rng = "" if r["range"] is None else f"{r['range'][0]:g} to {r['range'][1]:g}" if r["type"] in (
+                "real", "single") else f"{r['range'][0]} to {r['range'][1]}"
+            out.append(f"| `{r['key']}` | {'`' + r['option'] + '`' if r['option'] else ''} | {rng} | {r['kind']} "
+                       f"| {cell(r['source'])} | {cell(r['range_reason'])} |")
+        except (KeyError, TypeError, IndexError) as e:
+            sys.exit(f"parameter_table: a row without {e}: {json.dumps(r)[:200]}")
+    return "\n".join(out) + "\n"
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--build", default=os.path.join(ROOT, "build"))
+    p.add_argument("--from", dest="source", help="--print-parameters' JSON, instead of running bvhsim")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--out", help="write parameters.md into this folder")
+    g.add_argument("--check", action="store_true")
+    a = p.parse_args()
+    text = table(rows_of(a.build, a.source))
+    if a.check:
+        with open(OUT) as f:
+            if f.read() != text:
+                print(f"{OUT} is not the program's table: run scripts/parameter_table.py --out docs/generated")
+                return 1
+        return 0
+    if a.out:
+        os.makedirs(a.out, exist_ok=True)
+        with open(os.path.join(a.out, "parameters.md"), "w") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

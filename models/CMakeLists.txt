@@ -2,6 +2,7 @@ include(public_headers.cmake)
 
 # models/ is a stack of folders, one library each, built from the bottom up:
 #
+#   parameters          plain C++, header only: every configuration key's range, kind and source
 #   core, cost          plain C++: the algorithm the model is held to, area and energy
 #   sim                 SystemC helpers (header only): clocks, FIFOs, activity, quantum
 #   memory              DRAM channels and controller, records and layouts in DRAM
@@ -24,7 +25,7 @@ include(public_headers.cmake)
 # inside models/).
 set(BVHSIM_STACK_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/model_include)
 function(bvhsim_model_folder folder)
-  cmake_parse_arguments(F "" "EXPORT_NAME" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(F "" "EXPORT_NAME" "SOURCES;DEPENDS;BUILD_DEPENDS" ${ARGN})
   set(root ${BVHSIM_STACK_INCLUDE_ROOT}/${folder})
   file(MAKE_DIRECTORY ${root})
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
@@ -40,20 +41,27 @@ function(bvhsim_model_folder folder)
   endif()
   target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${root}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} ${scope} ${F_DEPENDS})
+  # Not installed (parameters/ is read by .cpp files only): the build tree's consumers see it, the package's do not.
+  foreach(dep IN LISTS F_BUILD_DEPENDS)
+    target_link_libraries(${target} ${scope} $<BUILD_INTERFACE:${dep}>)
+  endforeach()
   if(F_EXPORT_NAME)
     set_target_properties(${target} PROPERTIES EXPORT_NAME ${F_EXPORT_NAME})
     add_library(bvhsim::${F_EXPORT_NAME} ALIAS ${target})
   endif()
 endfunction()
 
+# parameters: parameters.def, the one description of every configuration key,
+# and its table (header only; included by .cpp files, not installed).
+bvhsim_model_folder(parameters)
 # core: the plain-C++ algorithm that the hardware model is held to bit for bit.
 # It has no SystemC dependency on purpose.
-bvhsim_model_folder(core EXPORT_NAME core DEPENDS glm::glm SOURCES
+bvhsim_model_folder(core EXPORT_NAME core DEPENDS glm::glm BUILD_DEPENDS bvh_parameters SOURCES
   core/bin_mapping.cpp core/bins.cpp core/sah.cpp core/prim_ref.cpp core/build_params.cpp
   core/reference_builder.cpp core/sweep_builder.cpp core/bvh_validate.cpp core/canonical_tree.cpp
   core/tree_metrics.cpp core/refit.cpp)
 # cost: area and energy of an instantiation (paper §4.5-4.6), plain C++ too.
-bvhsim_model_folder(cost EXPORT_NAME cost SOURCES
+bvhsim_model_folder(cost EXPORT_NAME cost BUILD_DEPENDS bvh_parameters SOURCES
   cost/area_model.cpp cost/dram_energy.cpp cost/energy_model.cpp cost/tech_scaling.cpp)
 bvhsim_model_folder(sim EXPORT_NAME sim DEPENDS PkgConfig::SystemC)
 bvhsim_model_folder(memory EXPORT_NAME memory DEPENDS bvh_core bvh_sim SOURCES

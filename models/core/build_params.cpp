@@ -1,17 +1,21 @@
 #include "core/build_params.h"
 
+#include "parameters/parameter_table.h"
+
 #include <cmath>
 
 namespace bvh::core {
 
+// The bin arrays are sized by the bounds of parameters/parameters.def.
+static_assert(config::parameter("build.bins").lo == BuildParams::kMinBins &&
+                  config::parameter("build.bins").hi == BuildParams::kMaxBins,
+              "build.bins: parameters/parameters.def and BuildParams::kMinBins/kMaxBins disagree");
+
+// Every BUILD key's range, from parameters/parameters.def (K_T >= 0 and K_I > 0, finite in float).
 std::vector<std::string> BuildParams::problems() const {
     std::vector<std::string> out;
-    if (bins < kMinBins || bins > kMaxBins)
-        out.push_back("bins = " + std::to_string(bins) + ": must be in [" + std::to_string(kMinBins) + ", " +
-                      std::to_string(kMaxBins) + "]");
-    if (max_leaf < 1) out.push_back("max_leaf = 0: a leaf must hold at least one primitive");
-    if (!std::isfinite(k_t) || k_t < 0.0f) out.push_back("k_t = " + std::to_string(k_t) + ": must be finite and >= 0");
-    if (!std::isfinite(k_i) || k_i <= 0.0f) out.push_back("k_i = " + std::to_string(k_i) + ": must be finite and > 0");
+#define BVH_PARAM_BUILD(path, option, type, member, ...) BVH_CHECK_RANGE_##type(out, path, member)
+#include "parameters/parameters.def"
     return out;
 }
 

@@ -13,7 +13,8 @@ foreach(case grid_matches_direct_runs interrupted_sweeps_complete_without_runnin
 endforeach()
 
 # The other scripts against the real bvhsim (issue 21, items 6, 7, 21, 22).
-foreach(case calibrate_lists_every_parameter_with_its_kind calibrate_sensitivity_values_are_valid_configurations
+foreach(case calibrate_lists_every_parameter_with_its_kind calibrate_table_is_the_programs
+             calibrate_sensitivity_values_are_valid_configurations
              bench_dram_finds_scenes_by_name scene_names_are_found_one_way cost_tables_shows_progress_on_stderr
              calibrate_shows_progress_on_stderr paper_figures_are_read_from_the_shared_file
              bandwidth_plot_leaves_out_an_initiator_and_crops_to_the_builds bandwidth_plot_power_panel
@@ -39,6 +40,14 @@ foreach(case the_generated_file_is_the_tables a_changed_table_fails_the_check a_
   add_test(NAME docs.register_table.${case}
     COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_register_table.py -v RegisterTable.test_${case})
   set_tests_properties(docs.register_table.${case} PROPERTIES TIMEOUT 60)
+endforeach()
+
+# The configuration table (issue 23 item 2): scripts/parameter_table.py against bvhsim --print-parameters.
+foreach(case the_generated_file_is_the_programs a_changed_program_fails_the_check)
+  add_test(NAME docs.parameter_table.${case}
+    COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_parameter_table.py -v ParameterTable.test_${case})
+  set_tests_properties(docs.parameter_table.${case} PROPERTIES TIMEOUT 60
+    ENVIRONMENT "BVHSIM_BUILD=${CMAKE_BINARY_DIR};SC_COPYRIGHT_MESSAGE=DISABLE")
 endforeach()
 
 # The README's generated sections equal the scripts' last output files (issue 21, item 8):

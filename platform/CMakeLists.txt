@@ -1,14 +1,27 @@
-# bvh_output: output files, the tree's JSON and child processes, without SystemC, so a test of
-# them needs no sc_main (a library that links libsystemc does: without one the
-# link holds only while --as-needed drops the library, not in a sanitizer build).
+# bvh_process (process/): files written whole, the temporary files a signal
+# removes, the child process of the second level; bvh_output: the tree's JSON.
+# Both without SystemC, so a test of them needs no sc_main (a library that links
+# libsystemc does: without one the link holds only while --as-needed drops the
+# library, not in a sanitizer build). process/level_codec speaks the models'
+# HwRun, so it is bvh_platform's.
+add_library(bvh_process STATIC
+  process/child_process.cpp
+  process/atomic_file.cpp
+  process/temp_registry.cpp
+)
+target_include_directories(bvh_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bvh_process PRIVATE bvh_scenes bvhsim_warnings)
 add_library(bvh_output STATIC
-  cli/child_process.cpp
-  report/atomic_file.cpp
-  report/temp_registry.cpp
   report/tree_json.cpp
 )
 target_include_directories(bvh_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bvh_output PUBLIC bvh_core nlohmann_json::nlohmann_json PRIVATE bvh_scenes bvhsim_warnings)
+target_link_libraries(bvh_output PUBLIC bvh_process bvh_core nlohmann_json::nlohmann_json PRIVATE bvh_scenes bvhsim_warnings)
+
+# bvh_progress (progress/): the progress line and its ticker thread, plain C++.
+find_package(Threads REQUIRED)
+add_library(bvh_progress STATIC progress/progress.cpp)
+target_include_directories(bvh_progress PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bvh_progress PUBLIC Threads::Threads PRIVATE bvhsim_warnings)
 
 # The paper's figures and the stand-in scene map, copied into the build at
 # configure time (issue 21, item 7): ../shared/paper/paper_figures.json is the
@@ -36,18 +49,17 @@ configure_file(report/paper_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/p
 include(firmware/firmware.cmake)  # sets BVHSIM_CPU, and the embedded firmware when on
 
 # bvh_platform: the virtual platform (platform top, memory router, host stub,
-# traversal stub), its configuration, reports, trace dumps and progress line,
+# traversal stub), its configuration, reports, trace dumps and the level codec,
 # shared by the command and the tests.
 add_library(bvh_platform STATIC
   report/build_report.cpp
   report/hw_summary.cpp
   report/hw_report.cpp
   report/fidelity_levels.cpp
-  report/level_codec.cpp
+  process/level_codec.cpp
   report/cost_report.cpp
   report/paper_comparison.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_data.cpp
-  report/progress.cpp
   report/cpu_report.cpp
   trace/trace_writer.cpp
   trace/vcd_writer.cpp
@@ -92,8 +104,7 @@ if(BVHSIM_CPU)
   target_compile_definitions(bvh_platform PRIVATE BVHSIM_CPU=1)
   target_link_libraries(bvh_platform PRIVATE bvh_cpu)
 endif()
-find_package(Threads REQUIRED)  # the progress line's ticker
-target_link_libraries(bvh_platform PUBLIC bvh_output bvh_core bvh_models bvh_harness bvh_scenes nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(bvh_platform PUBLIC bvh_output bvh_progress bvh_core bvh_models bvh_harness bvh_scenes nlohmann_json::nlohmann_json
                                  PRIVATE bvhsim_warnings)
 
 # `bvhsim --version`: the project's version (the one the package's version file

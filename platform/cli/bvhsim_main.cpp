@@ -3,7 +3,7 @@
 #include "cli/failure.h"
 #include "cli/options.h"
 #include "cli/run_pipeline.h"
-#include "report/temp_registry.h"
+#include "process/temp_registry.h"
 
 #include <CLI/CLI.hpp>
 

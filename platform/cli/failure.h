@@ -6,7 +6,7 @@
 //   4 an output file that could not be written.
 #pragma once
 
-#include "report/progress.h"
+#include "progress/progress.h"
 
 #include <string>
 

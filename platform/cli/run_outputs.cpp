@@ -1,6 +1,6 @@
 #include "cli/run_outputs.h"
 
-#include "report/atomic_file.h"
+#include "process/atomic_file.h"
 #include "report/cost_report.h"
 #include "report/cpu_report.h"
 #include "report/format.h"

@@ -21,7 +21,7 @@
 #pragma once
 
 #include "memory/transaction_record.h"
-#include "report/atomic_file.h"
+#include "process/atomic_file.h"
 #include "sim/activity.h"
 
 #include <array>

@@ -14,7 +14,7 @@
 #pragma once
 
 #include "memory/transaction_record.h"
-#include "report/atomic_file.h"
+#include "process/atomic_file.h"
 #include "sim/activity.h"
 #include "sim/fifo_probe.h"
 

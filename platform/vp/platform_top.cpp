@@ -3,7 +3,7 @@
 #include "builder/builder_component.h"
 #include "memory/dram_channel.h"
 #include "memory/tree_layout.h"
-#include "report/progress.h"
+#include "progress/progress.h"
 #include "sim/fifo_probe.h"
 #include "sim/run_progress.h"
 #include "sim/simcontext.h"

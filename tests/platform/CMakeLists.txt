@@ -1,10 +1,10 @@
 # The tests of platform/, in subfolders named for its source folders (cli/,
-# config/, report/, trace/, traversal/, vp/; vp/test_platform.cpp also runs the traversal
+# config/, process/, report/, trace/, traversal/, vp/; vp/test_platform.cpp also runs the traversal
 # stub on the whole platform); the command's own tests (cli.*) below, with the
 # scripts they run beside this file.
-# bvh_output only: this binary has no sc_main, so nothing in it may link SystemC.
+# bvh_output and bvh_process only: this binary has no sc_main, so nothing in it may link SystemC.
 bvhsim_add_test(test_report
-  SOURCES report/test_tree_json.cpp report/test_atomic_file.cpp report/test_format.cpp cli/test_child_process.cpp
+  SOURCES report/test_tree_json.cpp process/test_atomic_file.cpp report/test_format.cpp process/test_child_process.cpp
   LIBS bvh_output)
 bvhsim_add_test(test_trace SYSTEMC
   SOURCES trace/test_trace.cpp
@@ -28,7 +28,7 @@ bvhsim_add_test(test_report_writers SYSTEMC
 target_compile_definitions(test_report_writers PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                        BVHSIM_PAPER_FIGURES="${BVHSIM_PAPER_FIGURES}")
 bvhsim_add_test(test_platform SYSTEMC
-  SOURCES vp/test_platform.cpp report/test_level_codec.cpp
+  SOURCES vp/test_platform.cpp process/test_level_codec.cpp
   LIBS bvh_platform bvh_models bvh_scenes)
 # The CPU platform (cpu/, vp/cpu_platform): only when configured with the cross compiler and Unicorn.
 if(BVHSIM_CPU)

@@ -1,4 +1,4 @@
-#include "report/progress.h"
+#include "progress/progress.h"
 
 namespace bvh::report {
 

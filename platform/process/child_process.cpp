@@ -1,4 +1,4 @@
-#include "cli/child_process.h"
+#include "process/child_process.h"
 
 #include <string.h>  // strsignal (POSIX)
 #include <sys/prctl.h>

@@ -1,4 +1,4 @@
-#include "report/temp_registry.h"
+#include "process/temp_registry.h"
 
 #include <unistd.h>
 #include <atomic>

@@ -1,6 +1,6 @@
 // A child process hands its bytes back whole, and every other way it can end
 // (an exception, an exit without a result, a signal) comes back named.
-#include "cli/child_process.h"
+#include "process/child_process.h"
 
 #include <gtest/gtest.h>
 

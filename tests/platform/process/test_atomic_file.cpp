@@ -1,5 +1,5 @@
-#include "report/atomic_file.h"
-#include "report/temp_registry.h"
+#include "process/atomic_file.h"
+#include "process/temp_registry.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // the same JSON (every figure the command prints or writes, its cost model
 // included), the tree is the same, and bytes cut short are refused.
 #include "core/prim_ref.h"
+#include "process/level_codec.h"
 #include "report/hw_report.h"
-#include "report/level_codec.h"
 #include "scenes/builtin_scenes.h"
 
 #include <gtest/gtest.h>

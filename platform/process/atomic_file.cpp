@@ -1,6 +1,6 @@
-#include "report/atomic_file.h"
+#include "process/atomic_file.h"
 
-#include "report/temp_registry.h"
+#include "process/temp_registry.h"
 #include "scenes/printable_text.h"
 
 #include <unistd.h>

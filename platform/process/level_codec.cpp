@@ -1,4 +1,4 @@
-#include "report/level_codec.h"
+#include "process/level_codec.h"
 
 #include <cstring>
 #include <stdexcept>

@@ -1,6 +1,7 @@
 #include "cost/energy_model.h"
 
 #include <cmath>
+#include <utility>
 
 namespace bvh::cost {
 
@@ -78,6 +79,17 @@ EnergyBreakdown energy_of(const ActivityCounts& c, const Instantiation& in, doub
     e.units.push_back({"primitive_buffers", e.buffers_nj});
     e.buffer_pj_per_byte = word_pj / kPrimitiveWordBytes;
 
+    e.seconds = double(c.cycles) * c.clock_period_ns * 1e-9;
+    e.leakage_nj = lib.leakage_w_per_mm2 * area_mm2 * e.seconds * 1e9;
+    return priced_dram(std::move(e), c, rank, channels);
+}
+
+EnergyBreakdown priced_dram(EnergyBreakdown e, const ActivityCounts& c, const DramRank& rank, DramChannels channels) {
+    // What depends on the channels priced starts again: the logic's figures stay.
+    e.dram = {};
+    e.dram_estimated = false;
+    e.dram_channels_priced = e.dram_channels_used = 0;
+    e.dram_pj_per_byte_dynamic = e.dram_pj_per_byte = e.average_power_w = e.nj_per_triangle = 0.0;
     uint64_t dram_bytes = 0;
     e.dram_channels = channels;
     e.dram_channels_total = static_cast<unsigned>(c.dram.size());
@@ -94,8 +106,6 @@ EnergyBreakdown energy_of(const ActivityCounts& c, const Instantiation& in, doub
         e.dram_pj_per_byte_dynamic = e.dram.dynamic_nj() * 1e3 / double(dram_bytes);
         e.dram_pj_per_byte = e.dram.total_nj() * 1e3 / double(dram_bytes);
     }
-    e.seconds = double(c.cycles) * c.clock_period_ns * 1e-9;
-    e.leakage_nj = lib.leakage_w_per_mm2 * area_mm2 * e.seconds * 1e9;
     e.total_nj = e.fp_nj_total + e.buffers_nj + e.dram.total_nj() + e.leakage_nj;
     if (e.seconds > 0) e.average_power_w = e.total_nj * 1e-9 / e.seconds;
     if (c.primitives) e.nj_per_triangle = e.total_nj / double(c.primitives);

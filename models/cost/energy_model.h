@@ -117,5 +117,10 @@ struct EnergyBreakdown {
 
 EnergyBreakdown energy_of(const ActivityCounts& c, const Instantiation& in, double area_mm2, const DramRank& rank,
                           const EnergyLibrary& lib = {}, DramChannels channels = DramChannels::all);
+// `e` (energy_of's, for the same counts and rank) with its DRAM priced for
+// `channels` instead: the DRAM's figures and the totals they enter, the logic's
+// (FP, buffers, leakage) as they were. energy_of ends with it, so a build's
+// other pricing needs no second run of the whole model.
+EnergyBreakdown priced_dram(EnergyBreakdown e, const ActivityCounts& c, const DramRank& rank, DramChannels channels);
 
 }  // namespace bvh::cost

@@ -59,8 +59,11 @@ CostFigures cost_figures(const hw::HwReport& r, cost::DramChannels channels) {
     f.area = cost::instantiation_area(in, cost::area_library_at(tech));
     cost::ActivityCounts counts = r.activity;
     counts.primitives = r.primitives;
-    f.energy =
-        cost::energy_of(counts, in, f.area.total_mm2, hw::dram_rank(r.config), cost::energy_library_at(tech), channels);
+    const cost::DramRank rank = hw::dram_rank(r.config);
+    f.energy = cost::energy_of(counts, in, f.area.total_mm2, rank, cost::energy_library_at(tech), channels);
+    f.other =
+        cost::priced_dram(f.energy, counts, rank,
+                          channels == cost::DramChannels::all ? cost::DramChannels::used : cost::DramChannels::all);
     return f;
 }
 
@@ -75,7 +78,7 @@ std::string priced_instantiation(const hw::HwReport& r) {
 }
 
 trace::PowerRates power_rates(const hw::HwReport& r) {
-    const CostFigures f = cost_figures(r, cost::DramChannels::all);
+    const CostFigures f = cost_figures(r);
     const cost::DramRank rank = hw::dram_rank(r.config);
     trace::PowerRates p;
     const double burst = double(rank.burst_bytes()), row_bytes = double(rank.row_bytes());
@@ -84,7 +87,7 @@ trace::PowerRates power_rates(const hw::HwReport& r) {
     p.activate_nj_per_byte = cost::activate_energy_nj(rank) / row_bytes;
     const double trefi_s = rank.device.trefi_ns * 1e-9;
     p.channel_standby_w = cost::background_power_w(rank) + cost::refresh_energy_nj(rank) * 1e-9 / trefi_s;
-    const cost::EnergyBreakdown& e = f.energy;
+    const cost::EnergyBreakdown& e = f.priced(cost::DramChannels::all);
     p.logic_leakage_w = e.seconds > 0 ? e.leakage_nj * 1e-9 / e.seconds : 0.0;
     p.logic_build_w = e.seconds > 0 ? (e.fp_nj_total + e.buffers_nj) * 1e-9 / e.seconds : 0.0;
     return p;
@@ -99,9 +102,7 @@ void print_cost(std::ostream& out, const hw::HwReport& r) {
             if (u.unit == name) return u.nj;
         return 0.0;
     };
-    const cost::EnergyBreakdown other =
-        cost_figures(r, e.dram_channels == cost::DramChannels::all ? cost::DramChannels::used : cost::DramChannels::all)
-            .energy;
+    const cost::EnergyBreakdown& other = f.other;
     out << std::fixed << std::setprecision(2);
     row(out, "priced") << priced_instantiation(r) << "; DRAM: " << e.dram_channels_priced << " of "
                        << e.dram_channels_total << " channels ("
@@ -187,7 +188,7 @@ nlohmann::json cost_json(const hw::HwReport& r) {
                    {"dram_channels_total", e.dram_channels_total}};
     // Both pricings of the DRAM channels, whichever the figures above use.
     for (const cost::DramChannels ch : {cost::DramChannels::all, cost::DramChannels::used}) {
-        const cost::EnergyBreakdown x = ch == e.dram_channels ? e : cost_figures(r, ch).energy;
+        const cost::EnergyBreakdown& x = f.priced(ch);
         j["energy_by_dram_channels"][cost::to_string(ch)] = {{"channels", x.dram_channels_priced},
                                                              {"total", mj(x.total_nj)},
                                                              {"dram", mj(x.dram.total_nj())},

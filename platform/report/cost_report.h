@@ -17,9 +17,16 @@
 
 namespace bvh::report {
 
+// One run of the cost model: the area, the energy with the DRAM channels
+// priced as asked, and `other`, the same energy with the other pricing
+// (all channels or those used; cost::priced_dram), which the summary and the
+// JSON show beside it.
 struct CostFigures {
     cost::InstantiationArea area;
-    cost::EnergyBreakdown energy;
+    cost::EnergyBreakdown energy, other;
+    const cost::EnergyBreakdown& priced(cost::DramChannels c) const {
+        return energy.dram_channels == c ? energy : other;
+    }
 };
 // Priced as the report says (HwReport::dram_channels_priced), or with the
 // DRAM channels given. The instantiation priced is r.config: as elaborated,

@@ -91,3 +91,49 @@ TEST(EnergyModel, DramChannelsAllOrOnlyThoseTheBuildUsed) {
     EXPECT_NEAR(all.total_without_dram_background_nj() - used.total_without_dram_background_nj(),
                 2 * one_idle.refresh_nj, 1e-9);
 }
+
+// The other pricing of a build from the first (cost::priced_dram) is a run of
+// the whole model with those channels, to the bit, both ways: what the DRAM
+// sets starts again (an idle channel's estimated commands, priced by `all`
+// only, leave `used` unestimated), the logic's figures stay.
+TEST(EnergyModel, RepricingTheDramIsARunWithThoseChannels) {
+    const Instantiation in;
+    const DramRank r = dram_rank_for(24, 2.0);
+    ActivityCounts c;
+    c.cycles = 20000;
+    c.primitives = 10;
+    c.buffer_reads = 700;
+    c.pu_jobs = 5;
+    DramCommandCounts busy = estimate_dram_commands(96000, 48000, 20000, r);
+    busy.estimated = false;
+    busy.bytes_read = 96000;
+    DramCommandCounts idle = estimate_dram_commands(0, 0, 20000, r);
+    idle.estimated = true;
+    c.dram = {busy, idle, busy, idle};
+    auto expect_same = [](const EnergyBreakdown& a, const EnergyBreakdown& b) {
+        EXPECT_EQ(a.dram_channels, b.dram_channels);
+        EXPECT_EQ(a.dram_channels_priced, b.dram_channels_priced);
+        EXPECT_EQ(a.dram_channels_used, b.dram_channels_used);
+        EXPECT_EQ(a.dram_channels_total, b.dram_channels_total);
+        EXPECT_EQ(a.dram_estimated, b.dram_estimated);
+        EXPECT_EQ(a.dram.total_nj(), b.dram.total_nj());
+        EXPECT_EQ(a.dram.background_nj, b.dram.background_nj);
+        EXPECT_EQ(a.total_nj, b.total_nj);
+        EXPECT_EQ(a.fp_nj_total, b.fp_nj_total);
+        EXPECT_EQ(a.buffers_nj, b.buffers_nj);
+        EXPECT_EQ(a.leakage_nj, b.leakage_nj);
+        EXPECT_EQ(a.average_power_w, b.average_power_w);
+        EXPECT_EQ(a.nj_per_triangle, b.nj_per_triangle);
+        EXPECT_EQ(a.dram_pj_per_byte, b.dram_pj_per_byte);
+        EXPECT_EQ(a.dram_pj_per_byte_dynamic, b.dram_pj_per_byte_dynamic);
+        EXPECT_EQ(a.units.size(), b.units.size());
+    };
+    const EnergyBreakdown all = energy_of(c, in, 31.88, r);
+    const EnergyBreakdown used = energy_of(c, in, 31.88, r, {}, DramChannels::used);
+    ASSERT_TRUE(all.dram_estimated);
+    ASSERT_FALSE(used.dram_estimated);
+    ASSERT_NE(all.total_nj, used.total_nj);
+    expect_same(priced_dram(all, c, r, DramChannels::used), used);
+    expect_same(priced_dram(used, c, r, DramChannels::all), all);
+    expect_same(priced_dram(all, c, r, DramChannels::all), all);
+}

@@ -135,31 +135,33 @@ void VcdWriter::occupancy(const char* name, unsigned depth, const sc_core::sc_ti
     }
 }
 
-void VcdWriter::finish() {
+void VcdWriter::add_busy_signals(std::vector<Signal>& signals,
+                                 const std::map<std::string, std::vector<std::pair<uint64_t, int>>>& edges,
+                                 const char* top, const char* var) const {
+    for (const auto& [key, e] : edges) {
+        Signal s;
+        s.scope = std::string(top) + "." + key;
+        s.name = var;
+        std::vector<std::pair<uint64_t, int>> sorted = e;
+        std::sort(sorted.begin(), sorted.end());
+        int n = 0;
+        for (std::size_t i = 0; i < sorted.size();) {
+            const uint64_t t = sorted[i].first;
+            for (; i < sorted.size() && sorted[i].first == t; ++i) n += sorted[i].second;
+            const uint64_t v = n > 0 ? 1 : 0;
+            if (t == m_from_ps)
+                s.initial = v;
+            else if (t < m_to_ps)
+                s.changes.emplace_back(t, v);
+        }
+        signals.push_back(std::move(s));
+    }
+}
+
+std::vector<VcdWriter::Signal> VcdWriter::collect_signals() {
     // Every signal: its scope, name, width, initial value and changes.
     std::vector<Signal> signals;
-    auto busy = [&](const std::map<std::string, std::vector<std::pair<uint64_t, int>>>& edges, const char* top,
-                    const char* var) {
-        for (const auto& [key, e] : edges) {
-            Signal s;
-            s.scope = std::string(top) + "." + key;
-            s.name = var;
-            std::vector<std::pair<uint64_t, int>> sorted = e;
-            std::sort(sorted.begin(), sorted.end());
-            int n = 0;
-            for (std::size_t i = 0; i < sorted.size();) {
-                const uint64_t t = sorted[i].first;
-                for (; i < sorted.size() && sorted[i].first == t; ++i) n += sorted[i].second;
-                const uint64_t v = n > 0 ? 1 : 0;
-                if (t == m_from_ps)
-                    s.initial = v;
-                else if (t < m_to_ps)
-                    s.changes.emplace_back(t, v);
-            }
-            signals.push_back(std::move(s));
-        }
-    };
-    busy(m_unit_edges, "units", "busy");
+    add_busy_signals(signals, m_unit_edges, "units", "busy");
     m_counts.units = static_cast<unsigned>(m_unit_edges.size());
     for (auto& [name, s] : m_fifos) {
         Signal f = s;
@@ -167,18 +169,14 @@ void VcdWriter::finish() {
         signals.push_back(std::move(f));
     }
     m_counts.fifos = static_cast<unsigned>(m_fifos.size());
-    busy(m_bus_edges, "dram", "bus_busy");
+    add_busy_signals(signals, m_bus_edges, "dram", "bus_busy");
     m_counts.channels = m_channels;
+    return signals;
+}
 
-    // Scopes nested by path, each signal under its own.
-    std::vector<std::size_t> order(signals.size());
-    std::vector<std::vector<std::string>> paths(signals.size());
-    for (std::size_t i = 0; i < signals.size(); ++i) {
-        order[i] = i;
-        paths[i] = split(signals[i].scope);
-    }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return paths[a] < paths[b]; });
-    std::ostream& out = m_file->stream();
+std::vector<std::string> VcdWriter::write_definitions(std::ostream& out, const std::vector<Signal>& signals,
+                                                      const std::vector<std::size_t>& order,
+                                                      const std::vector<std::vector<std::string>>& paths) const {
     out << "$version bvhsim (platform/trace/vcd_writer.cpp) $end\n"
         << "$comment window of builder cycles [" << m_window.from << ", " << m_window.to << ") at " << m_clock_ps
         << " ps per cycle; DRAM cycles of " << m_dram_clock_ps << " ps $end\n"
@@ -207,7 +205,11 @@ void VcdWriter::finish() {
         open.pop_back();
     }
     out << "$upscope $end\n$enddefinitions $end\n";
+    return ids;
+}
 
+void VcdWriter::write_values(std::ostream& out, const std::vector<Signal>& signals,
+                             const std::vector<std::size_t>& order, const std::vector<std::string>& ids) {
     auto value = [&](std::size_t i, uint64_t v) {
         if (signals[i].width == 1)
             out << v << ids[i] << '\n';
@@ -236,6 +238,21 @@ void VcdWriter::finish() {
         ++m_counts.changes;
     }
     out << '#' << m_to_ps << '\n';  // the window's end
+}
+
+void VcdWriter::finish() {
+    const std::vector<Signal> signals = collect_signals();
+    // Scopes nested by path, each signal under its own.
+    std::vector<std::size_t> order(signals.size());
+    std::vector<std::vector<std::string>> paths(signals.size());
+    for (std::size_t i = 0; i < signals.size(); ++i) {
+        order[i] = i;
+        paths[i] = split(signals[i].scope);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return paths[a] < paths[b]; });
+    std::ostream& out = m_file->stream();
+    const std::vector<std::string> ids = write_definitions(out, signals, order, paths);
+    write_values(out, signals, order, ids);
     if (!out.flush()) throw std::runtime_error(m_path + ": writing the waveform failed");
     m_file->commit();
     m_written = true;

@@ -19,6 +19,7 @@
 #include "sim/fifo_probe.h"
 
 #include <cstdint>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <string>
@@ -73,6 +74,17 @@ private:
     Signal& fifo(const std::string& name, unsigned depth);
     void add_busy(std::map<std::string, std::vector<std::pair<uint64_t, int>>>& edges, const std::string& key,
                   uint64_t begin_ps, uint64_t end_ps);
+    // finish()'s steps: the signals (busy ones from their edges), the file's
+    // scopes and variables (their ids returned), the values in time order.
+    void add_busy_signals(std::vector<Signal>& signals,
+                          const std::map<std::string, std::vector<std::pair<uint64_t, int>>>& edges, const char* top,
+                          const char* var) const;
+    std::vector<Signal> collect_signals();
+    std::vector<std::string> write_definitions(std::ostream& out, const std::vector<Signal>& signals,
+                                               const std::vector<std::size_t>& order,
+                                               const std::vector<std::vector<std::string>>& paths) const;
+    void write_values(std::ostream& out, const std::vector<Signal>& signals, const std::vector<std::size_t>& order,
+                      const std::vector<std::string>& ids);
 
     std::string m_path;
     std::unique_ptr<report::AtomicFile> m_file;

@@ -239,6 +239,35 @@ void trace_host_and_traversal(sim::ActivitySink& activity, const std::vector<Hos
     }
 }
 
+// What the platform refuses before it elaborates: the scene, the builder's
+// configuration, the frames and the memory map.
+void check_platform_inputs(const std::vector<core::PrimRef>& prims, const hw::HwConfig& cfg, unsigned frames) {
+    if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
+    const auto problems = cfg.problems(prims.size());
+    if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
+    if (frames < 1) throw std::invalid_argument("frames must be >= 1");
+    // The channels lie one after another from 0, the registers at map.registers.
+    if (cfg.dram.size_bytes > MemoryMap{}.registers / cfg.channels())
+        throw std::invalid_argument("dram.size_bytes = " + std::to_string(cfg.dram.size_bytes) + ": " +
+                                    std::to_string(cfg.channels()) +
+                                    " channels of that size overlap the builder's "
+                                    "register block at " +
+                                    std::to_string(MemoryMap{}.registers));
+}
+
+// The platform's other initiators, apart from the builder's: the host's
+// first upload (as host_bytes_written) and the whole traversal.
+std::vector<hw::InitiatorTraffic> other_initiators(const Top& top) {
+    const std::vector<std::string> names = platform_initiators(top.builder.config());
+    hw::InitiatorTraffic host{names.front(), 0, top.upload_bytes}, trav{names.back(), 0, 0};
+    for (const auto& ch : top.channels)
+        if (ch->stats().per_initiator.size() == names.size()) {
+            trav.bytes_read += ch->stats().per_initiator.back().read;
+            trav.bytes_written += ch->stats().per_initiator.back().written;
+        }
+    return {host, trav};
+}
+
 }  // namespace
 
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
@@ -254,17 +283,7 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
                             const FrameSource& source, report::Progress* progress) {
     const unsigned frames = source.count;
     const std::vector<core::PrimRef> prims = core::make_prim_refs(scene.vertices, scene.indices);
-    if (prims.empty()) throw std::invalid_argument("hardware builder: no primitives");
-    const auto problems = cfg.problems(prims.size());
-    if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
-    if (frames < 1) throw std::invalid_argument("frames must be >= 1");
-    // The channels lie one after another from 0, the registers at map.registers.
-    if (cfg.dram.size_bytes > MemoryMap{}.registers / cfg.channels())
-        throw std::invalid_argument("dram.size_bytes = " + std::to_string(cfg.dram.size_bytes) + ": " +
-                                    std::to_string(cfg.channels()) +
-                                    " channels of that size overlap the builder's "
-                                    "register block at " +
-                                    std::to_string(MemoryMap{}.registers));
+    check_platform_inputs(prims, cfg, frames);
     const auto t0 = std::chrono::steady_clock::now();
     sim::fresh_simcontext();
     PlatformResult out;
@@ -317,16 +336,7 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         if (top.stub)
             for (std::size_t k = 0; k < out.frames.size() && k < top.stub->passes().size(); ++k)
                 out.frames[k].traversal = top.stub->passes()[k];
-        // The platform's other initiators, apart from the builder's: the host's
-        // first upload (as host_bytes_written) and the whole traversal.
-        const std::vector<std::string> names = platform_initiators(top.builder.config());
-        hw::InitiatorTraffic host{names.front(), 0, top.upload_bytes}, trav{names.back(), 0, 0};
-        for (const auto& ch : top.channels)
-            if (ch->stats().per_initiator.size() == names.size()) {
-                trav.bytes_read += ch->stats().per_initiator.back().read;
-                trav.bytes_written += ch->stats().per_initiator.back().written;
-            }
-        out.platform_initiators = {host, trav};
+        out.platform_initiators = other_initiators(top);
         if (top.stub) {
             out.traversal = top.stub->report();
             out.traversal.host_seconds =

@@ -123,7 +123,7 @@ struct SubtreeSchedule {
     uint64_t build(const std::vector<uint32_t>& ids, uint32_t root) {
         const SubtreeConfig& s = cfg.subtree;
         const unsigned P = s.partitioning_units, T = s.threads;
-        Parts parts(P);
+        parts = Parts(P);
         Range rr0;
         rr0.node = root;
         rr0.lo.assign(P, 0);
@@ -132,86 +132,13 @@ struct SubtreeSchedule {
         for (std::size_t m = 0; m < ids.size(); ++m) parts.side[0][m % P].push_back(ids[m]);
         for (unsigned u = 0; u < P; ++u) rr0.hi[u] = static_cast<uint32_t>(parts.side[0][u].size());
 
-        enum class Step { setup, split, leaf };
-        struct Thread {
-            bool active = false, issued = false;
-            Range cur;
-            Step step = Step::leaf;
-            std::vector<Range> stack;
-            uint64_t done = 0;  // its job's last token
-            Step job = Step::leaf;
-        };
-        std::vector<Thread> th(T);
-        auto step_of = [&](uint32_t v) { return tree.leaf(v) ? Step::leaf : Step::split; };
+        th.assign(T, Thread{});
         th[0].active = true;
         th[0].cur = rr0;
         th[0].step = tree.leaf(root) ? Step::leaf : Step::setup;
-        unsigned active = 1, created = 1;
-        std::vector<uint64_t> pu_free(P, 0);
-        uint64_t now = 0, ctrl_free = 0;
-        auto occupy = [&](unsigned c) {
-            if (c) ctrl_free = std::max(ctrl_free, now) + c;
-        };
-        auto issue = [&](unsigned t) {
-            Thread& x = th[t];
-            occupy(ct.context_load);  // the thread's context into the units' registers
-            if (x.step == Step::leaf) occupy(ct.node_write);
-            now = std::max(now, ctrl_free);
-            uint64_t last = 0;
-            for (unsigned u = 0; u < P; ++u) {
-                // Each unit: the thread switch, then one primitive (or ID) per cycle.
-                const uint64_t start = std::max(now, pu_free[u]);
-                pu_free[u] = start + s.thread_switch_cycles + x.cur.share(u);
-                last = std::max(last, pu_free[u]);
-            }
-            x.job = x.step;
-            x.done = x.step == Step::leaf ? last : last + result_latency;
-            x.issued = true;
-            if (x.step == Step::leaf) {
-                ++leaves;
-                if (tree.count(x.cur.node) > s.build.max_leaf) ++oversize;
-            }
-        };
-        auto complete = [&](unsigned t) {
-            Thread& x = th[t];
-            x.issued = false;
-            if (x.job == Step::setup) {
-                occupy(ct.split_result);
-                x.step = Step::split;
-                return;
-            }
-            if (x.job == Step::leaf) {
-                if (x.stack.empty()) {
-                    x.active = false;
-                    --active;
-                    return;
-                }
-                occupy(ct.stack_pop);
-                x.cur = std::move(x.stack.back());
-                x.stack.pop_back();
-                x.step = step_of(x.cur.node);
-                return;
-            }
-            Range child[2];
-            partition(tree, parts, x.cur, child);
-            occupy(2 * ct.split_result + ct.node_write + ct.stack_push);
-            ++inner;
-            x.cur = std::move(child[0]);
-            x.step = step_of(x.cur.node);
-            auto free_slot = std::find_if(th.begin(), th.end(), [](const Thread& y) { return !y.active; });
-            const bool may_spawn = s.spawn_policy == SpawnPolicy::refill || created < T;
-            if (may_spawn && free_slot != th.end()) {
-                ++created;
-                free_slot->active = true;
-                free_slot->cur = std::move(child[1]);
-                free_slot->step = step_of(free_slot->cur.node);
-                free_slot->stack.clear();
-                ++active;
-            } else {
-                x.stack.push_back(std::move(child[1]));
-                max_stack = std::max<uint64_t>(max_stack, x.stack.size());
-            }
-        };
+        active = 1, created = 1;
+        pu_free.assign(P, 0);
+        now = 0, ctrl_free = 0;
         unsigned rr = 0;
         while (active) {
             for (unsigned k = 0; k < T && active; ++k) {
@@ -231,83 +158,184 @@ struct SubtreeSchedule {
         }
         return now;
     }
+
+private:
+    enum class Step { setup, split, leaf };
+    struct Thread {
+        bool active = false, issued = false;
+        Range cur;
+        Step step = Step::leaf;
+        std::vector<Range> stack;
+        uint64_t done = 0;  // its job's last token
+        Step job = Step::leaf;
+    };
+    // One build's state: the buffer pairs, the thread contexts, each unit's and
+    // the control's next free cycle.
+    Parts parts{0};
+    std::vector<Thread> th;
+    std::vector<uint64_t> pu_free;
+    uint64_t now = 0, ctrl_free = 0;
+    unsigned active = 0, created = 0;
+
+    Step step_of(uint32_t v) const { return tree.leaf(v) ? Step::leaf : Step::split; }
+    void occupy(unsigned c) {
+        if (c) ctrl_free = std::max(ctrl_free, now) + c;
+    }
+    // Thread t's job to the partitioning units.
+    void issue(unsigned t) {
+        const SubtreeConfig& s = cfg.subtree;
+        const unsigned P = s.partitioning_units;
+        Thread& x = th[t];
+        occupy(ct.context_load);  // the thread's context into the units' registers
+        if (x.step == Step::leaf) occupy(ct.node_write);
+        now = std::max(now, ctrl_free);
+        uint64_t last = 0;
+        for (unsigned u = 0; u < P; ++u) {
+            // Each unit: the thread switch, then one primitive (or ID) per cycle.
+            const uint64_t start = std::max(now, pu_free[u]);
+            pu_free[u] = start + s.thread_switch_cycles + x.cur.share(u);
+            last = std::max(last, pu_free[u]);
+        }
+        x.job = x.step;
+        x.done = x.step == Step::leaf ? last : last + result_latency;
+        x.issued = true;
+        if (x.step == Step::leaf) {
+            ++leaves;
+            if (tree.count(x.cur.node) > s.build.max_leaf) ++oversize;
+        }
+    }
+    // Thread t's job done: its next step, a child to a free context or its stack.
+    void complete(unsigned t) {
+        const SubtreeConfig& s = cfg.subtree;
+        const unsigned T = s.threads;
+        Thread& x = th[t];
+        x.issued = false;
+        if (x.job == Step::setup) {
+            occupy(ct.split_result);
+            x.step = Step::split;
+            return;
+        }
+        if (x.job == Step::leaf) {
+            if (x.stack.empty()) {
+                x.active = false;
+                --active;
+                return;
+            }
+            occupy(ct.stack_pop);
+            x.cur = std::move(x.stack.back());
+            x.stack.pop_back();
+            x.step = step_of(x.cur.node);
+            return;
+        }
+        Range child[2];
+        partition(tree, parts, x.cur, child);
+        occupy(2 * ct.split_result + ct.node_write + ct.stack_push);
+        ++inner;
+        x.cur = std::move(child[0]);
+        x.step = step_of(x.cur.node);
+        auto free_slot = std::find_if(th.begin(), th.end(), [](const Thread& y) { return !y.active; });
+        const bool may_spawn = s.spawn_policy == SpawnPolicy::refill || created < T;
+        if (may_spawn && free_slot != th.end()) {
+            ++created;
+            free_slot->active = true;
+            free_slot->cur = std::move(child[1]);
+            free_slot->step = step_of(free_slot->cur.node);
+            free_slot->stack.clear();
+            ++active;
+        } else {
+            x.stack.push_back(std::move(child[1]));
+            max_stack = std::max<uint64_t>(max_stack, x.stack.size());
+        }
+    }
 };
 
-}  // namespace
-
-HwReport estimate_hw(const std::vector<core::PrimRef>& prims, const core::Bvh& bvh, const HwConfig& in,
-                     const EstimateConstants& k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (prims.empty()) throw std::invalid_argument("estimate: no primitives");
-    const auto problems = in.problems(prims.size());
-    if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
-    if (bvh.prim_ids.size() != prims.size())
-        throw std::invalid_argument("estimate: the tree holds " + std::to_string(bvh.prim_ids.size()) +
-                                    " primitives, the scene " + std::to_string(prims.size()));
-    HwConfig cfg = in;
-    HwReport r;
-    cfg.subtree.fidelity = Fidelity::estimate;
-    // As the component elaborates (builder_component.cpp): a scene that fits one subtree builder is one subtree.
-    if (prims.size() <= cfg.threshold() && cfg.subtree_builders > 1) {
-        r.left_out.push_back(std::to_string(cfg.subtree_builders - 1) + " of " + std::to_string(cfg.subtree_builders) +
-                             " subtree builders: the scene (" + std::to_string(prims.size()) +
-                             " primitives) fits one, so it is one subtree");
-        cfg.subtree_builders = 1;
-    }
-    r.config = cfg;
-    r.primitives = static_cast<uint32_t>(prims.size());
-    const TreeIndex tree(bvh);
-    const unsigned R = cfg.ram_pairs, S = cfg.subtree_builders, rec = cfg.prim_record_bytes;
-    const SubtreeConfig& sc = cfg.subtree;
-    // DRAM (dram_timing.h): a record takes rec / bytes_per_cycle DRAM cycles on
-    // its channel, in builder cycles; the upper unit takes at most one per cycle (§3.2.4).
-    const double dram_to_builder = cfg.dram.clock_period_ns / sc.clock_period_ns;
-    // A DDR channel refreshes for tRFC every tREFI (dram_timing.h, JESD79-3F).
-    const double refresh =
-        cfg.dram.model == mem::DramModel::ddr ? 1.0 + double(cfg.dram.ddr.trfc) / double(cfg.dram.ddr.trefi) : 1.0;
-    const double per_prim = std::max(
-        1.0, k.dram_stream_factor * refresh * double(rec) / double(cfg.dram.bytes_per_cycle) * dram_to_builder);
-    // A read's first data (DDR3, dram_timing.h): a row miss, tRCD + CL, and
-    // one burst (BL / 2 cycles); the simple model's latency_cycles. Standard (JESD79-3F).
-    const mem::DdrTiming& ddr = cfg.dram.ddr;
-    const double first_data = (cfg.dram.model == mem::DramModel::ddr ? double(ddr.trcd + ddr.cl + ddr.burst_length / 2)
-                                                                     : double(cfg.dram.latency_cycles)) *
-                              dram_to_builder;
-    // An upper job's latency after its last primitive is read: the first
-    // data, then the binning pipeline and the SAH calculator pair's result
-    // (subtree_config.h: buffer + binning latency, B bins dumped, SAH evaluation).
-    const double upper_latency =
-        first_data + sc.buffer_latency_cycles + sc.binning_latency_cycles + sc.build.bins + sc.sah_eval_latency_cycles;
-    // The tree writer's bursts (dram_tree_writer.cpp: burst_words words).
-    const double writer_burst = double(cfg.dram.burst_words) * cfg.dram.bytes_per_cycle;
-    // The loading port of a subtree builder takes load_prims_per_cycle (subtree_config.h).
-    const double load_rate = std::max(1u, sc.load_prims_per_cycle);
-
-    // The scene in the RAM pairs as the host places it (scene_placement.h).
-    const mem::ScenePlacement place = cfg.placement(prims.size());
-    Parts ram(R);
-    for (unsigned p = 0; p < R; ++p) ram.side[0][p].assign(place.count(p), 0);
-    for (uint32_t i = 0; i < prims.size(); ++i) ram.side[0][place.pair_of(i)][place.index_of(i)] = prims[i].id;
-
-    r.channels.assign(cfg.channels(), ChannelTraffic{});
-    auto read = [&](const Range& n, bool write_other) {
-        for (unsigned p = 0; p < R; ++p) {
-            r.channels[2 * p + n.side].bytes_read += uint64_t(n.share(p)) * rec;
-            if (write_other) r.channels[2 * p + 1 - n.side].bytes_written += uint64_t(n.share(p)) * rec;
-        }
-    };
-    std::vector<uint64_t> dram_limit(cfg.channels(), 0);
+// The upper builder's control (upper_control.cpp) over the scene in the RAM
+// pairs, its hand-offs to the subtree builders (a list schedule) and what
+// limits each job's time: the upper unit, a DRAM channel or a wait for a
+// subtree builder.
+struct UpperSchedule {
+    const HwConfig& cfg;
+    const EstimateConstants& k;
+    const TreeIndex& tree;
+    HwReport& r;
+    const unsigned R, S, rec;
+    const uint64_t primitives;
+    const SubtreeConfig& sc;
+    double dram_to_builder = 0, per_prim = 0, first_data = 0, upper_latency = 0, writer_burst = 0, load_rate = 0;
+    const mem::ScenePlacement place;
+    Parts ram;
+    std::vector<uint64_t> dram_limit;
     uint64_t now = 0, upper_limit = 0, subtree_limit = 0, sah_wait = 0;
     // Subtree builds in progress: until when, and the tree bytes per cycle their tree writer writes.
     struct Writing {
         uint64_t until = 0;
         double bytes_per_cycle = 0;
     };
-    std::vector<Writing> writing(S);
+    std::vector<Writing> writing;
+    SubtreeSchedule sched;
+    std::vector<uint64_t> free_at;
+    uint64_t first_handoff = 0, last_handoff = 0, handoffs = 0, idle_wait = 0;
+    std::vector<uint32_t> load;
+
+    UpperSchedule(const HwConfig& c, const EstimateConstants& kk, const TreeIndex& t,
+                  const std::vector<core::PrimRef>& prims, HwReport& report)
+        : cfg(c),
+          k(kk),
+          tree(t),
+          r(report),
+          R(c.ram_pairs),
+          S(c.subtree_builders),
+          rec(c.prim_record_bytes),
+          primitives(prims.size()),
+          sc(c.subtree),
+          place(c.placement(prims.size())),
+          ram(c.ram_pairs),
+          dram_limit(c.channels(), 0),
+          writing(c.subtree_builders),
+          sched(c, t),
+          free_at(c.subtree_builders, 0) {
+        // DRAM (dram_timing.h): a record takes rec / bytes_per_cycle DRAM cycles on
+        // its channel, in builder cycles; the upper unit takes at most one per cycle (§3.2.4).
+        dram_to_builder = cfg.dram.clock_period_ns / sc.clock_period_ns;
+        // A DDR channel refreshes for tRFC every tREFI (dram_timing.h, JESD79-3F).
+        const double refresh =
+            cfg.dram.model == mem::DramModel::ddr ? 1.0 + double(cfg.dram.ddr.trfc) / double(cfg.dram.ddr.trefi) : 1.0;
+        per_prim = std::max(
+            1.0, k.dram_stream_factor * refresh * double(rec) / double(cfg.dram.bytes_per_cycle) * dram_to_builder);
+        // A read's first data (DDR3, dram_timing.h): a row miss, tRCD + CL, and
+        // one burst (BL / 2 cycles); the simple model's latency_cycles. Standard (JESD79-3F).
+        const mem::DdrTiming& ddr = cfg.dram.ddr;
+        first_data = (cfg.dram.model == mem::DramModel::ddr ? double(ddr.trcd + ddr.cl + ddr.burst_length / 2)
+                                                            : double(cfg.dram.latency_cycles)) *
+                     dram_to_builder;
+        // An upper job's latency after its last primitive is read: the first
+        // data, then the binning pipeline and the SAH calculator pair's result
+        // (subtree_config.h: buffer + binning latency, B bins dumped, SAH evaluation).
+        upper_latency = first_data + sc.buffer_latency_cycles + sc.binning_latency_cycles + sc.build.bins +
+                        sc.sah_eval_latency_cycles;
+        // The tree writer's bursts (dram_tree_writer.cpp: burst_words words).
+        writer_burst = double(cfg.dram.burst_words) * cfg.dram.bytes_per_cycle;
+        // The loading port of a subtree builder takes load_prims_per_cycle (subtree_config.h).
+        load_rate = std::max(1u, sc.load_prims_per_cycle);
+
+        // The scene in the RAM pairs as the host places it (scene_placement.h).
+        for (unsigned p = 0; p < R; ++p) ram.side[0][p].assign(place.count(p), 0);
+        for (uint32_t i = 0; i < prims.size(); ++i) ram.side[0][place.pair_of(i)][place.index_of(i)] = prims[i].id;
+        r.channels.assign(cfg.channels(), ChannelTraffic{});
+        r.subtrees_per_builder.assign(S, 0);
+        r.subtree_busy_cycles.assign(S, 0);
+    }
+
+    void read(const Range& n, bool write_other) {
+        for (unsigned p = 0; p < R; ++p) {
+            r.channels[2 * p + n.side].bytes_read += uint64_t(n.share(p)) * rec;
+            if (write_other) r.channels[2 * p + 1 - n.side].bytes_written += uint64_t(n.share(p)) * rec;
+        }
+    }
     // Pair p's stream of node `n` (cycles): its share at per_prim, slowed on
     // the tree's channel by the tree writer's bursts of the builds under way
     // (a fraction w of the channel's time: stream / (1 - w)).
-    auto pair_stream = [&](const Range& n, unsigned p, bool writes) {
+    double pair_stream(const Range& n, unsigned p, bool writes) const {
         const double base = double(n.share(p)) * per_prim;
         const bool on_tree = 2 * p + n.side == cfg.tree_channel || (writes && 2 * p + 1 - n.side == cfg.tree_channel);
         if (!on_tree) return base;
@@ -320,20 +348,20 @@ HwReport estimate_hw(const std::vector<core::PrimRef>& prims, const core::Bvh& b
         // writer's bursts come back to back, one turnaround for several).
         const double x = rate / writer_burst * k.tree_write_cycles;
         return base * (1.0 + x);  // base / (1 - x / (1 + x))
-    };
+    }
     // The critical pair (the longest stream) and its stream.
-    auto critical_stream = [&](const Range& n, bool writes, unsigned& critical) {
+    double critical_stream(const Range& n, bool writes, unsigned& critical) const {
         double longest = -1;
         for (unsigned p = 0; p < R; ++p) {
             const double t = pair_stream(n, p, writes);
             if (t > longest) longest = t, critical = p;
         }
         return longest;
-    };
+    }
     // One upper-builder job over node `n`: the thread switch, its critical
     // pair's stream, and the job's latency; the streaming beyond one
     // primitive per cycle is the critical channel's.
-    auto upper_job = [&](const Range& n, double latency, bool writes) {
+    void upper_job(const Range& n, double latency, bool writes) {
         unsigned critical = 0;
         const double stream = critical_stream(n, writes, critical);
         const uint64_t len = sc.thread_switch_cycles + static_cast<uint64_t>(std::llround(stream + latency));
@@ -341,15 +369,9 @@ HwReport estimate_hw(const std::vector<core::PrimRef>& prims, const core::Bvh& b
         dram_limit[2 * critical + n.side] += std::min(dram, len);
         upper_limit += len - std::min(dram, len);
         now += len;
-    };
-
-    SubtreeSchedule sched(cfg, tree);
-    std::vector<uint64_t> free_at(S, 0);
-    r.subtrees_per_builder.assign(S, 0);
-    r.subtree_busy_cycles.assign(S, 0);
-    uint64_t first_handoff = 0, last_handoff = 0, handoffs = 0, idle_wait = 0;
-    std::vector<uint32_t> load;
-    auto hand_off = [&](const Range& n) {
+    }
+    // Node `n` to a subtree builder: its load (the upper units stream it), then its build.
+    void hand_off(const Range& n) {
         // The list schedule: the first idle subtree builder, else wait for the earliest.
         unsigned b = 0;
         for (unsigned s = 1; s < S; ++s)
@@ -393,114 +415,155 @@ HwReport estimate_hw(const std::vector<core::PrimRef>& prims, const core::Bvh& b
         r.subtree_busy_cycles[b] += now + build - start;
         ++r.subtrees_per_builder[b];
         ++handoffs;
-    };
-
-    // The upper builder's control (upper_control.cpp): setup of the root, then
-    // depth first, left child first: a partition per inner node, a hand-off per
-    // node of at most the threshold, an oversize leaf's IDs.
-    Range cur;
-    cur.node = bvh.root;
-    cur.lo.assign(R, 0);
-    cur.hi.assign(R, 0);
-    for (unsigned p = 0; p < R; ++p) cur.hi[p] = static_cast<uint32_t>(place.count(p));
-    std::vector<Range> stack;
-    const uint32_t threshold = cfg.threshold();
-    bool setup = tree.count(cur.node) > threshold;
-    if (setup) {
-        read(cur, false);
-        upper_job(cur, upper_latency, false);
-        ++r.upper_jobs[static_cast<int>(JobKind::setup)];
     }
-    for (;;) {
-        const uint32_t count = tree.count(cur.node);
-        bool next = true;
-        if (count <= threshold) {
-            hand_off(cur);
-        } else if (tree.leaf(cur.node)) {
-            read(cur, false);  // the IDs to the tree writer
+    void run() {
+        // The upper builder's control (upper_control.cpp): setup of the root, then
+        // depth first, left child first: a partition per inner node, a hand-off per
+        // node of at most the threshold, an oversize leaf's IDs.
+        Range cur;
+        cur.node = tree.bvh.root;
+        cur.lo.assign(R, 0);
+        cur.hi.assign(R, 0);
+        for (unsigned p = 0; p < R; ++p) cur.hi[p] = static_cast<uint32_t>(place.count(p));
+        std::vector<Range> stack;
+        const uint32_t threshold = cfg.threshold();
+        bool setup = tree.count(cur.node) > threshold;
+        if (setup) {
+            read(cur, false);
             upper_job(cur, upper_latency, false);
-            ++r.upper_oversize_leaves;
-            ++r.upper_jobs[static_cast<int>(JobKind::leaf)];
-        } else {
-            Range child[2];
-            partition(tree, ram, cur, child);
-            read(cur, true);
-            upper_job(cur, upper_latency, true);
-            ++r.upper_inner_nodes;
-            ++r.upper_jobs[static_cast<int>(JobKind::partition)];
-            stack.push_back(std::move(child[1]));
-            r.upper_max_stack_depth = std::max<uint64_t>(r.upper_max_stack_depth, stack.size());
-            cur = std::move(child[0]);
-            next = false;
+            ++r.upper_jobs[static_cast<int>(JobKind::setup)];
         }
-        if (!next) continue;
-        if (stack.empty()) break;
-        cur = std::move(stack.back());
-        stack.pop_back();
+        for (;;) {
+            const uint32_t count = tree.count(cur.node);
+            bool next = true;
+            if (count <= threshold) {
+                hand_off(cur);
+            } else if (tree.leaf(cur.node)) {
+                read(cur, false);  // the IDs to the tree writer
+                upper_job(cur, upper_latency, false);
+                ++r.upper_oversize_leaves;
+                ++r.upper_jobs[static_cast<int>(JobKind::leaf)];
+            } else {
+                Range child[2];
+                partition(tree, ram, cur, child);
+                read(cur, true);
+                upper_job(cur, upper_latency, true);
+                ++r.upper_inner_nodes;
+                ++r.upper_jobs[static_cast<int>(JobKind::partition)];
+                stack.push_back(std::move(child[1]));
+                r.upper_max_stack_depth = std::max<uint64_t>(r.upper_max_stack_depth, stack.size());
+                cur = std::move(child[0]);
+                next = false;
+            }
+            if (!next) continue;
+            if (stack.empty()) break;
+            cur = std::move(stack.back());
+            stack.pop_back();
+        }
     }
-    const uint64_t upper_done = now;
-    const uint64_t builders_done = *std::max_element(free_at.begin(), free_at.end());
-    // The one tree writer (dram_tree_writer.cpp) from the first hand-off on:
-    // with one subtree builder its records combine into bursts; with more they
-    // interleave and each node record and each leaf's IDs is a write.
-    const double writes =
-        S > 1 ? double(sched.inner + sched.leaves + sched.leaves)
-              : double(bvh.nodes.size()) * mem::TreeLayout::kNodeBytes / writer_burst + double(sched.leaves);
-    const uint64_t writer_done =
-        first_handoff + static_cast<uint64_t>(std::llround(writes * k.writer_cycles_per_write));
-    r.upper_finish_cycle = std::max(upper_done, builders_done);
-    subtree_limit += r.upper_finish_cycle - upper_done;
-    uint64_t writer_limit = 0;
-    if (writer_done > r.upper_finish_cycle) {
-        writer_limit = writer_done - r.upper_finish_cycle;
-        r.upper_finish_cycle = writer_done;
+    // The build's end: the upper builder's, the last subtree build's or the
+    // tree writer's, then the writer's last burst. Returns the cycles the tree
+    // writer sets (what it adds beyond the builders, and its last burst).
+    uint64_t finish_cycles() {
+        const uint64_t upper_done = now;
+        const uint64_t builders_done = *std::max_element(free_at.begin(), free_at.end());
+        // The one tree writer (dram_tree_writer.cpp) from the first hand-off on:
+        // with one subtree builder its records combine into bursts; with more they
+        // interleave and each node record and each leaf's IDs is a write.
+        const double writes =
+            S > 1 ? double(sched.inner + sched.leaves + sched.leaves)
+                  : double(tree.bvh.nodes.size()) * mem::TreeLayout::kNodeBytes / writer_burst + double(sched.leaves);
+        const uint64_t writer_done =
+            first_handoff + static_cast<uint64_t>(std::llround(writes * k.writer_cycles_per_write));
+        r.upper_finish_cycle = std::max(upper_done, builders_done);
+        subtree_limit += r.upper_finish_cycle - upper_done;
+        uint64_t writer_limit = 0;
+        if (writer_done > r.upper_finish_cycle) {
+            writer_limit = writer_done - r.upper_finish_cycle;
+            r.upper_finish_cycle = writer_done;
+        }
+        // The tree writer's last burst after the last node (dram_timing.h, DDR3
+        // write timing): tRCD + CWL + one burst, in builder cycles. Standard (JESD79-3F).
+        const uint64_t writer_tail = static_cast<uint64_t>(std::llround(
+            double(cfg.dram.ddr.trcd + cfg.dram.ddr.cwl + cfg.dram.ddr.burst_length / 2) * dram_to_builder));
+        r.cycles = r.upper_finish_cycle + writer_tail;
+        r.milliseconds = double(r.cycles) * sc.clock_period_ns * 1e-6;
+        return writer_tail + writer_limit;
     }
-    // The tree writer's last burst after the last node (dram_timing.h, DDR3
-    // write timing): tRCD + CWL + one burst, in builder cycles. Standard (JESD79-3F).
-    const uint64_t writer_tail = static_cast<uint64_t>(
-        std::llround(double(cfg.dram.ddr.trcd + cfg.dram.ddr.cwl + cfg.dram.ddr.burst_length / 2) * dram_to_builder));
-    r.cycles = r.upper_finish_cycle + writer_tail;
-    r.milliseconds = double(r.cycles) * sc.clock_period_ns * 1e-6;
-    r.handoffs = handoffs;
-    r.upper_idle_wait_cycles = idle_wait;
-    r.upper_sah_wait_cycles = sah_wait;
-    r.subtree_oversize_leaves = sched.oversize;
-    r.subtree_max_stack_depth = sched.max_stack;
-    r.nodes = bvh.nodes.size();
-    r.leaves = sched.leaves + r.upper_oversize_leaves;
-    // The tree as the tree writer writes it (tree_layout.h): header, nodes, IDs.
-    r.tree_bytes = mem::TreeLayout::kHeaderBytes + uint64_t(bvh.nodes.size()) * mem::TreeLayout::kNodeBytes +
-                   uint64_t(prims.size()) * mem::TreeLayout::kIdBytes;
-    r.channels[cfg.tree_channel].bytes_written += r.tree_bytes;
-    r.scene_bytes = uint64_t(prims.size()) * rec;
-    const uint64_t dram_cycles = static_cast<uint64_t>(std::llround(double(r.cycles) / dram_to_builder));
-    for (auto& ch : r.channels) {
-        r.bytes_read += ch.bytes_read;
-        r.bytes_written += ch.bytes_written;
-        ch.dram_cycles = dram_cycles;
-        // The data bus carries bytes_per_cycle per cycle.
-        ch.busy_cycles = (ch.bytes_read + ch.bytes_written + cfg.dram.bytes_per_cycle - 1) / cfg.dram.bytes_per_cycle;
-        if (dram_cycles) ch.utilisation = double(ch.busy_cycles) / double(dram_cycles);
+    // The report's counts, the DRAM traffic, the phases and the limiters.
+    void fill_report(uint64_t writer_cycles) {
+        const core::Bvh& bvh = tree.bvh;
+        r.handoffs = handoffs;
+        r.upper_idle_wait_cycles = idle_wait;
+        r.upper_sah_wait_cycles = sah_wait;
+        r.subtree_oversize_leaves = sched.oversize;
+        r.subtree_max_stack_depth = sched.max_stack;
+        r.nodes = bvh.nodes.size();
+        r.leaves = sched.leaves + r.upper_oversize_leaves;
+        // The tree as the tree writer writes it (tree_layout.h): header, nodes, IDs.
+        r.tree_bytes = mem::TreeLayout::kHeaderBytes + uint64_t(bvh.nodes.size()) * mem::TreeLayout::kNodeBytes +
+                       uint64_t(primitives) * mem::TreeLayout::kIdBytes;
+        r.channels[cfg.tree_channel].bytes_written += r.tree_bytes;
+        r.scene_bytes = uint64_t(primitives) * rec;
+        const uint64_t dram_cycles = static_cast<uint64_t>(std::llround(double(r.cycles) / dram_to_builder));
+        for (auto& ch : r.channels) {
+            r.bytes_read += ch.bytes_read;
+            r.bytes_written += ch.bytes_written;
+            ch.dram_cycles = dram_cycles;
+            // The data bus carries bytes_per_cycle per cycle.
+            ch.busy_cycles =
+                (ch.bytes_read + ch.bytes_written + cfg.dram.bytes_per_cycle - 1) / cfg.dram.bytes_per_cycle;
+            if (dram_cycles) ch.utilisation = double(ch.busy_cycles) / double(dram_cycles);
+        }
+        // Phases and limiters as collect_report defines them.
+        r.phase_upper_cycles = first_handoff;
+        r.phase_parallel_cycles = last_handoff - first_handoff;
+        r.phase_tail_cycles = r.cycles - last_handoff;
+        r.limiters.push_back({"upper builder", upper_limit, 0.0});
+        r.limiters.push_back({"subtree builders", subtree_limit, 0.0});
+        for (unsigned c = 0; c < cfg.channels(); ++c)
+            r.limiters.push_back({"dram channel " + std::to_string(c), dram_limit[c], 0.0});
+        r.limiters.push_back({"tree writer", writer_cycles, 0.0});
+        for (Limiter& l : r.limiters)
+            if (r.cycles) l.share = double(l.cycles) / double(r.cycles);
+        r.not_estimated = {"dram.channels.commands", "dram.channels.turnaround_cycles", "dram.channels.transactions",
+                           "dram.footprint_bytes", "dram.initiators", "upper.dram_stall_cycles",
+                           "upper.sah_wait_cycles", "upper.activity", "upper.centre_fallbacks",
+                           "subtree_builders.units", "subtree_builders.fp_class_activity",
+                           "subtree_builders.buffer_port_activity", "subtree_builders.centre_fallbacks",
+                           // The cost model's energy needs the units' activity; the area is the instantiation's own.
+                           "cost.energy_mj", "cost.energy_by_dram_channels", "cost.operations", "cost.dram_commands",
+                           "cost.buffer_accesses", "cost.average_power_w", "cost.nj_per_triangle", "cost.pj_per_byte"};
     }
-    // Phases and limiters as collect_report defines them.
-    r.phase_upper_cycles = first_handoff;
-    r.phase_parallel_cycles = last_handoff - first_handoff;
-    r.phase_tail_cycles = r.cycles - last_handoff;
-    r.limiters.push_back({"upper builder", upper_limit, 0.0});
-    r.limiters.push_back({"subtree builders", subtree_limit, 0.0});
-    for (unsigned c = 0; c < cfg.channels(); ++c)
-        r.limiters.push_back({"dram channel " + std::to_string(c), dram_limit[c], 0.0});
-    r.limiters.push_back({"tree writer", writer_tail + writer_limit, 0.0});
-    for (Limiter& l : r.limiters)
-        if (r.cycles) l.share = double(l.cycles) / double(r.cycles);
-    r.not_estimated = {"dram.channels.commands", "dram.channels.turnaround_cycles", "dram.channels.transactions",
-                       "dram.footprint_bytes", "dram.initiators", "upper.dram_stall_cycles", "upper.sah_wait_cycles",
-                       "upper.activity", "upper.centre_fallbacks", "subtree_builders.units",
-                       "subtree_builders.fp_class_activity", "subtree_builders.buffer_port_activity",
-                       "subtree_builders.centre_fallbacks",
-                       // The cost model's energy needs the units' activity; the area is the instantiation's own.
-                       "cost.energy_mj", "cost.energy_by_dram_channels", "cost.operations", "cost.dram_commands",
-                       "cost.buffer_accesses", "cost.average_power_w", "cost.nj_per_triangle", "cost.pj_per_byte"};
+};
+
+}  // namespace
+
+HwReport estimate_hw(const std::vector<core::PrimRef>& prims, const core::Bvh& bvh, const HwConfig& in,
+                     const EstimateConstants& k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (prims.empty()) throw std::invalid_argument("estimate: no primitives");
+    const auto problems = in.problems(prims.size());
+    if (!problems.empty()) throw std::invalid_argument("hardware builder: " + problems.front());
+    if (bvh.prim_ids.size() != prims.size())
+        throw std::invalid_argument("estimate: the tree holds " + std::to_string(bvh.prim_ids.size()) +
+                                    " primitives, the scene " + std::to_string(prims.size()));
+    HwConfig cfg = in;
+    HwReport r;
+    cfg.subtree.fidelity = Fidelity::estimate;
+    // As the component elaborates (builder_component.cpp): a scene that fits one subtree builder is one subtree.
+    if (prims.size() <= cfg.threshold() && cfg.subtree_builders > 1) {
+        r.left_out.push_back(std::to_string(cfg.subtree_builders - 1) + " of " + std::to_string(cfg.subtree_builders) +
+                             " subtree builders: the scene (" + std::to_string(prims.size()) +
+                             " primitives) fits one, so it is one subtree");
+        cfg.subtree_builders = 1;
+    }
+    r.config = cfg;
+    r.primitives = static_cast<uint32_t>(prims.size());
+    const TreeIndex tree(bvh);
+    UpperSchedule u(cfg, k, tree, prims, r);
+    u.run();
+    u.fill_report(u.finish_cycles());
     r.host_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

@@ -17,6 +17,14 @@ readability-function-size counts it (from the line of the opening brace to
 that of the closing one, blank lines and comments included),
 "path:line: function 'name' N lines (limit 80)".
 
+Tables are exempt from the function limit: a function that is one table
+(a row per entry, nothing else) is named in TABLES below with the reason, or
+with --table PATH:NAME (which replaces that list; for tests). Each is still
+checked: it is listed as "a table, allowed" while under --max-table-lines
+(200) and an offender over it, and an entry under the checked folders whose
+function is no longer over --max-function-lines (gone, renamed or short now)
+is an offender too, "remove it", so the list cannot outlive its tables.
+
 Exit: 0 nothing over a limit, 1 offenders listed, 2 bad usage or input (no such
 folder, no compile_commands.json), 77 skipped (not a git checkout, or no
 clang-tidy for --functions), as ctest's SKIP_RETURN_CODE reads it.
@@ -37,6 +45,14 @@ SKIP = 77
 # "<file>:<line>:<col>: note: <N> lines including whitespace and comments (threshold <T>)".
 WARNING = re.compile(r"^(.+?):(\d+):\d+: warning: function '(.+?)' exceeds recommended size")
 LINES_NOTE = re.compile(r"^(.+?):(\d+):\d+: note: (\d+) lines including whitespace and comments")
+
+
+# The functions that are tables, "path:name": why each is one long function.
+TABLES = {
+    "platform/config/run_config.cpp:fields":
+        "the run configuration's field table: one entry per key with its bound's reason, "
+        "the one list the README's configuration table follows",
+}
 
 
 class InputError(Exception):
@@ -139,11 +155,14 @@ def main(argv):
     p.add_argument("--functions", action="store_true", help="check function lengths with clang-tidy")
     p.add_argument("--build", help="the build folder with compile_commands.json (--functions)")
     p.add_argument("--max-function-lines", type=int, default=80)
+    p.add_argument("--max-table-lines", type=int, default=200, help="the limit of a function on the table list")
+    p.add_argument("--table", action="append", metavar="PATH:NAME",
+                   help="a function that is a table (replaces the script's list; repeatable)")
     p.add_argument("-j", "--jobs", type=int, default=2)
     p.add_argument("--clang-tidy", default="clang-tidy")
     args = p.parse_args(argv)
-    if args.max_lines < 1 or args.max_function_lines < 1:
-        p.error("--max-lines and --max-function-lines must be at least 1")
+    if args.max_lines < 1 or args.max_function_lines < 1 or args.max_table_lines < 1:
+        p.error("--max-lines, --max-function-lines and --max-table-lines must be at least 1")
     root = os.path.realpath(args.root)
     folders = [f.rstrip("/") for f in args.folders]
     try:
@@ -153,10 +172,30 @@ def main(argv):
             if not shutil.which(args.clang_tidy):
                 print(f"source size: {args.clang_tidy} not found: function lengths not checked")
                 return SKIP
-            offenders = long_functions(root, os.path.realpath(args.build), folders, args.max_function_lines,
-                                       args.jobs, args.clang_tidy)
-            for path, line, name, lines in offenders:
-                print(f"{path}:{line}: function '{name}' {lines} lines (limit {args.max_function_lines})")
+            tables = TABLES if args.table is None else {t: "named by --table" for t in args.table}
+            for t in tables:
+                if ":" not in t:
+                    p.error(f"--table {t}: not PATH:NAME")
+            found = long_functions(root, os.path.realpath(args.build), folders, args.max_function_lines,
+                                   args.jobs, args.clang_tidy)
+            offenders = []
+            for path, line, name, lines in found:
+                why = tables.get(f"{path}:{name}")
+                if why is None:
+                    offenders.append(path)
+                    print(f"{path}:{line}: function '{name}' {lines} lines (limit {args.max_function_lines})")
+                elif lines > args.max_table_lines:
+                    offenders.append(path)
+                    print(f"{path}:{line}: table '{name}' {lines} lines (limit {args.max_table_lines} for a table)")
+                else:
+                    print(f"{path}:{line}: function '{name}' {lines} lines: a table, allowed ({why})")
+            listed = {f"{path}:{name}" for path, _, name, _ in found}
+            for t in sorted(tables):
+                if t not in listed and under(os.path.join(root, t.rsplit(":", 1)[0]),
+                                             [os.path.join(root, f) for f in folders]):
+                    offenders.append(t)
+                    print(f"{t}: on the table list but not over {args.max_function_lines} lines "
+                          "(gone, renamed or short now): remove it")
             noun, limit = "function", args.max_function_lines
         else:
             offenders = long_files(root, folders, args.max_lines)

@@ -53,13 +53,12 @@ endforeach()
 # Source size (issue 23): no tracked C++ file over 600 lines (source.file_length),
 # no function over 80 as clang-tidy's readability-function-size counts it
 # (source.function_length, on this build's compile_commands.json), in the
-# folders listed here. Files: every source folder (none is over since
-# bvhsim_main.cpp was split). Functions: scenes/ and platform/cli/ for now;
-# models/ and the rest of platform/ still hold longer ones (run_config.cpp's
-# field table, run_platform); add a folder when it comes under. The function
+# folders listed here: every source folder, for both. A function that is one
+# table (run_config.cpp's field table) is named in the script's TABLES with
+# its reason, and checked there (a cap, and no stale entry). The function
 # check is left out under the sanitizers (scripts/sanitizers.sh: it reads the
 # same sources again).
-set(BVHSIM_SIZE_CHECKED_FOLDERS scenes platform/cli)
+set(BVHSIM_SIZE_CHECKED_FOLDERS models platform scenes)
 set(BVHSIM_LENGTH_CHECKED_FOLDERS models platform scenes)
 add_test(NAME source.file_length
   COMMAND ${BVHSIM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_source_size.py --root ${PROJECT_SOURCE_DIR}
@@ -70,7 +69,7 @@ add_test(NAME source.function_length
 set_tests_properties(source.file_length PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 set_tests_properties(source.function_length PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2)
 foreach(case files_over_the_limit_are_listed_in_the_folders_asked_for bad_input_is_refused_by_name
-             functions_over_the_limit_are_listed_with_their_headers)
+             functions_over_the_limit_are_listed_with_their_headers tables_on_the_list_are_allowed_and_checked)
   add_test(NAME scripts.check_source_size.${case}
     COMMAND ${BVHSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_check_source_size.py -v SourceSize.test_${case})
   set_tests_properties(scripts.check_source_size.${case} PROPERTIES TIMEOUT 120)

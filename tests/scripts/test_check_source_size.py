@@ -103,6 +103,47 @@ class SourceSize(unittest.TestCase):
         self.assertEqual(raised.returncode, 0, raised.stdout + raised.stderr)
         self.assertEqual(raised.stdout.strip(), "source size: no function over 87 lines in a")
 
+    def test_tables_on_the_list_are_allowed_and_checked(self):
+        """A function named by --table is listed as an allowed table up to --max-table-lines and an
+        offender over it; an entry whose function is short, or gone, is an offender ("remove it");
+        an entry outside the folders checked is not looked at."""
+        if not shutil.which("clang-tidy"):
+            self.skipTest("no clang-tidy (scripts/setup_deps.sh installs it)")
+        self.write("a/f.cpp", function("table_like", 98) + function("plain_long", 79) + function("short_one", 20))
+        with open(os.path.join(self.dir, "compile_commands.json"), "w", encoding="utf-8") as f:
+            json.dump([{"directory": self.dir, "file": "a/f.cpp",
+                        "command": f"c++ -std=c++17 -I{self.dir} -c a/f.cpp"}], f)
+        os.makedirs(os.path.join(self.dir, "b"))
+        base = ["--root", self.dir, "--functions", "--build", self.dir]
+        plain_at = 1 + (98 + 3)
+        allowed = run(*base, "--table", "a/f.cpp:table_like", "--table", "b/g.cpp:elsewhere", "a")
+        self.assertEqual(allowed.returncode, 1, allowed.stdout + allowed.stderr)
+        self.assertEqual(allowed.stdout.splitlines(), [
+            "a/f.cpp:1: function 'table_like' 100 lines: a table, allowed (named by --table)",
+            f"a/f.cpp:{plain_at}: function 'plain_long' 81 lines (limit 80)",
+            "source size: 1 function(s) over 80 lines in a",
+        ])
+        capped = run(*base, "--table", "a/f.cpp:table_like", "--table", "a/f.cpp:plain_long",
+                     "--max-table-lines", "99", "a")
+        self.assertEqual(capped.returncode, 1, capped.stdout + capped.stderr)
+        self.assertEqual(capped.stdout.splitlines()[:2], [
+            "a/f.cpp:1: table 'table_like' 100 lines (limit 99 for a table)",
+            f"a/f.cpp:{plain_at}: function 'plain_long' 81 lines: a table, allowed (named by --table)",
+        ])
+        stale = run(*base, "--table", "a/f.cpp:table_like", "--table", "a/f.cpp:plain_long",
+                    "--table", "a/f.cpp:short_one", "--table", "a/f.cpp:gone", "a")
+        self.assertEqual(stale.returncode, 1, stale.stdout + stale.stderr)
+        self.assertEqual(stale.stdout.splitlines()[2:4], [
+            "a/f.cpp:gone: on the table list but not over 80 lines (gone, renamed or short now): remove it",
+            "a/f.cpp:short_one: on the table list but not over 80 lines (gone, renamed or short now): remove it",
+        ])
+        clean = run(*base, "--table", "a/f.cpp:table_like", "--table", "a/f.cpp:plain_long", "a")
+        self.assertEqual(clean.returncode, 0, clean.stdout + clean.stderr)
+        self.assertEqual(clean.stdout.splitlines()[-1], "source size: no function over 80 lines in a")
+        bad = run(*base, "--table", "no_colon", "a")
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("--table no_colon: not PATH:NAME", bad.stderr)
+
 
 if __name__ == "__main__":
     unittest.main()

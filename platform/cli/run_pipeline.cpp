@@ -1,49 +1,26 @@
 #include "cli/run_pipeline.h"
 
-#include <unistd.h>
-#include <CLI/CLI.hpp>
-#include <chrono>
-#include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <iomanip>
-#include <iostream>
-#include <limits>
-#include <optional>
-#include <sstream>
-#include <systemc>  // declares sc_main with C linkage
 #include "cli/failure.h"
 #include "cli/frame_log.h"
 #include "cli/run_outputs.h"
 #include "cli/run_state.h"
-#include "cli/version.h"
 #include "config/run_config.h"
-#include "core/build_params.h"
 #include "core/bvh_validate.h"
 #include "core/canonical_tree.h"
+#include "core/prim_ref.h"
 #include "core/reference_builder.h"
 #include "core/sweep_builder.h"
 #include "core/tree_metrics.h"
+#include "cost/energy_model.h"
 #include "estimate/hw_estimate.h"
-#include "harness/hw_builder.h"
 #include "harness/hw_run.h"
 #include "harness/subtree_run.h"
-#include "process/atomic_file.h"
 #include "process/child_process.h"
 #include "process/level_codec.h"
-#include "process/temp_registry.h"
 #include "progress/progress.h"
-#include "report/build_report.h"
-#include "report/cost_report.h"
-#include "report/cpu_report.h"
-#include "report/format.h"
-#include "report/hw_report.h"
-#include "report/hw_summary.h"
 #include "report/paper_comparison.h"
-#include "report/tree_json.h"
 #include "scenes/animation/animated_builtins.h"
 #include "scenes/builtin_scenes.h"
-#include "scenes/printable_text.h"
 #include "trace/trace_writer.h"
 #include "trace/vcd_writer.h"
 #include "vp/cpu_platform.h"
@@ -51,14 +28,16 @@
 
 #include <unistd.h>
 #include <chrono>
-#include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <systemc>  // declares sc_main with C linkage
+#include <vector>
 
 namespace bvh::cli {
 namespace {

@@ -1,5 +1,5 @@
 // A fidelity level's outcome as bytes, so that a level run in a child process
-// (cli/child_process.h) comes back to the parent whole: its exit code and
+// (process/child_process.h) comes back to the parent whole: its exit code and
 // message if it failed, else its HwReport and the tree it built. The format is
 // private to one binary (host byte order, no version): both ends are the same
 // bvhsim.

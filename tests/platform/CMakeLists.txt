@@ -1,5 +1,5 @@
-# The tests of platform/, in subfolders named for its source folders (cli/,
-# config/, process/, report/, trace/, traversal/, vp/; vp/test_platform.cpp also runs the traversal
+# The tests of platform/, in subfolders named for its source folders
+# (config/, process/, report/, trace/, traversal/, vp/; vp/test_platform.cpp also runs the traversal
 # stub on the whole platform); the command's own tests (cli.*) below, with the
 # scripts they run beside this file.
 # bvh_output and bvh_process only: this binary has no sc_main, so nothing in it may link SystemC.

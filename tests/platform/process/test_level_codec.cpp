@@ -3,8 +3,8 @@
 // included), the tree is the same, and bytes cut short are refused.
 #include "core/prim_ref.h"
 #include "harness/hw_run.h"
+#include "process/level_codec.h"
 #include "report/hw_report.h"
-#include "report/level_codec.h"
 #include "scenes/builtin_scenes.h"
 
 #include <gtest/gtest.h>

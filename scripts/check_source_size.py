@@ -48,11 +48,9 @@ LINES_NOTE = re.compile(r"^(.+?):(\d+):\d+: note: (\d+) lines including whitespa
 
 
 # The functions that are tables, "path:name": why each is one long function.
-TABLES = {
-    "platform/config/run_config.cpp:fields":
-        "the run configuration's field table: one entry per key with its bound's reason, "
-        "the one list the README's configuration table follows",
-}
+# Empty since the configuration's keys became models/parameters/parameters.def
+# (run_config.cpp's fields() is now short); an entry here needs its reason.
+TABLES = {}
 
 
 class InputError(Exception):

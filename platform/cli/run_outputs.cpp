@@ -77,7 +77,7 @@ nlohmann::json run_json(const RunState& r) {
     nlohmann::json j = r.rep.to_json();
     if (!r.levels.empty()) j["hardware"] = report::subtree_json(r.levels);
     if (!r.hw_levels.empty()) {
-        j["hardware"] = report::hw_json(r.hw_levels);
+        j["hardware"] = report::hw_json(r.hw_levels, r.hw_costs);
         j["hardware_statistics"] = report::hw_stats_json();  // each level's statistics: unit, kind, description
         // The platform's other initiators, listed apart from the builder's (which add up to its totals).
         if (!r.platform_initiators.empty())
@@ -140,7 +140,8 @@ std::string write_outputs(RunState& r) {
             report::write_tree_json(f.stream(), r.bvh, r.prims.size());
             f.commit();
         }
-        if (r.tracer && !r.hw_levels.empty()) r.tracer->set_power(report::power_rates(r.hw_levels.front()));
+        if (r.tracer && !r.hw_levels.empty())
+            r.tracer->set_power(report::power_rates(r.hw_levels.front(), r.hw_costs.front()));
         if (r.tracer) r.tracer->finish();
         if (r.vcd) r.vcd->finish();
         if (r.tracer && r.frame_count > 1) {
@@ -162,7 +163,7 @@ std::string write_outputs(RunState& r) {
 void print_summary(const RunState& r) {
     r.rep.print(std::cout);
     report::print_subtree(std::cout, r.levels);
-    report::print_hw(std::cout, r.hw_levels);
+    report::print_hw(std::cout, r.hw_levels, r.hw_costs);
     if (!r.hw_levels.empty() && !r.runs.empty() && !r.cpu) print_host_stub(r);
     if (r.cpu) report::print_cpu(std::cout, *r.cpu);
     if (r.vcd && r.vcd->written()) {

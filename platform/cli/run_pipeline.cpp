@@ -18,6 +18,7 @@
 #include "process/child_process.h"
 #include "process/level_codec.h"
 #include "progress/progress.h"
+#include "report/cost_report.h"
 #include "report/paper_comparison.h"
 #include "scenes/animation/animated_builtins.h"
 #include "scenes/builtin_scenes.h"
@@ -267,6 +268,9 @@ void estimate_hw_level(RunState& r) {
     r.hw_levels.insert(r.hw_levels.begin(), std::move(est));
 }
 
+// The cost model, once per level: the summary, the JSON and the trace's power format these figures.
+void price_levels(RunState& r) { r.hw_costs = report::cost_figures(r.hw_levels); }
+
 void build_hw(RunState& r) {
     if (r.runs.empty()) return estimate_hw_level(r);
     std::unique_ptr<cli::ChildProcess> second = start_second_level(r);
@@ -406,12 +410,14 @@ int run(const Options& o) {
         set_progress_to_stop(r.progress.get());
         load_scene(r);
         prepare(r);
-        if (o.builder == "hw")
+        if (o.builder == "hw") {
             build_hw(r);
-        else if (o.builder == "subtree")
+            price_levels(r);
+        } else if (o.builder == "subtree") {
             build_subtree(r);
-        else
+        } else {
             build_in_software(r);
+        }
         check_tree(r);
         build_sweep_tree(r);
         compare_with_paper(r);

@@ -67,6 +67,13 @@ CostFigures cost_figures(const hw::HwReport& r, cost::DramChannels channels) {
     return f;
 }
 
+std::vector<CostFigures> cost_figures(const std::vector<hw::HwReport>& levels) {
+    std::vector<CostFigures> out;
+    out.reserve(levels.size());
+    for (const hw::HwReport& r : levels) out.push_back(cost_figures(r));
+    return out;
+}
+
 std::string priced_instantiation(const hw::HwReport& r) {
     const hw::HwConfig& c = r.config;
     std::string s = "R " + std::to_string(c.ram_pairs) + ", S " + std::to_string(c.subtree_builders) + ", P " +
@@ -77,8 +84,7 @@ std::string priced_instantiation(const hw::HwReport& r) {
                                    : ": the subtree builders as elaborated for this scene, the whole upper builder");
 }
 
-trace::PowerRates power_rates(const hw::HwReport& r) {
-    const CostFigures f = cost_figures(r);
+trace::PowerRates power_rates(const hw::HwReport& r, const CostFigures& f) {
     const cost::DramRank rank = hw::dram_rank(r.config);
     trace::PowerRates p;
     const double burst = double(rank.burst_bytes()), row_bytes = double(rank.row_bytes());
@@ -93,8 +99,7 @@ trace::PowerRates power_rates(const hw::HwReport& r) {
     return p;
 }
 
-void print_cost(std::ostream& out, const hw::HwReport& r) {
-    const CostFigures f = cost_figures(r);
+void print_cost(std::ostream& out, const hw::HwReport& r, const CostFigures& f) {
     const cost::AreaBreakdown& s = f.area.subtree_builder;
     const cost::EnergyBreakdown& e = f.energy;
     auto unit_nj = [&e](const char* name) {
@@ -149,8 +154,7 @@ void print_cost(std::ostream& out, const hw::HwReport& r) {
     out << std::defaultfloat;
 }
 
-nlohmann::json cost_json(const hw::HwReport& r) {
-    const CostFigures f = cost_figures(r);
+nlohmann::json cost_json(const hw::HwReport& r, const CostFigures& f) {
     const cost::EnergyBreakdown& e = f.energy;
     nlohmann::json j;
     j["area_mm2"] = {{"total", f.area.total_mm2},

@@ -14,6 +14,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace bvh::report {
 
@@ -34,6 +35,9 @@ struct CostFigures {
 // `priced` row and the JSON's cost.priced say which).
 CostFigures cost_figures(const hw::HwReport& r);
 CostFigures cost_figures(const hw::HwReport& r, cost::DramChannels channels);
+// Each level priced once (the run pipeline does this after the build; the
+// summary, the JSON and the trace's power format the same figures).
+std::vector<CostFigures> cost_figures(const std::vector<hw::HwReport>& levels);
 // "R 2, S 2, P 4, T 8 as configured", or for a scene that fits one subtree
 // builder "R 2, S 1, P 4, T 8: the subtree builders as elaborated ...".
 std::string priced_instantiation(const hw::HwReport& r);
@@ -42,10 +46,10 @@ std::string priced_instantiation(const hw::HwReport& r);
 // report's cost figures: the DRAM rank's per-burst and per-activate energies,
 // each channel's standby and refresh power, the logic's leakage and the build's
 // average dynamic power (FP cores and primitive buffers over its time).
-trace::PowerRates power_rates(const hw::HwReport& r);
+trace::PowerRates power_rates(const hw::HwReport& r, const CostFigures& f);
 
-void print_cost(std::ostream& out, const hw::HwReport& r);
-nlohmann::json cost_json(const hw::HwReport& r);
+void print_cost(std::ostream& out, const hw::HwReport& r, const CostFigures& f);
+nlohmann::json cost_json(const hw::HwReport& r, const CostFigures& f);
 
 // The traversal stub's reads of the tree: DRAM energy only (its compute is
 // not a unit of the paper's and is not priced).

@@ -11,6 +11,7 @@
 
 #include <iomanip>
 #include <ostream>
+#include <stdexcept>
 
 namespace bvh::report {
 
@@ -276,7 +277,14 @@ nlohmann::json frames_json(const hw::HwReport& r, const hw::HwReport* d) {
 }  // namespace
 
 void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
+    print_hw(out, levels, cost_figures(levels));
+}
+
+nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) { return hw_json(levels, cost_figures(levels)); }
+
+void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels, const std::vector<CostFigures>& costs) {
     if (levels.empty()) return;
+    if (costs.size() != levels.size()) throw std::logic_error("print_hw: one cost figure per level");
     const hw::HwReport& r = levels.front();
     out << std::fixed;
     print_instantiation(out, r);
@@ -284,7 +292,7 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
     print_upper(out, r);
     print_subtree_builders(out, r);
     if (r.not_estimated.empty())
-        print_cost(out, r);
+        print_cost(out, r, costs.front());
     else
         print_not_estimated(out, r);
     print_fidelity_rows(out, levels);
@@ -293,13 +301,14 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
     out << std::defaultfloat;
 }
 
-nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) {
-    return levels_json(levels, [&levels](const hw::HwReport& r, nlohmann::json& j) {
+nlohmann::json hw_json(const std::vector<hw::HwReport>& levels, const std::vector<CostFigures>& costs) {
+    if (costs.size() != levels.size()) throw std::logic_error("hw_json: one cost figure per level");
+    return levels_json(levels, [&levels, &costs](const hw::HwReport& r, nlohmann::json& j) {
         j["config"] = config_json(r.config);
         j["dram"] = dram_json(r);
         j["bottleneck"] = bottleneck_json(r);
         j["subtree_builders"] = subtree_builders_json(r);
-        j["cost"] = cost_json(r);
+        j["cost"] = cost_json(r, costs[std::size_t(&r - levels.data())]);
         j["not_elaborated"] = r.left_out;
         j["frames"] = frames_json(r, detailed_level(levels));
         add_stats_json(j, r);

@@ -259,6 +259,7 @@ void estimate_hw_level(RunState& r) {
     }
     est.host_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     est.dram_channels_priced = r.o.dram_channels == "used" ? cost::DramChannels::used : cost::DramChannels::all;
+    est.tech_nm = r.o.cfg.tech_nm;  // priced at the node asked for, as the simulated levels are
     if (r.hw_levels.empty()) {
         r.bvh = std::move(reference);
         r.reference_stats = stats;

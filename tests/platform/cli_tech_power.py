@@ -87,6 +87,17 @@ def main():
     expect(close(min(logic), leak_w, 1e-6), f"outside a build the logic leaks only: {min(logic)} vs {leak_w} W")
     expect(close(max(logic), build_w, 1e-6), f"inside, the build's average: {max(logic)} vs {build_w} W")
     expect(all(leak_w * (1 - 1e-6) <= x <= build_w * (1 + 1e-6) for x in logic), "a window's logic power out of range")
+    # The estimate level prices its area at the same node (it was priced at 65 nm whatever cost.tech_nm said).
+    cfg = os.path.join(work, "nm28_config.json")
+    est_path = os.path.join(work, "nm28_estimate.json")
+    p = subprocess.run([bvhsim, "default", "--config", cfg, "--fidelity", "estimate", "--no-sweep", "--no-traversal",
+                        "--json", est_path], capture_output=True, text=True)
+    expect(p.returncode == 0, f"estimate level at 28 nm: exit {p.returncode}\n{p.stderr}")
+    with open(est_path) as f:
+        est = json.load(f)["hardware"][0]["cost"]
+    expect(est["technology"]["tech_nm"] == 28, f"the estimate level's technology: {est['technology']}")
+    expect(close(est["area_mm2"]["total"], c28["area_mm2"]["total"]),
+           f"the estimate level's area {est['area_mm2']['total']} mm2, the simulated level's {c28['area_mm2']['total']}")
     print(f"ok: {m.group(2)} mm2 per subtree builder at 28 nm; standby {standby:.3f} W per channel; "
           f"logic {leak_w:.4f}..{build_w:.4f} W")
 

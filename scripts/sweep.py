@@ -74,6 +74,8 @@ GRID_KEYS = {"description", "scenes", "scenes_dir", "fidelity", "sweep_reference
 # A bvhsim killed by one of these was interrupted (Ctrl-C, a stopping worker):
 # the point is not recorded, so the next run does it again.
 INTERRUPT_SIGNALS = {signal.SIGINT, signal.SIGTERM, signal.SIGHUP}
+# How often a running sweep rewrites its table (seconds); the records file takes every point at once.
+TABLE_EVERY_S = 2.0
 RESULT_COLUMNS = ["triangles", "cycles", "ms", "mb_read", "mb_written", "mb_total", "footprint_mb",
                   "sah_percent_of_sweep", "host_seconds"]
 
@@ -964,7 +966,7 @@ def main():
             r = records.by_key.get(k)
             if r is not None and r["status"] == "ok":
                 progress.seen(r["scene"], r["host_seconds"])
-        last_poll = 0.0
+        last_poll = last_table = 0.0
         while not ac.is_empty():
             batch = ac.next_batch(block=False) if ac.has_ready() else []
             for fut in batch:
@@ -988,8 +990,13 @@ def main():
                        "finished_at": time.strftime("%Y-%m-%dT%H:%M:%S"), "report": res["report"]}
                 with interrupts.deferred():
                     records.append(rec)
-                    write_table(table, records, keys, defaults)
                     progress.done += 1
+                    # The records file takes every point as it comes; the table, which is
+                    # rebuilt whole, at most every TABLE_EVERY_S and at the end (rewritten
+                    # per point, a 6,480-point screen spent its time writing tables).
+                    if time.monotonic() - last_table >= TABLE_EVERY_S:
+                        write_table(table, records, keys, defaults)
+                        last_table = time.monotonic()
                 progress.seen(p["scene"], res["host_seconds"])
                 if ok:
                     h = (res["report"].get("hardware") or [{}])[0]
@@ -1018,6 +1025,11 @@ def main():
     finally:
         signal.signal(signal.SIGTERM, signal.SIG_DFL)
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the clean-up short
+        try:  # the table with every point recorded, interrupted or not
+            write_table(table, records, keys, defaults)
+        except OSError as e:
+            print(f"sweep: {table}: cannot write the table ({e.strerror}); the records keep every point",
+                  file=sys.stderr)
         records.close()
         if client is not None:
             try:

@@ -215,13 +215,15 @@ class Sweep(unittest.TestCase):
             found = int(re.search(r"12 points, (\d+) already in", err).group(1))
             self.assertEqual(found, len(before), err)
             # The table is whole after every run, all rows complete, a row for every
-            # record; only SIGKILL between a record and the CSV's rewrite can leave
-            # the CSV one point behind (the next run rewrites it first).
+            # record; a SIGKILL can leave the CSV behind the records (a running sweep
+            # rewrites it at most every TABLE_EVERY_S; the next run rewrites it first),
+            # never ahead of them.
             recs = read_records(self.records)
             rows = read_table(self.table)
             keys = {r["key"] for r in recs}
             self.assertLessEqual({r["point"] for r in rows}, keys)
-            self.assertGreaterEqual(len(rows), len(keys) - (1 if sig == signal.SIGKILL else 0))
+            if sig != signal.SIGKILL:
+                self.assertEqual(len(rows), len(keys))
             for r in rows:
                 self.assertEqual(r["status"], "ok")
                 self.assertGreater(int(r["cycles"]), 0)

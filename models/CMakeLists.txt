@@ -81,7 +81,7 @@ bvhsim_model_folder(upper EXPORT_NAME upper DEPENDS bvh_units bvh_memory SOURCES
 bvhsim_model_folder(builder EXPORT_NAME builder DEPENDS bvh_subtree bvh_upper SOURCES
   builder/work_dispatcher.cpp builder/dram_tree_writer.cpp builder/builder_component.cpp)
 bvhsim_model_folder(results DEPENDS bvh_builder bvh_cost SOURCES
-  results/collect_report.cpp results/cost_counts.cpp)
+  results/collect_report.cpp results/cost_counts.cpp results/build_cost.cpp)
 bvhsim_model_folder(estimate DEPENDS bvh_results SOURCES estimate/hw_estimate.cpp)
 bvhsim_model_folder(harness DEPENDS bvh_estimate SOURCES
   harness/hw_builder.cpp harness/hw_run.cpp harness/subtree_run.cpp)

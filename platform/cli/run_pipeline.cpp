@@ -18,8 +18,8 @@
 #include "process/child_process.h"
 #include "process/level_codec.h"
 #include "progress/progress.h"
-#include "report/cost_report.h"
 #include "report/paper_comparison.h"
+#include "results/build_cost.h"
 #include "scenes/animation/animated_builtins.h"
 #include "scenes/builtin_scenes.h"
 #include "trace/trace_writer.h"
@@ -270,7 +270,7 @@ void estimate_hw_level(RunState& r) {
 }
 
 // The cost model, once per level: the summary, the JSON and the trace's power format these figures.
-void price_levels(RunState& r) { r.hw_costs = report::cost_figures(r.hw_levels); }
+void price_levels(RunState& r) { r.hw_costs = hw::cost_figures(r.hw_levels); }
 
 void build_hw(RunState& r) {
     if (r.runs.empty()) return estimate_hw_level(r);

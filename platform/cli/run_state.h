@@ -9,8 +9,8 @@
 #include "core/reference_builder.h"
 #include "progress/progress.h"
 #include "report/build_report.h"
-#include "report/cost_report.h"
 #include "report/paper_comparison.h"
+#include "results/build_cost.h"
 #include "results/hw_results.h"
 #include "results/subtree_results.h"
 #include "scenes/animation/animated_scene.h"
@@ -44,9 +44,9 @@ struct RunState {
     std::vector<core::PrimRef> prims;
     report::BuildReport rep;
     core::Bvh bvh;
-    std::vector<hw::SubtreeReport> levels;      // --builder subtree
-    std::vector<hw::HwReport> hw_levels;        // --builder hw
-    std::vector<report::CostFigures> hw_costs;  // each level priced once (price_levels), for every output
+    std::vector<hw::SubtreeReport> levels;  // --builder subtree
+    std::vector<hw::HwReport> hw_levels;    // --builder hw
+    std::vector<hw::CostFigures> hw_costs;  // each level priced once (price_levels), for every output
     std::optional<vp::TraversalReport> traversal;
     uint64_t host_upload_bytes = 0, host_upload_cycles = 0;
     std::vector<uint64_t> frame_cycles;

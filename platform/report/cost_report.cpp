@@ -50,30 +50,6 @@ nlohmann::json dram_json(const cost::DramEnergy& d) {
 }
 }  // namespace
 
-CostFigures cost_figures(const hw::HwReport& r) { return cost_figures(r, r.dram_channels_priced); }
-
-CostFigures cost_figures(const hw::HwReport& r, cost::DramChannels channels) {
-    const cost::Instantiation in = hw::cost_instantiation(r.config);
-    CostFigures f;
-    const cost::TechScaling tech{r.tech_nm};
-    f.area = cost::instantiation_area(in, cost::area_library_at(tech));
-    cost::ActivityCounts counts = r.activity;
-    counts.primitives = r.primitives;
-    const cost::DramRank rank = hw::dram_rank(r.config);
-    f.energy = cost::energy_of(counts, in, f.area.total_mm2, rank, cost::energy_library_at(tech), channels);
-    f.other =
-        cost::priced_dram(f.energy, counts, rank,
-                          channels == cost::DramChannels::all ? cost::DramChannels::used : cost::DramChannels::all);
-    return f;
-}
-
-std::vector<CostFigures> cost_figures(const std::vector<hw::HwReport>& levels) {
-    std::vector<CostFigures> out;
-    out.reserve(levels.size());
-    for (const hw::HwReport& r : levels) out.push_back(cost_figures(r));
-    return out;
-}
-
 std::string priced_instantiation(const hw::HwReport& r) {
     const hw::HwConfig& c = r.config;
     std::string s = "R " + std::to_string(c.ram_pairs) + ", S " + std::to_string(c.subtree_builders) + ", P " +
@@ -84,7 +60,7 @@ std::string priced_instantiation(const hw::HwReport& r) {
                                    : ": the subtree builders as elaborated for this scene, the whole upper builder");
 }
 
-trace::PowerRates power_rates(const hw::HwReport& r, const CostFigures& f) {
+trace::PowerRates power_rates(const hw::HwReport& r, const hw::CostFigures& f) {
     const cost::DramRank rank = hw::dram_rank(r.config);
     trace::PowerRates p;
     const double burst = double(rank.burst_bytes()), row_bytes = double(rank.row_bytes());
@@ -99,7 +75,7 @@ trace::PowerRates power_rates(const hw::HwReport& r, const CostFigures& f) {
     return p;
 }
 
-void print_cost(std::ostream& out, const hw::HwReport& r, const CostFigures& f) {
+void print_cost(std::ostream& out, const hw::HwReport& r, const hw::CostFigures& f) {
     const cost::AreaBreakdown& s = f.area.subtree_builder;
     const cost::EnergyBreakdown& e = f.energy;
     auto unit_nj = [&e](const char* name) {
@@ -154,7 +130,7 @@ void print_cost(std::ostream& out, const hw::HwReport& r, const CostFigures& f) 
     out << std::defaultfloat;
 }
 
-nlohmann::json cost_json(const hw::HwReport& r, const CostFigures& f) {
+nlohmann::json cost_json(const hw::HwReport& r, const hw::CostFigures& f) {
     const cost::EnergyBreakdown& e = f.energy;
     nlohmann::json j;
     j["area_mm2"] = {{"total", f.area.total_mm2},

@@ -6,6 +6,7 @@
 
 #include "cost/area_model.h"
 #include "cost/energy_model.h"
+#include "results/build_cost.h"
 #include "results/hw_results.h"
 #include "trace/trace_writer.h"
 #include "traversal/traversal_config.h"
@@ -18,26 +19,6 @@
 
 namespace bvh::report {
 
-// One run of the cost model: the area, the energy with the DRAM channels
-// priced as asked, and `other`, the same energy with the other pricing
-// (all channels or those used; cost::priced_dram), which the summary and the
-// JSON show beside it.
-struct CostFigures {
-    cost::InstantiationArea area;
-    cost::EnergyBreakdown energy, other;
-    const cost::EnergyBreakdown& priced(cost::DramChannels c) const {
-        return energy.dram_channels == c ? energy : other;
-    }
-};
-// Priced as the report says (HwReport::dram_channels_priced), or with the
-// DRAM channels given. The instantiation priced is r.config: as elaborated,
-// so a scene that fits one subtree builder is priced with one (the summary's
-// `priced` row and the JSON's cost.priced say which).
-CostFigures cost_figures(const hw::HwReport& r);
-CostFigures cost_figures(const hw::HwReport& r, cost::DramChannels channels);
-// Each level priced once (the run pipeline does this after the build; the
-// summary, the JSON and the trace's power format the same figures).
-std::vector<CostFigures> cost_figures(const std::vector<hw::HwReport>& levels);
 // "R 2, S 2, P 4, T 8 as configured", or for a scene that fits one subtree
 // builder "R 2, S 1, P 4, T 8: the subtree builders as elaborated ...".
 std::string priced_instantiation(const hw::HwReport& r);
@@ -46,10 +27,10 @@ std::string priced_instantiation(const hw::HwReport& r);
 // report's cost figures: the DRAM rank's per-burst and per-activate energies,
 // each channel's standby and refresh power, the logic's leakage and the build's
 // average dynamic power (FP cores and primitive buffers over its time).
-trace::PowerRates power_rates(const hw::HwReport& r, const CostFigures& f);
+trace::PowerRates power_rates(const hw::HwReport& r, const hw::CostFigures& f);
 
-void print_cost(std::ostream& out, const hw::HwReport& r, const CostFigures& f);
-nlohmann::json cost_json(const hw::HwReport& r, const CostFigures& f);
+void print_cost(std::ostream& out, const hw::HwReport& r, const hw::CostFigures& f);
+nlohmann::json cost_json(const hw::HwReport& r, const hw::CostFigures& f);
 
 // The traversal stub's reads of the tree: DRAM energy only (its compute is
 // not a unit of the paper's and is not priced).

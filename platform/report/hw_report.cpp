@@ -277,12 +277,12 @@ nlohmann::json frames_json(const hw::HwReport& r, const hw::HwReport* d) {
 }  // namespace
 
 void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels) {
-    print_hw(out, levels, cost_figures(levels));
+    print_hw(out, levels, hw::cost_figures(levels));
 }
 
-nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) { return hw_json(levels, cost_figures(levels)); }
+nlohmann::json hw_json(const std::vector<hw::HwReport>& levels) { return hw_json(levels, hw::cost_figures(levels)); }
 
-void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels, const std::vector<CostFigures>& costs) {
+void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels, const std::vector<hw::CostFigures>& costs) {
     if (levels.empty()) return;
     if (costs.size() != levels.size()) throw std::logic_error("print_hw: one cost figure per level");
     const hw::HwReport& r = levels.front();
@@ -301,7 +301,7 @@ void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels, const 
     out << std::defaultfloat;
 }
 
-nlohmann::json hw_json(const std::vector<hw::HwReport>& levels, const std::vector<CostFigures>& costs) {
+nlohmann::json hw_json(const std::vector<hw::HwReport>& levels, const std::vector<hw::CostFigures>& costs) {
     if (costs.size() != levels.size()) throw std::logic_error("hw_json: one cost figure per level");
     return levels_json(levels, [&levels, &costs](const hw::HwReport& r, nlohmann::json& j) {
         j["config"] = config_json(r.config);

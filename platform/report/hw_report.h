@@ -15,9 +15,9 @@
 namespace bvh::report {
 
 // `costs`: each level's cost figures, priced once by the caller
-// (report/cost_report.h cost_figures); without them each call prices the levels itself.
-void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels, const std::vector<CostFigures>& costs);
-nlohmann::json hw_json(const std::vector<hw::HwReport>& levels, const std::vector<CostFigures>& costs);
+// (results/build_cost.h cost_figures); without them each call prices the levels itself.
+void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels, const std::vector<hw::CostFigures>& costs);
+nlohmann::json hw_json(const std::vector<hw::HwReport>& levels, const std::vector<hw::CostFigures>& costs);
 void print_hw(std::ostream& out, const std::vector<hw::HwReport>& levels);
 nlohmann::json hw_json(const std::vector<hw::HwReport>& levels);
 // DRAM traffic by initiator, one object each: the builder's in `hw_json`, the

@@ -12,6 +12,7 @@ bench_speed.py, fidelity_table.py, paper_tables.py):
 """
 import json
 import os
+import subprocess
 import sys
 import time
 
@@ -98,3 +99,37 @@ class ProgressLine:
             self.stream.write("\r\x1b[K")
         self.stream.write(f"{self.prog}: {self.done} run(s) in {time.monotonic() - self.t0:.0f} s\n")
         self.stream.flush()
+
+
+def print_parameters(build, who):
+    """Every configuration key as bvhsim describes it (bvhsim --print-parameters,
+    made from models/parameters/parameters.def): a list of objects with key,
+    value, option, type, range, range_reason, kind and source. Exits naming
+    `who` (the script) when the program cannot be run or fails."""
+    exe = os.path.join(build, "platform", "bvhsim")
+    try:
+        r = subprocess.run([exe, "--print-parameters"], capture_output=True, text=True, timeout=60)
+    except OSError as e:
+        sys.exit(f"{who}: {exe}: cannot run ({e.strerror}); build it first or give --build DIR")
+    if r.returncode != 0:
+        sys.exit(f"{who}: {exe} --print-parameters failed ({r.returncode}): {r.stderr.strip()}")
+    return json.loads(r.stdout)
+
+
+def write_generated(text, out_file, out_dir, check, remedy):
+    """A file of docs/generated/ (its path `out_file`): with `check`, 0 if it
+    holds `text` and 1 (saying `remedy`) if not; with `out_dir`, written into
+    that folder under the same name; else printed. Returns the exit code."""
+    if check:
+        with open(out_file) as f:
+            if f.read() != text:
+                print(f"{out_file} {remedy}")
+                return 1
+        return 0
+    if out_dir:
+        os.makedirs(out_dir, exist_ok=True)
+        with open(os.path.join(out_dir, os.path.basename(out_file)), "w") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+    return 0

@@ -72,14 +72,7 @@ FIT_SCENES = ["Dragon", "Cloth"]  # the issue's fit set; the others are held out
 def parameters(build):
     """[(key, kind, source)] of every parameter that can change the build, as
     the program describes them (bvhsim --print-parameters)."""
-    exe = os.path.join(build, "platform", "bvhsim")
-    try:
-        r = subprocess.run([exe, "--print-parameters"], capture_output=True, text=True, timeout=60)
-    except OSError as e:
-        sys.exit(f"calibrate: {exe}: cannot run ({e.strerror}); build it first or give --build DIR")
-    if r.returncode != 0:
-        sys.exit(f"calibrate: {exe} --print-parameters failed ({r.returncode}): {r.stderr.strip()}")
-    rows = json.loads(r.stdout)
+    rows = bvhsim_common.print_parameters(build, "calibrate")
     knobs = [p["key"] for p in rows if p["kind"] == "knob" and p["key"] not in EXCLUDED]
     if knobs:
         sys.exit(f"calibrate: {', '.join(knobs)}: of kind knob but not in EXCLUDED (say why it is not swept)")

@@ -15,10 +15,11 @@ Usage: scripts/parameter_table.py [--build DIR | --from FILE] [--out DIR | --che
 import argparse
 import json
 import os
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
 OUT = os.path.join(ROOT, "docs", "generated", "parameters.md")
 
 
@@ -29,14 +30,7 @@ def rows_of(build, path):
                 return json.load(f)
         except (OSError, ValueError) as e:
             sys.exit(f"parameter_table: {path}: {e}")
-    exe = os.path.join(build, "platform", "bvhsim")
-    try:
-        r = subprocess.run([exe, "--print-parameters"], capture_output=True, text=True, timeout=60)
-    except OSError as e:
-        sys.exit(f"parameter_table: {exe}: cannot run ({e.strerror}); build it first or give --build DIR")
-    if r.returncode != 0:
-        sys.exit(f"parameter_table: {exe} --print-parameters failed ({r.returncode}): {r.stderr.strip()}")
-    return json.loads(r.stdout)
+    return bvhsim_common.print_parameters(build, "parameter_table")
 
 
 def cell(text):
@@ -65,19 +59,8 @@ def main():
     g.add_argument("--check", action="store_true")
     a = p.parse_args()
     text = table(rows_of(a.build, a.source))
-    if a.check:
-        with open(OUT) as f:
-            if f.read() != text:
-                print(f"{OUT} is not the program's table: run scripts/parameter_table.py --out docs/generated")
-                return 1
-        return 0
-    if a.out:
-        os.makedirs(a.out, exist_ok=True)
-        with open(os.path.join(a.out, "parameters.md"), "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
-    return 0
+    return bvhsim_common.write_generated(text, OUT, a.out, a.check,
+                                         "is not the program's table: run scripts/parameter_table.py --out docs/generated")
 
 
 if __name__ == "__main__":

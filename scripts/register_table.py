@@ -16,6 +16,8 @@ import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import bvhsim_common  # noqa: E402
 DEF = os.path.join(ROOT, "models", "builder", "register_table.def")
 OUT = os.path.join(ROOT, "docs", "generated", "registers.md")
 ACCESS = {"RO": "read only", "WO": "write only", "RW": "read, write"}
@@ -65,19 +67,8 @@ def main():
     a = p.parse_args()
     with open(a.definition) as f:
         text = table(f.read(), a.definition)
-    if a.check:
-        with open(OUT) as f:
-            if f.read() != text:
-                print(f"{OUT} is not the table of {a.definition}: run scripts/register_table.py --out docs/generated")
-                return 1
-        return 0
-    if a.out:
-        os.makedirs(a.out, exist_ok=True)
-        with open(os.path.join(a.out, "registers.md"), "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
-    return 0
+    return bvhsim_common.write_generated(
+        text, OUT, a.out, a.check, f"is not the table of {a.definition}: run scripts/register_table.py --out docs/generated")
 
 
 if __name__ == "__main__":

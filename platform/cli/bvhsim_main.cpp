@@ -21,7 +21,7 @@ using namespace bvh::cli;
 
 int main(int argc, char** argv) {
     setenv("SC_COPYRIGHT_MESSAGE", "DISABLE", 0);  // no SystemC banner on stderr
-    report::remove_temps_on_signals();             // a killed run leaves no *.tmp* output behind
+    process::remove_temps_on_signals();            // a killed run leaves no *.tmp* output behind
     Options o;
     if (const auto rc = read_config_file(argc, argv, o)) return *rc;
     CLI::App app{"bvhsim: binned-SAH BVH builder model (Doyle, Fowler, Manzke 2013)"};

@@ -5,11 +5,11 @@
 namespace bvh::cli {
 namespace {
 
-report::Progress* g_progress = nullptr;  // the run's progress line, stopped before an error
+progress::Progress* g_progress = nullptr;  // the run's progress line, stopped before an error
 
 }  // namespace
 
-void set_progress_to_stop(report::Progress* progress) { g_progress = progress; }
+void set_progress_to_stop(progress::Progress* progress) { g_progress = progress; }
 
 int fail(int code, const std::string& msg) {
     if (g_progress) g_progress->stop();

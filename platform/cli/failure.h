@@ -16,6 +16,6 @@ namespace bvh::cli {
 int fail(int code, const std::string& msg);
 
 // The run's progress line, stopped by fail() before it prints (nullptr: none).
-void set_progress_to_stop(report::Progress* progress);
+void set_progress_to_stop(progress::Progress* progress);
 
 }  // namespace bvh::cli

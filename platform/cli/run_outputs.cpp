@@ -61,12 +61,12 @@ void check_outputs_apart(const Options& o) {
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         const NamedPath& out = outputs[i];
         for (const NamedPath& in : inputs)
-            if (report::same_file(out.path, in.path))
+            if (process::same_file(out.path, in.path))
                 throw Stop{1, out.option + " " + scenes::printable(out.path) + ": is " + in.option + " " +
                                   scenes::printable(in.path) +
                                   ", an input of the run; bvhsim does not write over its inputs"};
         for (std::size_t k = 0; k < i; ++k)
-            if (report::same_file(out.path, outputs[k].path))
+            if (process::same_file(out.path, outputs[k].path))
                 throw Stop{1, out.option + " " + scenes::printable(out.path) + " and " + outputs[k].option + " " +
                                   scenes::printable(outputs[k].path) +
                                   " are the same file: one output would replace the other; give each its own"};
@@ -123,7 +123,7 @@ void check_before_run(const Options& o) {
     check_outputs_apart(o);
     try {
         for (const std::string* path : {&o.json_path, &o.tree_path, &o.vcd_path})
-            if (!path->empty()) report::check_output_path(*path);
+            if (!path->empty()) process::check_output_path(*path);
     } catch (const std::exception& e) {
         throw Stop{4, e.what()};
     }
@@ -136,7 +136,7 @@ std::string write_outputs(RunState& r) {
     r.phase("writing outputs");
     try {
         if (!o.tree_path.empty()) {
-            report::AtomicFile f(o.tree_path);
+            process::AtomicFile f(o.tree_path);
             report::write_tree_json(f.stream(), r.bvh, r.prims.size());
             f.commit();
         }
@@ -145,12 +145,12 @@ std::string write_outputs(RunState& r) {
         if (r.tracer) r.tracer->finish();
         if (r.vcd) r.vcd->finish();
         if (r.tracer && r.frame_count > 1) {
-            report::AtomicFile f((std::filesystem::path(o.trace_dir) / "frames.csv").string());
+            process::AtomicFile f((std::filesystem::path(o.trace_dir) / "frames.csv").string());
             r.frame_log->write_csv(f.stream());
             f.commit();
         }
         if (!o.json_path.empty()) {
-            report::AtomicFile f(o.json_path);
+            process::AtomicFile f(o.json_path);
             f.stream() << run_json(r).dump(2) << '\n';
             f.commit();
         }

@@ -52,11 +52,11 @@ double timed(F&& f) {
 
 // The progress line: on a terminal, after a second. BVHSIM_PROGRESS=1 forces it
 // on from the start (the tests read it from a pipe), BVHSIM_PROGRESS=0 off.
-std::unique_ptr<report::Progress> make_progress() {
+std::unique_ptr<progress::Progress> make_progress() {
     const char* env = std::getenv("BVHSIM_PROGRESS");
     const std::string forced = env ? env : "";
     if (forced == "0" || (forced != "1" && ::isatty(2) == 0)) return nullptr;
-    return std::make_unique<report::Progress>(stderr, forced == "1" ? 0.0 : 1.0);
+    return std::make_unique<progress::Progress>(stderr, forced == "1" ? 0.0 : 1.0);
 }
 
 hw::HwConfig level_config(const Options& o, hw::Fidelity f) {
@@ -77,10 +77,11 @@ vp::FrameSource geometry_only(vp::FrameSource s) {
 // `platform` (its build is moved into the outcome). Errors come back as the
 // exit code and message the command prints, so that a level run in a child
 // process (--fidelity both) fails as it would in the parent.
-report::LevelOutcome run_hw_level(const scenes::Scene& scene, const Options& o, hw::Fidelity f, bool first,
-                                  trace::SinkTee* tracer, report::Progress* progress, const vp::FrameSource& frames,
-                                  vp::PlatformResult* platform = nullptr, std::optional<vp::CpuResult>* cpu = nullptr) {
-    report::LevelOutcome out;
+process::LevelOutcome run_hw_level(const scenes::Scene& scene, const Options& o, hw::Fidelity f, bool first,
+                                   trace::SinkTee* tracer, progress::Progress* progress, const vp::FrameSource& frames,
+                                   vp::PlatformResult* platform = nullptr,
+                                   std::optional<vp::CpuResult>* cpu = nullptr) {
+    process::LevelOutcome out;
     try {
         if (o.cfg.cpu == "riscv") {  // the core and its firmware instead of the host stub (one frame)
             vp::CpuPlatformResult c =
@@ -211,15 +212,15 @@ void check_same_tree(const RunState& r, const core::Bvh& other, hw::Fidelity f) 
 
 // With "both" the second level (detailed, the reference) runs in a child
 // process beside the first, so the run takes the slower level's time.
-std::unique_ptr<cli::ChildProcess> start_second_level(RunState& r) {
-    std::unique_ptr<cli::ChildProcess> second;
+std::unique_ptr<process::ChildProcess> start_second_level(RunState& r) {
+    std::unique_ptr<process::ChildProcess> second;
     if (r.runs.size() < 2) return second;
     auto work = [&r] {
-        return report::encode_level(
+        return process::encode_level(
             run_hw_level(r.scene, r.o, r.runs[1], false, nullptr, nullptr, geometry_only(r.frame_log->source())));
     };
     auto start = [&] {
-        second = std::make_unique<cli::ChildProcess>(std::string("the ") + to_string(r.runs[1]) + " level", work);
+        second = std::make_unique<process::ChildProcess>(std::string("the ") + to_string(r.runs[1]) + " level", work);
     };
     try {
         if (r.progress)
@@ -274,17 +275,17 @@ void price_levels(RunState& r) { r.hw_costs = hw::cost_figures(r.hw_levels); }
 
 void build_hw(RunState& r) {
     if (r.runs.empty()) return estimate_hw_level(r);
-    std::unique_ptr<cli::ChildProcess> second = start_second_level(r);
+    std::unique_ptr<process::ChildProcess> second = start_second_level(r);
     for (hw::Fidelity f : r.runs) {
         const bool first = r.hw_levels.empty();
-        report::LevelOutcome level;
+        process::LevelOutcome level;
         if (first) {
             level = run_hw_level(r.scene, r.o, f, true, r.first_level_sinks(), r.progress.get(), r.frame_log->source(),
                                  &r.platform, &r.cpu);
         } else {
             r.phase(std::string("waiting for the ") + to_string(f) + " level");
             try {
-                level = report::decode_level(second->wait());
+                level = process::decode_level(second->wait());
             } catch (const std::exception& e) {
                 throw Stop{3, e.what()};
             }

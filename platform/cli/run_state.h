@@ -37,7 +37,7 @@ struct Stop {
 // What a run has gathered, handed from one step of run() to the next.
 struct RunState {
     const Options& o;
-    std::unique_ptr<report::Progress> progress;
+    std::unique_ptr<progress::Progress> progress;
     scenes::Scene scene;
     std::optional<scenes::AnimatedScene> animation;
     unsigned frame_count = 1;

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace bvh::report {
+namespace bvh::process {
 
 namespace fs = std::filesystem;
 
@@ -136,4 +136,4 @@ void AtomicFile::commit() {
     m_done = true;
 }
 
-}  // namespace bvh::report
+}  // namespace bvh::process

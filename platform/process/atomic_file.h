@@ -1,7 +1,7 @@
 // Output files that appear whole or not at all: written to a temporary file
 // beside the target and renamed over it on commit(). A failure (or an exception
 // before commit) removes the temporary, so no half-written file is left behind;
-// so does SIGTERM, SIGINT or SIGHUP once report::remove_temps_on_signals() is installed.
+// so does SIGTERM, SIGINT or SIGHUP once process::remove_temps_on_signals() is installed.
 // A symlink is written through: the file it points to is replaced, the link
 // stays. Anything else that is not a regular file (a directory, a FIFO, a
 // device such as /dev/full) is refused, never replaced; so is a regular file
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <string>
 
-namespace bvh::report {
+namespace bvh::process {
 
 // Throws std::runtime_error naming `path` and the problem when an AtomicFile
 // could not be made there: the target is a directory or not a regular file,
@@ -48,4 +48,4 @@ private:
     bool m_done = false;
 };
 
-}  // namespace bvh::report
+}  // namespace bvh::process

@@ -12,7 +12,7 @@
 #include <iostream>
 #include <stdexcept>
 
-namespace bvh::cli {
+namespace bvh::process {
 
 namespace {
 
@@ -129,4 +129,4 @@ std::string ChildProcess::wait() {
     return bytes;
 }
 
-}  // namespace bvh::cli
+}  // namespace bvh::process

@@ -15,7 +15,7 @@
 #include <functional>
 #include <string>
 
-namespace bvh::cli {
+namespace bvh::process {
 
 class ChildProcess {
 public:
@@ -41,4 +41,4 @@ private:
     int m_read_fd = -1;
 };
 
-}  // namespace bvh::cli
+}  // namespace bvh::process

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-namespace bvh::report {
+namespace bvh::process {
 
 namespace {
 
@@ -174,4 +174,4 @@ LevelOutcome decode_level(const std::string& bytes) {
     return out;
 }
 
-}  // namespace bvh::report
+}  // namespace bvh::process

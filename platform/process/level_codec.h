@@ -10,7 +10,7 @@
 
 #include <string>
 
-namespace bvh::report {
+namespace bvh::process {
 
 struct LevelOutcome {
     int exit_code = 0;   // 0, or the command's exit code for `error`
@@ -22,4 +22,4 @@ std::string encode_level(const LevelOutcome& outcome);
 // Throws std::runtime_error for bytes that are not a whole outcome.
 LevelOutcome decode_level(const std::string& bytes);
 
-}  // namespace bvh::report
+}  // namespace bvh::process

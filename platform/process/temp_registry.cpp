@@ -6,7 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace bvh::report {
+namespace bvh::process {
 
 namespace {
 
@@ -64,4 +64,4 @@ void unregister_temp(int slot) {
     if (slot >= 0 && slot < kSlots) g_slots[slot].state.store(kFree);
 }
 
-}  // namespace bvh::report
+}  // namespace bvh::process

@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace bvh::report {
+namespace bvh::process {
 
 // Installs the handler for SIGTERM, SIGINT and SIGHUP (once; later calls do nothing).
 void remove_temps_on_signals();
@@ -19,4 +19,4 @@ void remove_temps_on_signals();
 int register_temp(const std::string& path);
 void unregister_temp(int slot);  // the file was renamed or removed
 
-}  // namespace bvh::report
+}  // namespace bvh::process

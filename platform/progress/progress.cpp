@@ -1,6 +1,6 @@
 #include "progress/progress.h"
 
-namespace bvh::report {
+namespace bvh::progress {
 
 namespace {
 // Often enough to look alive, rarely enough to cost nothing.
@@ -73,4 +73,4 @@ void Progress::clear_locked() {
     m_drawn = 0;
 }
 
-}  // namespace bvh::report
+}  // namespace bvh::progress

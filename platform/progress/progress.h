@@ -17,7 +17,7 @@
 #include <string>
 #include <thread>
 
-namespace bvh::report {
+namespace bvh::progress {
 
 class Progress {
 public:
@@ -60,4 +60,4 @@ private:
     std::thread m_ticker;
 };
 
-}  // namespace bvh::report
+}  // namespace bvh::progress

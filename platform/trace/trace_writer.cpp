@@ -45,9 +45,9 @@ TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initia
     std::error_code ec;
     fs::create_directories(m_dir, ec);
     if (ec || !fs::is_directory(m_dir)) throw std::runtime_error(m_dir + ": cannot create the trace folder");
-    m_csv_file = std::make_unique<report::AtomicFile>(path("transactions.csv"));
-    m_json_file = std::make_unique<report::AtomicFile>(path("activity.json"));
-    m_bandwidth_file = std::make_unique<report::AtomicFile>(path("bandwidth.csv"));
+    m_csv_file = std::make_unique<process::AtomicFile>(path("transactions.csv"));
+    m_json_file = std::make_unique<process::AtomicFile>(path("activity.json"));
+    m_bandwidth_file = std::make_unique<process::AtomicFile>(path("bandwidth.csv"));
     m_csv = &m_csv_file->stream();
     m_json = &m_json_file->stream();
     *m_csv << "request_cycle,start_cycle,end_cycle,start_ns,channel,initiator,op,address,bytes\n";
@@ -63,9 +63,9 @@ TraceWriter::TraceWriter(const std::string& dir, std::vector<std::string> initia
     mhz << 1e3 / dram_ns;
     for (unsigned c = 0; c < m_channels; ++c) {
         const std::string n = std::to_string(c);
-        m_stl_files.push_back(std::make_unique<report::AtomicFile>(path(("dram_channel_" + n + ".stl").c_str())));
+        m_stl_files.push_back(std::make_unique<process::AtomicFile>(path(("dram_channel_" + n + ".stl").c_str())));
         m_ramulator_files.push_back(
-            std::make_unique<report::AtomicFile>(path(("ramulator_channel_" + n + ".trace").c_str())));
+            std::make_unique<process::AtomicFile>(path(("ramulator_channel_" + n + ".trace").c_str())));
         m_stl_files.back()->stream()
             << "# bvhsim DRAM channel " << n << ": every request of transactions.csv on this channel, in the order\n"
             << "# the channel served them (DRAMSys absolute STL trace: cycle: (bytes) read|write 0xaddress).\n"

@@ -15,7 +15,7 @@
 //                             or comments in that format: one request per line, in order)
 // Both hold the requests in the order the channel served them (the order of
 // transactions.csv), at the cycle each was requested, in DRAM clock cycles.
-// Files are written as report::AtomicFile (temporary names renamed by finish());
+// Files are written as process::AtomicFile (temporary names renamed by finish());
 // a run that fails, never calls finish or is killed by SIGTERM/SIGINT leaves
 // nothing behind.
 #pragma once
@@ -84,8 +84,8 @@ private:
     unsigned m_channels;
     double m_clock_ns, m_dram_clock_ns;
     uint64_t m_window;
-    std::unique_ptr<report::AtomicFile> m_csv_file, m_json_file, m_bandwidth_file;
-    std::vector<std::unique_ptr<report::AtomicFile>> m_stl_files, m_ramulator_files;  // one each per channel
+    std::unique_ptr<process::AtomicFile> m_csv_file, m_json_file, m_bandwidth_file;
+    std::vector<std::unique_ptr<process::AtomicFile>> m_stl_files, m_ramulator_files;  // one each per channel
     std::ostream *m_csv = nullptr, *m_json = nullptr;
     bool m_first_event = true;
     uint64_t m_count = 0;

@@ -77,7 +77,7 @@ VcdWindow parse_vcd_window(const std::string& text) {
 VcdWriter::VcdWriter(const std::string& path, VcdWindow window, double clock_ns, double dram_clock_ns,
                      unsigned channels)
     : m_path(path),
-      m_file(std::make_unique<report::AtomicFile>(path)),
+      m_file(std::make_unique<process::AtomicFile>(path)),
       m_window(window),
       m_clock_ps(to_ps(clock_ns)),
       m_dram_clock_ps(to_ps(dram_clock_ns > 0 ? dram_clock_ns : clock_ns)),

@@ -87,7 +87,7 @@ private:
                       const std::vector<std::string>& ids);
 
     std::string m_path;
-    std::unique_ptr<report::AtomicFile> m_file;
+    std::unique_ptr<process::AtomicFile> m_file;
     VcdWindow m_window;
     uint64_t m_clock_ps, m_dram_clock_ps, m_from_ps, m_to_ps;
     unsigned m_channels;

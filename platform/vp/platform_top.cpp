@@ -111,7 +111,7 @@ struct Top : sc_core::sc_module {
     // (from START) and the share of the tree written, read by the display's
     // own thread from counters the model stores (sim/run_progress.h). No
     // process of the simulation draws it, so it changes no result.
-    report::Progress* progress = nullptr;
+    progress::Progress* progress = nullptr;
     sim::RunProgress run_progress;
     std::string level;
     uint64_t total_prims = 0;
@@ -272,7 +272,7 @@ std::vector<hw::InitiatorTraffic> other_initiators(const Top& top) {
 
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
                             mem::TransactionSink* transactions, sim::ActivitySink* activity, const Corrupter& between,
-                            unsigned frames, report::Progress* progress) {
+                            unsigned frames, progress::Progress* progress) {
     FrameSource source;
     source.count = frames;
     return run_platform(scene, cfg, traversal, transactions, activity, between, source, progress);
@@ -280,7 +280,7 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
 
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
                             mem::TransactionSink* transactions, sim::ActivitySink* activity, const Corrupter& between,
-                            const FrameSource& source, report::Progress* progress) {
+                            const FrameSource& source, progress::Progress* progress) {
     const unsigned frames = source.count;
     const std::vector<core::PrimRef> prims = core::make_prim_refs(scene.vertices, scene.indices);
     check_platform_inputs(prims, cfg, frames);
@@ -298,7 +298,7 @@ PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg,
         top.follow_progress();
         // The display must stop reading `top` before it goes, also on an error.
         struct Unfollow {
-            report::Progress* p;
+            progress::Progress* p;
             ~Unfollow() {
                 if (p) p->follow({});
             }

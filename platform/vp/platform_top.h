@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace bvh::report {
+namespace bvh::progress {
 class Progress;
 }
 
@@ -70,10 +70,10 @@ std::vector<std::string> platform_initiators(const hw::HwConfig& cfg);
 using Corrupter = std::function<void(mem::DramChannel& tree_channel, uint64_t tree_offset)>;
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
                             mem::TransactionSink* transactions = nullptr, sim::ActivitySink* activity = nullptr,
-                            const Corrupter& between = {}, unsigned frames = 1, report::Progress* progress = nullptr);
+                            const Corrupter& between = {}, unsigned frames = 1, progress::Progress* progress = nullptr);
 // The same over the frames of `source` (`scene` is frame 0's geometry).
 PlatformResult run_platform(const scenes::Scene& scene, const hw::HwConfig& cfg, const TraversalConfig* traversal,
                             mem::TransactionSink* transactions, sim::ActivitySink* activity, const Corrupter& between,
-                            const FrameSource& source, report::Progress* progress = nullptr);
+                            const FrameSource& source, progress::Progress* progress = nullptr);
 
 }  // namespace bvh::vp

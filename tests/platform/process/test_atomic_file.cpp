@@ -25,7 +25,7 @@ fs::path fresh_dir(const char* name) {
 TEST(AtomicFile, CommitWritesTheWholeFile) {
     const fs::path d = fresh_dir("commit");
     {
-        bvh::report::AtomicFile f((d / "out.txt").string());
+        bvh::process::AtomicFile f((d / "out.txt").string());
         f.stream() << "hello";
         f.commit();
     }
@@ -40,7 +40,7 @@ TEST(AtomicFile, CommitWritesTheWholeFile) {
 TEST(AtomicFile, NoCommitLeavesNothing) {
     const fs::path d = fresh_dir("abandon");
     {
-        bvh::report::AtomicFile f((d / "out.txt").string());
+        bvh::process::AtomicFile f((d / "out.txt").string());
         f.stream() << "half";
     }
     EXPECT_TRUE(fs::is_empty(d));
@@ -49,7 +49,7 @@ TEST(AtomicFile, NoCommitLeavesNothing) {
 
 TEST(AtomicFile, UnwritablePathNamesThePath) {
     try {
-        bvh::report::AtomicFile f("/nonexistent-dir/x.json");
+        bvh::process::AtomicFile f("/nonexistent-dir/x.json");
         FAIL() << "expected an error";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.json"), std::string::npos);
@@ -64,7 +64,7 @@ std::string slurp(const fs::path& p) {
 
 std::string error_of(const std::string& path) {
     try {
-        bvh::report::AtomicFile f(path);
+        bvh::process::AtomicFile f(path);
         f.stream() << "x";
         f.commit();
     } catch (const std::runtime_error& e) {
@@ -80,7 +80,7 @@ TEST(AtomicFile, WritesThroughASymlinkToItsTarget) {
     { std::ofstream(d / "real" / "out.json") << "old"; }
     fs::create_symlink("real/out.json", d / "link.json");  // relative to the link's folder
     {
-        bvh::report::AtomicFile f((d / "link.json").string());
+        bvh::process::AtomicFile f((d / "link.json").string());
         f.stream() << "new";
         f.commit();
     }
@@ -90,7 +90,7 @@ TEST(AtomicFile, WritesThroughASymlinkToItsTarget) {
     // A dangling link is written through too: its target appears.
     fs::create_symlink("real/fresh.json", d / "dangling.json");
     {
-        bvh::report::AtomicFile f((d / "dangling.json").string());
+        bvh::process::AtomicFile f((d / "dangling.json").string());
         f.stream() << "fresh";
         f.commit();
     }
@@ -135,7 +135,7 @@ TEST(AtomicFile, RefusesToReplaceAReadOnlyFile) {
     const std::string e = error_of((d / "report.json").string());
     EXPECT_NE(e.find((d / "report.json").string() + ": is read-only (mode 0444)"), std::string::npos) << e;
     try {
-        bvh::report::check_output_path((d / "report.json").string());
+        bvh::process::check_output_path((d / "report.json").string());
         FAIL() << "expected an error";
     } catch (const std::runtime_error& x) {
         EXPECT_NE(std::string(x.what()).find("is read-only"), std::string::npos) << x.what();
@@ -147,7 +147,7 @@ TEST(AtomicFile, RefusesToReplaceAReadOnlyFile) {
     // A file made read-only during the run (after the check) is not replaced either.
     {
         { std::ofstream(d / "late.json") << "late"; }
-        bvh::report::AtomicFile f((d / "late.json").string());
+        bvh::process::AtomicFile f((d / "late.json").string());
         f.stream() << "new";
         fs::permissions(d / "late.json", fs::perms::owner_read);
         EXPECT_THROW(f.commit(), std::runtime_error);
@@ -162,17 +162,17 @@ TEST(AtomicFile, RefusesToReplaceAReadOnlyFile) {
 
 TEST(AtomicFile, CheckNamesTheMissingOrWrongFolder) {
     const fs::path d = fresh_dir("check");
-    EXPECT_NO_THROW(bvh::report::check_output_path((d / "ok.json").string()));
+    EXPECT_NO_THROW(bvh::process::check_output_path((d / "ok.json").string()));
     EXPECT_TRUE(fs::is_empty(d));  // checking writes nothing
     try {
-        bvh::report::check_output_path((d / "nodir" / "x.json").string());
+        bvh::process::check_output_path((d / "nodir" / "x.json").string());
         FAIL() << "expected an error";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("nodir does not exist"), std::string::npos) << e.what();
     }
     { std::ofstream(d / "plain") << "x"; }
     try {
-        bvh::report::check_output_path((d / "plain" / "x.json").string());
+        bvh::process::check_output_path((d / "plain" / "x.json").string());
         FAIL() << "expected an error";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("plain is not a folder"), std::string::npos) << e.what();
@@ -180,7 +180,7 @@ TEST(AtomicFile, CheckNamesTheMissingOrWrongFolder) {
     fs::create_symlink("loop_b", d / "loop_a");
     fs::create_symlink("loop_a", d / "loop_b");
     try {
-        bvh::report::check_output_path((d / "loop_a").string());
+        bvh::process::check_output_path((d / "loop_a").string());
         FAIL() << "expected an error";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("too many levels of symbolic links"), std::string::npos) << e.what();
@@ -198,8 +198,8 @@ TEST(AtomicFile, ASignalRemovesTheTemporary) {
         ASSERT_GE(child, 0);
         if (child == 0) {
             std::signal(sig, SIG_DFL);  // as a terminal's job has it, even under nohup
-            bvh::report::remove_temps_on_signals();
-            bvh::report::AtomicFile f((d / "out.json").string());
+            bvh::process::remove_temps_on_signals();
+            bvh::process::AtomicFile f((d / "out.json").string());
             f.stream() << "partial" << std::flush;
             ::raise(sig);
             ::_exit(0);  // not reached: the signal ends the child

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-using bvh::cli::ChildProcess;
+using bvh::process::ChildProcess;
 
 namespace {
 

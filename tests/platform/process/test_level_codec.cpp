@@ -18,13 +18,13 @@ TEST(LevelCodec, AReportAndItsTreeComeBackTheSame) {
     hw::HwConfig cfg;
     cfg.subtree.fidelity = hw::Fidelity::detailed;
     cfg.handoff_threshold = 512;  // several subtrees: every per-builder vector has entries
-    report::LevelOutcome out;
+    process::LevelOutcome out;
     out.build = hw::run_hw(core::make_prim_refs(scene.vertices, scene.indices), cfg);
     ASSERT_GT(out.build.report.handoffs, 1u);
     ASSERT_FALSE(out.build.report.limiters.empty());
     out.build.report.dram_channels_priced = cost::DramChannels::used;  // not the default: it must come back
 
-    const report::LevelOutcome back = report::decode_level(report::encode_level(out));
+    const process::LevelOutcome back = process::decode_level(process::encode_level(out));
     EXPECT_EQ(back.exit_code, 0);
     EXPECT_EQ(report::hw_json({back.build.report}).dump(), report::hw_json({out.build.report}).dump());
     EXPECT_EQ(back.build.report.dram_channels_priced, cost::DramChannels::used);
@@ -45,20 +45,20 @@ TEST(LevelCodec, AReportAndItsTreeComeBackTheSame) {
 }
 
 TEST(LevelCodec, AFailureComesBackWithItsCodeAndMessage) {
-    report::LevelOutcome failed;
+    process::LevelOutcome failed;
     failed.exit_code = 2;
     failed.error = "cloth: dram.size_bytes = 1024 (--config): too small";
-    const report::LevelOutcome back = report::decode_level(report::encode_level(failed));
+    const process::LevelOutcome back = process::decode_level(process::encode_level(failed));
     EXPECT_EQ(back.exit_code, 2);
     EXPECT_EQ(back.error, failed.error);
 }
 
 TEST(LevelCodec, BytesCutShortOrTooLongAreRefused) {
     const scenes::Scene scene = scenes::load_scene("few-prims");
-    report::LevelOutcome out;
+    process::LevelOutcome out;
     out.build = hw::run_hw(core::make_prim_refs(scene.vertices, scene.indices), hw::HwConfig{});
-    const std::string bytes = report::encode_level(out);
+    const std::string bytes = process::encode_level(out);
     for (std::size_t cut : {std::size_t(1), std::size_t(7), bytes.size() / 2, bytes.size() - 1})
-        EXPECT_THROW(report::decode_level(bytes.substr(0, cut)), std::runtime_error) << cut;
-    EXPECT_THROW(report::decode_level(bytes + "x"), std::runtime_error);
+        EXPECT_THROW(process::decode_level(bytes.substr(0, cut)), std::runtime_error) << cut;
+    EXPECT_THROW(process::decode_level(bytes + "x"), std::runtime_error);
 }

@@ -224,7 +224,7 @@ std::unique_ptr<process::ChildProcess> start_second_level(RunState& r) {
     };
     try {
         if (r.progress)
-            r.progress->quiet(start);  // the child must not inherit a half-drawn line's lock
+            r.progress->alone(start);  // forked with one thread: the child inherits no other thread's lock
         else
             start();
     } catch (const std::exception& e) {

@@ -20,7 +20,22 @@ void Progress::stop() {
         clear_locked();
     }
     m_wake.notify_all();
-    m_ticker.join();
+    if (m_ticker.joinable()) m_ticker.join();
+}
+
+void Progress::park() {
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_parked = true;
+    }
+    m_wake.notify_all();
+    if (m_ticker.joinable()) m_ticker.join();
+}
+
+void Progress::resume() {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_parked = false;
+    if (!m_stopped && !m_ticker.joinable()) m_ticker = std::thread([this] { tick(); });
 }
 
 void Progress::phase(const std::string& name, const std::string& level) {
@@ -43,8 +58,9 @@ void Progress::clear() {
 
 void Progress::tick() {
     std::unique_lock<std::mutex> lock(m_mutex);
-    while (!m_stopped) {
+    while (!m_stopped && !m_parked) {
         m_wake.wait_for(lock, kRedraw);
+        if (m_stopped || m_parked) break;
         if (m_follow) m_detail = m_follow();
         draw_locked();
     }

@@ -35,15 +35,26 @@ public:
     // Clears the line, so other stderr output (a warning) starts on a clean line.
     void clear();
     void stop();  // ends the ticker and clears the line; nothing is drawn after
-    // Runs `f` while the line is not being drawn: a fork() inside `f` gives a
-    // child that inherits no lock the ticker held in the middle of a write.
+    // Runs `f` with the ticker's thread ended and joined, then starts it again:
+    // a fork() inside `f` is taken from a process of one thread, so the child
+    // inherits no lock another thread held (the line's, the C library's, or
+    // AddressSanitizer's allocator's, which GCC 12's has no fork handler for: a
+    // child forked beside the ticker hung in its allocator under ASan).
     template <class F>
-    void quiet(F&& f) {
-        std::lock_guard<std::mutex> lock(m_mutex);
-        f();
+    void alone(F&& f) {
+        park();
+        try {
+            f();
+        } catch (...) {
+            resume();
+            throw;
+        }
+        resume();
     }
 
 private:
+    void park();    // ends the ticker's thread (the line stays)
+    void resume();  // starts it again, unless stopped
     void tick();
     void draw_locked();
     void clear_locked();
@@ -57,6 +68,7 @@ private:
     std::function<std::string()> m_follow;
     std::size_t m_drawn = 0;  // characters on the line now
     bool m_stopped = false;
+    bool m_parked = false;  // the ticker's thread is to end, for alone()
     std::thread m_ticker;
 };
 

@@ -28,7 +28,7 @@ bvhsim_add_test(test_report_writers SYSTEMC
 target_compile_definitions(test_report_writers PRIVATE BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                        BVHSIM_PAPER_FIGURES="${BVHSIM_PAPER_FIGURES}")
 bvhsim_add_test(test_platform SYSTEMC
-  SOURCES vp/test_platform.cpp process/test_level_codec.cpp report/test_hw_stats.cpp
+  SOURCES vp/test_platform.cpp process/test_level_codec.cpp report/test_hw_stats.cpp progress/test_progress.cpp
   LIBS bvh_platform bvh_models bvh_scenes)
 # The CPU platform (cpu/, vp/cpu_platform): only when configured with the cross compiler and Unicorn.
 if(BVHSIM_CPU)
